@@ -1,0 +1,44 @@
+# Tensio's front door: `make run` runs the main case with its plots and report, `make test`
+# builds and runs every test. Both do their own set-up (cmake/bootstrap.sh: Debian packages and
+# a Kokkos 3.4.01 built into ~/.cache/tensio, or the user's Kokkos_ROOT) and are idempotent.
+# `make cuda` and `make hip` build every target for a GPU backend.
+SHELL := /bin/bash
+PRESET ?= openmp
+JOBS ?= $(shell nproc)
+OUT ?= results
+MAIN_CASE ?= cases/falling_drop.toml
+BACKEND = $(firstword $(subst -, ,$(1)))
+ifdef Kokkos_ROOT
+export Kokkos_ROOT
+endif
+
+.PHONY: build test run cuda hip clean
+
+build:
+	@prefix="$$(cmake/bootstrap.sh $(call BACKEND,$(PRESET)))" && \
+	  cmake --preset $(PRESET) -DCMAKE_PREFIX_PATH="$$prefix" >/dev/null && \
+	  cmake --build --preset $(PRESET) -j $(JOBS)
+
+test: build
+	ctest --preset $(PRESET) -j $(JOBS)
+
+run: build
+	build/$(PRESET)/src/tensio run $(MAIN_CASE) --out $(OUT)/main
+	/usr/bin/python3 tools/plot_run.py $(OUT)/main
+	@echo "make run: summary, report and plots of $(MAIN_CASE) are in $(OUT)/main:"
+	@echo "  $(OUT)/main/summary.json  $(OUT)/main/report.md  $(OUT)/main/plots/"
+	@echo "  $(OUT)/main/particles.xdmf (open in ParaView)"
+
+cuda:
+	@prefix="$$(cmake/bootstrap.sh cuda)" && \
+	  cmake --preset cuda -DCMAKE_PREFIX_PATH="$$prefix" \
+	    -DCMAKE_CXX_COMPILER="$${prefix%%;*}/bin/nvcc_wrapper" >/dev/null && \
+	  cmake --build --preset cuda -j $(JOBS)
+
+hip:
+	@prefix="$$(cmake/bootstrap.sh hip)" && \
+	  cmake --preset hip -DCMAKE_PREFIX_PATH="$$prefix" >/dev/null && \
+	  cmake --build --preset hip -j $(JOBS)
+
+clean:
+	rm -rf build

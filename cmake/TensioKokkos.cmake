@@ -1,0 +1,23 @@
+# Finds Kokkos (our bootstrap's build, or the user's Kokkos_ROOT) and checks that it has the
+# backend this build asks for: Debian's binary Kokkos, for one, is Serial only.
+find_package(Kokkos REQUIRED)
+string(TOUPPER "${TENSIO_BACKEND}" _tensio_backend)
+if(NOT _tensio_backend MATCHES "^(SERIAL|OPENMP|CUDA|HIP)$")
+  message(FATAL_ERROR "TENSIO_BACKEND=${TENSIO_BACKEND}: expected SERIAL, OPENMP, CUDA or HIP")
+endif()
+if(NOT _tensio_backend IN_LIST Kokkos_DEVICES)
+  message(FATAL_ERROR
+    "The Kokkos found at ${Kokkos_DIR} has the backends '${Kokkos_DEVICES}', not ${_tensio_backend}. "
+    "Use `make` (which builds a Kokkos with it into the cache) or pass Kokkos_ROOT of a Kokkos "
+    "configured with Kokkos_ENABLE_${_tensio_backend}=ON.")
+endif()
+message(STATUS "Tensio: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, backends ${Kokkos_DEVICES}")
+if(_tensio_backend STREQUAL "CUDA" AND TARGET CUDA::cudart)
+  # The CUDA runtime linked statically, so that a binary built here runs on a machine with
+  # another (or no) CUDA toolkit installed; only the driver library comes from the machine.
+  get_target_property(_tensio_cudart CUDA::cudart IMPORTED_LOCATION)
+  get_filename_component(_tensio_cuda_lib_dir "${_tensio_cudart}" DIRECTORY)
+  find_library(TENSIO_CUDART_STATIC cudart_static HINTS "${_tensio_cuda_lib_dir}" REQUIRED)
+  # (glibc 2.34 and later hold librt, libdl and libpthread, which the static runtime needs)
+  set_target_properties(CUDA::cudart PROPERTIES IMPORTED_LOCATION "${TENSIO_CUDART_STATIC}")
+endif()

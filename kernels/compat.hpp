@@ -1,0 +1,63 @@
+#pragma once
+// The one place that knows what moved between Kokkos 3.4 and Kokkos 4.x.
+// - Mathematical functions live in Kokkos::Experimental in 3.4 and in Kokkos from 4.0.
+// - ScopedRegion arrived in 4.1: ProfilingRegion is our RAII type over push/popRegion.
+// - The thread-count argument is `--kokkos-threads` in 3.4 and `--kokkos-num-threads` in 4.x.
+// No code outside this header names a backend type (Cuda, HIP, OpenMP): code uses the default
+// execution space, and info_backend() gives its name.
+#include <Kokkos_Core.hpp>
+
+#include <string>
+
+namespace tensio::compat {
+
+#if KOKKOS_VERSION >= 40000
+using Kokkos::acos;
+using Kokkos::atan2;
+using Kokkos::cos;
+using Kokkos::exp;
+using Kokkos::fabs;
+using Kokkos::floor;
+using Kokkos::isfinite;
+using Kokkos::pow;
+using Kokkos::sin;
+using Kokkos::sqrt;
+#else
+using Kokkos::Experimental::acos;
+using Kokkos::Experimental::atan2;
+using Kokkos::Experimental::cos;
+using Kokkos::Experimental::exp;
+using Kokkos::Experimental::fabs;
+using Kokkos::Experimental::floor;
+using Kokkos::Experimental::isfinite;
+using Kokkos::Experimental::pow;
+using Kokkos::Experimental::sin;
+using Kokkos::Experimental::sqrt;
+#endif
+
+inline std::string threads_argument(int threads) {
+#if KOKKOS_VERSION >= 40000
+  return "--kokkos-num-threads=" + std::to_string(threads);
+#else
+  return "--kokkos-threads=" + std::to_string(threads);
+#endif
+}
+
+inline int concurrency() {
+#if KOKKOS_VERSION >= 40000
+  return Kokkos::DefaultExecutionSpace().concurrency();
+#else
+  return Kokkos::DefaultExecutionSpace::concurrency();
+#endif
+}
+
+// Opens a named Kokkos Tools region for the lifetime of the object.
+class ProfilingRegion {
+public:
+  explicit ProfilingRegion(const std::string& name) { Kokkos::Profiling::pushRegion(name); }
+  ~ProfilingRegion() { Kokkos::Profiling::popRegion(); }
+  ProfilingRegion(const ProfilingRegion&) = delete;
+  ProfilingRegion& operator=(const ProfilingRegion&) = delete;
+};
+
+} // namespace tensio::compat

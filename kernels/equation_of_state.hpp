@@ -1,0 +1,24 @@
+#pragma once
+// Tait equation of state without background pressure (methods.md, "Fluid model"):
+//   p = rho0 c0^2 / gamma [ (rho / rho0)^gamma - 1 ].
+#include "kernels/compat.hpp"
+#include "kernels/fields.hpp"
+
+namespace tensio::equation_of_state {
+
+struct Tait {
+  double rho0 = 1000.0;
+  double c0 = 10.0;
+  double gamma = 7.0;
+  KOKKOS_INLINE_FUNCTION double pressure(double rho) const {
+    return rho0 * c0 * c0 / gamma * (compat::pow(rho / rho0, gamma) - 1.0);
+  }
+};
+
+inline void pressure(const Tait& eos, const ScalarField& rho, const ScalarField& p, int n) {
+  Kokkos::parallel_for(
+      "tensio::equation_of_state::tait", each_particle(n),
+      KOKKOS_LAMBDA(const int i) { p(i) = eos.pressure(rho(i)); });
+}
+
+} // namespace tensio::equation_of_state

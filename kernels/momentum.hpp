@@ -1,0 +1,64 @@
+#pragma once
+// The momentum equation of Hu & Adams / Adami et al. (methods.md, "Fluid model"; the paper's eq.
+// 2):
+//   dv_i/dt = 1/m_i sum_j (V_i^2 + V_j^2) [ -p~_ij grad W_ij + eta~_ij v_ij / r dW/dr ] + g
+// with p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j), eta~_ij = 2 eta_i eta_j / (eta_i + eta_j)
+// (= eta for one liquid), v_ij = v_i - v_j. Each pair term is antisymmetric in i and j, so the
+// internal forces sum to zero.
+#include "kernels/cell_grid.hpp"
+#include "kernels/smoothing_kernels.hpp"
+
+namespace tensio::momentum {
+
+template <int Dim>
+struct Terms {
+  double eta = 0.0; // dynamic viscosity; 0 leaves the viscous term out
+  Vec<Dim> gravity = Vec<Dim>::zero();
+};
+
+template <int Dim, class Shape, bool Viscous>
+void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                       const Terms<Dim>& terms, const VectorField<Dim>& x,
+                       const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
+                       const ScalarField& p, const VectorField<Dim>& a, int n) {
+  const char* label = Viscous ? "tensio::momentum::pressure_viscous" : "tensio::momentum::pressure";
+  const double eta = terms.eta;
+  const Vec<Dim> gravity = terms.gravity;
+  Kokkos::parallel_for(
+      label, each_particle(n), KOKKOS_LAMBDA(const int i) {
+        [[maybe_unused]] const double eta_ij = eta; // captured here, not inside if constexpr
+        const Vec<Dim> xi = load<Dim>(x, i);
+        const Vec<Dim> vi = load<Dim>(v, i);
+        const double rho_i = rho(i);
+        const double p_i = p(i);
+        const double volume_i = m(i) / rho_i;
+        Vec<Dim> force = Vec<Dim>::zero();
+        for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
+          const double rho_j = rho(j);
+          const double volume_j = m(j) / rho_j;
+          const double volumes = volume_i * volume_i + volume_j * volume_j;
+          const double dwdr = kernel.derivative(r);
+          const double p_ij = (rho_j * p_i + rho_i * p(j)) / (rho_i + rho_j);
+          const double scale = -volumes * p_ij * dwdr / r; // times r_ij: -p~ grad W_ij
+          force += scale * rij;
+          if constexpr (Viscous) {
+            const Vec<Dim> vij = vi - load<Dim>(v, j);
+            force += (volumes * eta_ij * dwdr / r) * vij;
+          }
+        });
+        store<Dim>(a, i, (1.0 / m(i)) * force + gravity);
+      });
+}
+
+template <int Dim, class Shape>
+void acceleration(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                  const Terms<Dim>& terms, const VectorField<Dim>& x, const VectorField<Dim>& v,
+                  const ScalarField& m, const ScalarField& rho, const ScalarField& p,
+                  const VectorField<Dim>& a, int n) {
+  if (terms.eta > 0.0)
+    acceleration_impl<Dim, Shape, true>(grid, kernel, terms, x, v, m, rho, p, a, n);
+  else
+    acceleration_impl<Dim, Shape, false>(grid, kernel, terms, x, v, m, rho, p, a, n);
+}
+
+} // namespace tensio::momentum

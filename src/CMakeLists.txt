@@ -1,0 +1,44 @@
+# The library (scene, plan, stepper, outputs) and the tensio program.
+add_library(tensio_scene STATIC
+  scene/schema.cpp
+  scene/parse.cpp
+  scene/initial_state.cpp
+  core/plan.cpp)
+target_include_directories(tensio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tensio_scene PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+tensio_warnings(tensio_scene)
+if(TENSIO_BACKEND STREQUAL "CUDA")
+  # No device code in the scene library, and nvcc 11.8 cannot parse toml++'s generic lambdas:
+  # Kokkos's nvcc_wrapper hands these files to the host compiler alone.
+  target_compile_options(tensio_scene PRIVATE --host-only)
+endif()
+
+# One file per (dimension, kernel) instance, so that they compile in parallel.
+set(_instances)
+foreach(TENSIO_DIM 2 3)
+  foreach(TENSIO_SHAPE CubicSpline WendlandC2 QuinticSpline Spiky3)
+    set(_file ${CMAKE_CURRENT_BINARY_DIR}/instances/run_case_${TENSIO_DIM}d_${TENSIO_SHAPE}.cpp)
+    configure_file(app/instantiate.cpp.in ${_file} @ONLY)
+    list(APPEND _instances ${_file})
+  endforeach()
+endforeach()
+
+add_library(tensio_core STATIC
+  ${_instances}
+  app/dispatch.cpp
+  app/outputs.cpp
+  app/progress.cpp
+  app/summary.cpp
+  core/host_fields.cpp
+  core/metrics.cpp
+  core/stage_times.cpp
+  io/checkpoint.cpp
+  io/hdf5_file.cpp
+  io/snapshots.cpp)
+target_include_directories(tensio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(tensio_core PUBLIC tensio_kernels tensio_scene ${HDF5_C_LIBRARIES})
+tensio_warnings(tensio_core)
+
+add_executable(tensio app/main.cpp)
+target_link_libraries(tensio PRIVATE tensio_core CLI11::CLI11)
+tensio_warnings(tensio)

@@ -1,0 +1,148 @@
+// The tensio command line: run, check, info, keys.
+#include "app/run_case.hpp"
+#include "app/summary.hpp"
+#include "core/plan.hpp"
+#include "kernels/compat.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/parse.hpp"
+#include "scene/schema.hpp"
+
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr const char* version = "0.1.0";
+
+// Kokkos for the lifetime of a command, with an optional thread count.
+class KokkosSession {
+public:
+  explicit KokkosSession(int threads) {
+    args_.push_back("tensio");
+    if (threads > 0)
+      args_.push_back(tensio::compat::threads_argument(threads));
+    for (auto& a : args_)
+      argv_.push_back(a.data());
+    // The OpenMP runtime has read its settings before main: without OMP_PROC_BIND it binds no
+    // thread, which is what "false" says; setting it only silences Kokkos's advice about it.
+    setenv("OMP_PROC_BIND", "false", 0);
+    int argc = static_cast<int>(argv_.size());
+    Kokkos::initialize(argc, argv_.data());
+  }
+  ~KokkosSession() { Kokkos::finalize(); }
+  KokkosSession(const KokkosSession&) = delete;
+  KokkosSession& operator=(const KokkosSession&) = delete;
+
+private:
+  std::vector<std::string> args_;
+  std::vector<char*> argv_;
+};
+
+void print_scene_errors(const tensio::SceneError& e) {
+  for (const auto& m : e.messages())
+    std::fprintf(stderr, "error: %s\n", m.c_str());
+  std::fprintf(stderr, "tensio: the scene has %zu error%s; nothing was run or written\n",
+               e.messages().size(), e.messages().size() == 1 ? "" : "s");
+}
+
+struct Prepared {
+  tensio::Scene scene;
+  tensio::InitialState initial;
+  tensio::Plan plan;
+  double c0 = 0.0;
+};
+
+Prepared prepare(const std::string& file, const std::vector<std::string>& overrides) {
+  Prepared p;
+  p.scene = tensio::load_scene(file, overrides);
+  p.initial = tensio::make_initial_state(p.scene);
+  if (p.initial.count == 0)
+    throw tensio::SceneError({file + ": geometry.dx: the shape holds no particle at this spacing"});
+  p.c0 = tensio::sound_speed(p.scene, p.initial.max_speed);
+  p.plan = tensio::make_plan(p.scene);
+  return p;
+}
+
+void print_header(const Prepared& p) {
+  const auto& s = p.scene;
+  std::fprintf(stderr,
+               "tensio: case %s: %dD, %d particles, dx = %g m, kernel %s, h = %g m, r_c = %g m "
+               "(%g dx), c0 = %g m/s\n",
+               s.name.c_str(), s.dimension, p.initial.count, s.dx, s.kernel.c_str(), s.h,
+               s.support_radius, s.support_over_dx, p.c0);
+  std::fprintf(stderr, "%s", p.plan.describe().c_str());
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Tensio: SPH for free-surface flows with surface tension, on Kokkos"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", version);
+
+  std::string file, out_dir, restart;
+  std::vector<std::string> overrides;
+  bool dry_run = false, quiet = false;
+  int threads = 0;
+
+  auto* run = app.add_subcommand("run", "Run a scene");
+  run->add_option("scene", file, "Scene file (TOML)")->required();
+  run->add_option("--out", out_dir, "Output directory (default: results/<case name>)");
+  run->add_option("--set", overrides, "Override a key: section.key=value (repeatable)");
+  run->add_option("--restart", restart, "Continue from a checkpoint.h5");
+  run->add_flag("--dry-run", dry_run, "Validate, print the plan and exit");
+  run->add_flag("--quiet,-q", quiet, "No progress output");
+  run->add_option("--threads", threads,
+                  "Threads for the OpenMP backend (default: OMP_NUM_THREADS)");
+
+  auto* check = app.add_subcommand("check", "Validate a scene and print its plan");
+  check->add_option("scene", file, "Scene file (TOML)")->required();
+  check->add_option("--set", overrides, "Override a key: section.key=value (repeatable)");
+
+  auto* info = app.add_subcommand("info", "Kokkos version, backend, threads and device");
+  info->add_option("--threads", threads, "Threads for the OpenMP backend");
+
+  auto* keys = app.add_subcommand("keys", "Every scene key with its type, unit and default, as the "
+                                          "Markdown table of cases/README.md");
+
+  CLI11_PARSE(app, argc, argv);
+
+  if (*keys) {
+    std::cout << tensio::keys_markdown();
+    return 0;
+  }
+  if (*info) {
+    KokkosSession kokkos(threads);
+    std::cout << "tensio " << version << "\n" << tensio::execution_json().dump(2) << "\n";
+    Kokkos::print_configuration(std::cout, true);
+    return 0;
+  }
+  try {
+    Prepared p = prepare(file, overrides);
+    if (*check || dry_run) {
+      print_header(p);
+      std::fprintf(stderr, "tensio: %s is valid\n", file.c_str());
+      return 0;
+    }
+    tensio::RunOptions options;
+    options.out_dir = out_dir.empty() ? "results/" + p.scene.name : out_dir;
+    options.restart = restart;
+    options.quiet = quiet;
+    if (!quiet)
+      print_header(p);
+    KokkosSession kokkos(threads);
+    return tensio::dispatch_run(p.scene, p.plan, p.initial, p.c0, options);
+  } catch (const tensio::SceneError& e) {
+    print_scene_errors(e);
+    return tensio::exit_bad_input;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tensio: %s\n", e.what());
+    return tensio::exit_error;
+  }
+}

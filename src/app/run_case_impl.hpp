@@ -1,0 +1,205 @@
+#pragma once
+// Definition of run_case; included only by the generated instantiation files.
+#include "app/outputs.hpp"
+#include "app/progress.hpp"
+#include "app/run_case.hpp"
+#include "app/summary.hpp"
+#include "core/metrics.hpp"
+#include "core/simulation_impl.hpp"
+#include "io/checkpoint.hpp"
+#include "io/snapshots.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace tensio {
+
+namespace detail {
+
+template <int Dim>
+Observation observe(const diagnostics::Totals<Dim>& t, long step, double time, double dt,
+                    const char* limit) {
+  Observation o;
+  o.step = step;
+  o.time = time;
+  o.dt = dt;
+  o.dt_limit = limit;
+  o.mass = t.mass;
+  o.kinetic_energy = t.kinetic_energy;
+  o.max_speed = t.max_speed;
+  for (int d = 0; d < Dim; ++d) {
+    o.center_of_mass[d] = t.center_of_mass[d];
+    o.lower[d] = t.lower[d];
+    o.upper[d] = t.upper[d];
+  }
+  return o;
+}
+
+} // namespace detail
+
+template <int Dim, class Shape>
+int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, double c0,
+             const RunOptions& options) {
+  namespace fs = std::filesystem;
+  const fs::path dir(options.out_dir);
+  Simulation<Dim, Shape> sim(scene, plan, c0);
+  Checkpoint resumed;
+  const bool restarting = !options.restart.empty();
+  if (restarting) {
+    std::vector<std::string> names;
+    sim.particles().for_each_state_field([&](const char* name, auto&) { names.push_back(name); });
+    resumed = read_checkpoint(options.restart, names);
+    if (resumed.case_name != scene.name || resumed.dimension != Dim ||
+        resumed.kernel != Shape::name)
+      throw std::runtime_error(options.restart + ": the checkpoint is of case '" +
+                               resumed.case_name + "' (" + std::to_string(resumed.dimension) +
+                               "D, " + resumed.kernel + "), not of this scene");
+    if (resumed.time >= scene.t_end)
+      throw std::runtime_error(options.restart + ": the checkpoint is at t = " +
+                               std::to_string(resumed.time) + " s, not before run.t_end");
+  }
+  fs::create_directories(dir);
+  const std::string earlier_rows =
+      restarting ? diagnostics_up_to(dir / "diagnostics.csv", resumed.step) : "";
+  if (!restarting)
+    clear_outputs(dir);
+
+  if (restarting)
+    sim.load(resumed.state, resumed.time, resumed.step);
+  else
+    sim.load(initial);
+  sim.run_setup(restarting);
+
+  Metrics metrics(scene);
+  SnapshotWriter snapshots(dir.string(), Dim);
+  std::ofstream csv((dir / "diagnostics.csv").string());
+  csv << (earlier_rows.empty() ? metrics.csv_header() + "\n" : earlier_rows);
+  double next_output = 0.0, next_diagnostics = 0.0, next_checkpoint = scene.checkpoint_interval;
+  double wall_before = 0.0;
+  if (restarting) {
+    snapshots.resume(resumed.snapshots);
+    next_output = resumed.next_output;
+    next_diagnostics = resumed.next_diagnostics;
+    next_checkpoint = resumed.next_checkpoint;
+    wall_before = resumed.wall_seconds;
+  }
+  long last_row_step = -1;
+  const auto observe_now = [&]() {
+    last_row_step = sim.steps();
+    const Observation o =
+        detail::observe(sim.totals(), sim.steps(), sim.time(), sim.last_dt(), sim.last_dt_limit());
+    metrics.observe(o);
+    return o;
+  };
+  const auto due = [&](double& next, double interval) {
+    if (sim.time() < next)
+      return false;
+    while (next <= sim.time())
+      next += interval;
+    return true;
+  };
+  const auto write_snapshot = [&]() {
+    if (scene.snapshots)
+      snapshots.write(sim.all_fields(), sim.steps(), sim.time());
+  };
+  const auto start = std::chrono::steady_clock::now();
+  const auto wall = [&]() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  const auto write_checkpoint_now = [&]() {
+    Checkpoint c;
+    c.case_name = scene.name;
+    c.kernel = Shape::name;
+    c.dimension = Dim;
+    c.step = sim.steps();
+    c.time = sim.time();
+    c.next_output = next_output;
+    c.next_diagnostics = next_diagnostics;
+    c.next_checkpoint = next_checkpoint;
+    c.wall_seconds = wall_before + wall();
+    c.snapshots = snapshots.entries();
+    c.state = sim.state_fields();
+    write_checkpoint((dir / "checkpoint.h5").string(), c);
+  };
+
+  if (!restarting) {
+    if (due(next_diagnostics, scene.diagnostics_interval) || !scene.integrate)
+      csv << metrics.csv_row(observe_now()) << "\n";
+    if (due(next_output, scene.output_interval) || !scene.integrate)
+      write_snapshot();
+  } else {
+    metrics.observe(detail::observe(sim.totals(), sim.steps(), sim.time(), 0.0, "restart"));
+  }
+
+  const long first_step = sim.steps();
+  long last_snapshot_step =
+      scene.snapshots && !snapshots.entries().empty() ? snapshots.entries().back().step : -1;
+  Progress progress(sim.time(), scene.t_end, sim.count(), options.quiet);
+  while (scene.integrate && sim.time() < scene.t_end &&
+         (scene.max_steps == 0 || sim.steps() < scene.max_steps)) {
+    sim.run_step();
+    if (sim.failure().failed)
+      break;
+    if (due(next_diagnostics, scene.diagnostics_interval))
+      csv << metrics.csv_row(observe_now()) << "\n";
+    if (due(next_output, scene.output_interval)) {
+      write_snapshot();
+      last_snapshot_step = sim.steps();
+    }
+    if (due(next_checkpoint, scene.checkpoint_interval))
+      write_checkpoint_now();
+    progress.update(sim.steps(), sim.time(), sim.last_dt());
+  }
+  progress.finish();
+  const double seconds = wall();
+  const bool failed = sim.failure().failed;
+  if (!failed && scene.integrate) {
+    if (last_row_step != sim.steps())
+      csv << metrics.csv_row(observe_now()) << "\n";
+    if (last_snapshot_step != sim.steps())
+      write_snapshot();
+    write_checkpoint_now();
+  }
+  csv.close();
+
+  RunRecord record;
+  record.particles = sim.count();
+  record.steps = sim.steps();
+  record.steps_here = sim.steps() - first_step;
+  record.time = sim.time();
+  record.wall_seconds = seconds;
+  record.wall_seconds_total = wall_before + seconds;
+  record.c0 = c0;
+  record.status = failed ? "unstable" : "completed";
+  record.failure = sim.failure();
+  record.restarted_from = options.restart;
+  record.stage_times = &sim.stage_times();
+  write_json((dir / "summary.json").string(), make_summary(scene, plan, record, metrics));
+
+  if (failed) {
+    const auto& f = sim.failure();
+    std::ostringstream where;
+    for (std::size_t d = 0; d < f.position.size(); ++d)
+      where << (d ? ", " : "") << f.position[d];
+    std::fprintf(stderr,
+                 "tensio: unstable at step %ld, t = %.6e s: %s (particle %d at (%s) m); the last "
+                 "good snapshot and checkpoint are kept in %s\n",
+                 f.step, f.time, f.reason.c_str(), f.particle_id, where.str().c_str(),
+                 dir.string().c_str());
+    return exit_unstable;
+  }
+  if (!options.quiet)
+    std::fprintf(stderr,
+                 "tensio: %s completed: %ld steps, t = %.6e s, %.2f s wall, %.3e "
+                 "particle-steps/s; outputs in %s\n",
+                 scene.name.c_str(), sim.steps(), sim.time(), seconds,
+                 seconds > 0.0 ? static_cast<double>(record.steps_here) * sim.count() / seconds
+                               : 0.0,
+                 dir.string().c_str());
+  return exit_completed;
+}
+
+} // namespace tensio

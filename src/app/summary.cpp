@@ -1,0 +1,78 @@
+#include "app/summary.hpp"
+
+#include "kernels/compat.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+namespace tensio {
+
+nlohmann::json plan_json(const Plan& plan) {
+  const auto stages = [](const std::vector<Stage>& list) {
+    nlohmann::json a = nlohmann::json::array();
+    for (const auto& s : list)
+      a.push_back({{"stage", s.name}, {"detail", s.detail}});
+    return a;
+  };
+  return {{"setup", stages(plan.setup)}, {"step", stages(plan.step)}, {"fields", plan.fields}};
+}
+
+nlohmann::json execution_json() {
+  const int v = KOKKOS_VERSION;
+  return {{"backend", Kokkos::DefaultExecutionSpace::name()},
+          {"threads", compat::concurrency()},
+          {"kokkos_version", std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." +
+                                 std::to_string(v % 100)}};
+}
+
+nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& run,
+                            const Metrics& metrics) {
+  nlohmann::json j;
+  j["case"] = s.name;
+  j["description"] = s.description;
+  j["scene_file"] = s.file;
+  j["overrides"] = s.overrides;
+  j["dimension"] = s.dimension;
+  j["kernel"] = {{"name", s.kernel},
+                 {"h", s.h},
+                 {"support_radius", s.support_radius},
+                 {"support_over_dx", s.support_over_dx}};
+  j["dx"] = s.dx;
+  j["c0"] = run.c0;
+  j["particles"] = run.particles;
+  j["steps"] = run.steps;
+  j["t_end"] = run.time;
+  j["t_end_requested"] = s.t_end;
+  j["wall_seconds"] = run.wall_seconds_total;
+  j["particle_steps_per_second"] = run.wall_seconds > 0.0 ? static_cast<double>(run.steps_here) *
+                                                                run.particles / run.wall_seconds
+                                                          : 0.0;
+  j.update(execution_json());
+  j["plan"] = plan_json(plan);
+  nlohmann::json stages = nlohmann::json::object();
+  if (run.stage_times)
+    for (const auto& [name, seconds] : run.stage_times->entries())
+      stages[name] = seconds;
+  j["stage_seconds"] = stages;
+  j["status"] = run.status;
+  if (run.failure.failed)
+    j["failure"] = {{"step", run.failure.step},
+                    {"time", run.failure.time},
+                    {"reason", run.failure.reason},
+                    {"particle_id", run.failure.particle_id},
+                    {"position", run.failure.position}};
+  if (!run.restarted_from.empty())
+    j["restarted_from"] = run.restarted_from;
+  j["metrics"] = metrics.summary();
+  return j;
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  {
+    std::ofstream out(path + ".part");
+    out << j.dump(2) << "\n";
+  }
+  std::filesystem::rename(path + ".part", path);
+}
+
+} // namespace tensio

@@ -1,0 +1,36 @@
+#pragma once
+// summary.json: what ran (case, plan, backend, threads), how long (wall and per-stage seconds),
+// how it ended (status, and where an unstable run stopped) and what it measured (metrics).
+#include "core/metrics.hpp"
+#include "core/plan.hpp"
+#include "core/simulation.hpp"
+#include "scene/scene.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace tensio {
+
+struct RunRecord {
+  int particles = 0;
+  long steps = 0;      // steps taken in total, restarts included
+  long steps_here = 0; // steps taken by this process
+  double time = 0.0;
+  double wall_seconds = 0.0;       // of this process's step loop
+  double wall_seconds_total = 0.0; // restarts included
+  double c0 = 0.0;
+  std::string status; // "completed" or "unstable"
+  Failure failure;
+  std::string restarted_from;
+  const StageTimes* stage_times = nullptr;
+};
+
+nlohmann::json plan_json(const Plan& plan);
+nlohmann::json make_summary(const Scene& scene, const Plan& plan, const RunRecord& run,
+                            const Metrics& metrics);
+// Backend and threads as Kokkos reports them.
+nlohmann::json execution_json();
+void write_json(const std::string& path, const nlohmann::json& j);
+
+} // namespace tensio

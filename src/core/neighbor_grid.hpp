@@ -1,0 +1,62 @@
+#pragma once
+// The binning stage on the host side: owns the cell grid over the domain and the index buffers,
+// sorts the particles by cell (permuting every state field), and hands the grid to the
+// neighbour loops.
+#include "core/particles.hpp"
+#include "kernels/binning.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace tensio {
+
+template <int Dim>
+class NeighborGrid {
+public:
+  // Cells of size >= cutoff covering [lo, hi]. Throws if the grid would be unreasonably large.
+  NeighborGrid(const Vec<Dim>& lo, const Vec<Dim>& hi, double cutoff) {
+    grid_.origin = lo;
+    grid_.cutoff_squared = cutoff * cutoff;
+    double total = 1.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double extent = hi[d] - lo[d];
+      // a relative margin keeps rounding from making a cell smaller than the cutoff
+      const double cells = std::max(1.0, std::floor(extent / (cutoff * (1.0 + 1e-12))));
+      total *= cells;
+      grid_.cells[d] = static_cast<int>(std::min(cells, 2.0e9));
+      grid_.inv_cell[d] = grid_.cells[d] / extent;
+    }
+    if (total > max_cells)
+      throw std::runtime_error("the domain holds " + std::to_string(total) +
+                               " cells of size r_c (at most " + std::to_string(max_cells) +
+                               "): make the domain smaller");
+    grid_.total = static_cast<int>(total);
+    grid_.cell_start = allocate<IndexField>("tensio::binning::cell_start", grid_.total + 1);
+    count_ = allocate<IndexField>("tensio::binning::count", grid_.total + 1);
+  }
+
+  static constexpr double max_cells = 2.0e8;
+
+  // Sorts the particles by cell, stably, and sets the cell offsets.
+  void bin(Particles<Dim>& particles) {
+    const int n = particles.n;
+    if (static_cast<int>(key_.extent(0)) != n) {
+      key_ = allocate<IndexField>("tensio::binning::key", n);
+      perm_ = allocate<IndexField>("tensio::binning::perm", n);
+    }
+    binning::cell_keys(grid_, particles.x, key_, n);
+    binning::sort_by_cell(grid_, key_, count_, perm_, n);
+    particles.permute_state(perm_);
+  }
+
+  const CellGrid<Dim>& grid() const { return grid_; }
+  // perm(k): the index before the last bin() of the particle now at k.
+  const IndexField& permutation() const { return perm_; }
+
+private:
+  CellGrid<Dim> grid_;
+  IndexField key_, count_, perm_;
+};
+
+} // namespace tensio

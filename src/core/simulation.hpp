@@ -1,0 +1,97 @@
+#pragma once
+// The stepper: runs the plan's stages on the particles, stage by stage, with a timer per stage.
+// One instance per (dimension, kernel) pair, made once when the run starts; inside the stages
+// nothing is virtual.
+#include "core/host_fields.hpp"
+#include "core/neighbor_grid.hpp"
+#include "core/particles.hpp"
+#include "core/plan.hpp"
+#include "kernels/continuity.hpp"
+#include "kernels/diagnostics.hpp"
+#include "kernels/equation_of_state.hpp"
+#include "kernels/integration.hpp"
+#include "kernels/momentum.hpp"
+#include "kernels/state_check.hpp"
+#include "kernels/time_step.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/scene.hpp"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tensio {
+
+// Why and where a run stopped early.
+struct Failure {
+  bool failed = false;
+  long step = 0;
+  double time = 0.0;
+  std::string reason;
+  int particle_id = -1;
+  std::vector<double> position;
+};
+
+// Seconds per stage name, in the order the stages first ran.
+class StageTimes {
+public:
+  void add(const std::string& name, double seconds);
+  const std::vector<std::pair<std::string, double>>& entries() const { return entries_; }
+
+private:
+  std::vector<std::pair<std::string, double>> entries_;
+};
+
+template <int Dim, class Shape>
+class Simulation {
+public:
+  Simulation(const Scene& scene, const Plan& plan, double c0);
+
+  void load(const InitialState& initial);
+  // Restores a checkpoint's state fields; time and step come with them.
+  void load(const HostFields& state, double time, long step);
+  // The setup stages; a restart skips the initial acceleration, which the checkpoint holds.
+  void run_setup(bool restarted = false);
+  void run_step();
+
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  double last_dt() const { return dt_; }
+  const char* last_dt_limit() const { return dt_limit_; }
+  const Failure& failure() const { return failure_; }
+  const StageTimes& stage_times() const { return times_; }
+  int count() const { return particles_.n; }
+  double sound_speed() const { return eos_.c0; }
+
+  HostFields state_fields();
+  HostFields all_fields();
+  diagnostics::Totals<Dim> totals() const {
+    return diagnostics::totals<Dim>(particles_.x, particles_.v, particles_.m, particles_.n);
+  }
+  Particles<Dim>& particles() { return particles_; }
+  const CellGrid<Dim>& grid() const { return grid_.grid(); }
+
+private:
+  void allocate_derived();
+  void run_stages(const std::vector<Stage>& stages);
+  void run_stage(const Stage& stage);
+  void check_state();
+
+  const Scene& scene_;
+  const Plan& plan_;
+  smoothing::Kernel<Shape, Dim> kernel_;
+  equation_of_state::Tait eos_;
+  momentum::Terms<Dim> terms_;
+  time_step::Limits limits_;
+  Vec<Dim> domain_lo_, domain_hi_;
+  Particles<Dim> particles_;
+  NeighborGrid<Dim> grid_;
+  StageTimes times_;
+  Failure failure_;
+  double time_ = 0.0;
+  double dt_ = 0.0;
+  const char* dt_limit_ = "";
+  long steps_ = 0;
+};
+
+} // namespace tensio

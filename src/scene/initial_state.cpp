@@ -1,0 +1,93 @@
+#include "scene/initial_state.hpp"
+
+#include "scene/parse.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tensio {
+namespace {
+
+bool inside(const Scene& s, const Vec3& p) {
+  if (s.shape == "disk" || s.shape == "sphere") {
+    double r2 = 0.0;
+    for (int d = 0; d < s.dimension; ++d)
+      r2 += (p[d] - s.center[d]) * (p[d] - s.center[d]);
+    return r2 < s.radius * s.radius && r2 >= s.hole_radius * s.hole_radius;
+  }
+  for (int d = 0; d < s.dimension; ++d)
+    if (std::fabs(p[d] - s.center[d]) >= 0.5 * s.size[d] - 1e-9 * s.dx)
+      return false;
+  return true;
+}
+
+// Eqs. 22-23 of the paper, with x, y measured from the drop's centre.
+Vec3 oscillating_drop_velocity(const Scene& s, const Vec3& p) {
+  const double x = p[0] - s.center[0];
+  const double y = p[1] - s.center[1];
+  const double r = std::hypot(x, y);
+  if (r == 0.0)
+    return Vec3{};
+  const double decay = std::exp(-r / s.r0);
+  return Vec3{s.u0 * (x / s.r0) * (1.0 - y * y / (s.r0 * r)) * decay,
+              -s.u0 * (y / s.r0) * (1.0 - x * x / (s.r0 * r)) * decay, 0.0};
+}
+
+} // namespace
+
+InitialState make_initial_state(const Scene& s) {
+  InitialState state;
+  state.dimension = s.dimension;
+  const bool round = s.shape == "disk" || s.shape == "sphere";
+  int half_count[3] = {0, 0, 0};
+  for (int d = 0; d < s.dimension; ++d) {
+    const double half = round ? s.radius : 0.5 * s.size[d];
+    half_count[d] = static_cast<int>(std::ceil(half / s.dx)) + 1;
+  }
+  const int kz = s.dimension == 3 ? half_count[2] : 0;
+  for (int k = -kz; k < std::max(kz, 1); ++k)
+    for (int j = -half_count[1]; j < half_count[1]; ++j)
+      for (int i = -half_count[0]; i < half_count[0]; ++i) {
+        Vec3 p{s.center[0] + (i + 0.5) * s.dx, s.center[1] + (j + 0.5) * s.dx, 0.0};
+        if (s.dimension == 3)
+          p[2] = s.center[2] + (k + 0.5) * s.dx;
+        if (!inside(s, p))
+          continue;
+        Vec3 u{};
+        if (s.velocity == "uniform")
+          u = s.velocity_value;
+        else if (s.velocity == "oscillating_drop")
+          u = oscillating_drop_velocity(s, p);
+        double speed2 = 0.0;
+        for (int d = 0; d < s.dimension; ++d) {
+          state.x.push_back(p[d]);
+          state.v.push_back(u[d]);
+          speed2 += u[d] * u[d];
+        }
+        state.max_speed = std::max(state.max_speed, std::sqrt(speed2));
+        ++state.count;
+      }
+  return state;
+}
+
+double sound_speed(const Scene& s, double max_initial_speed) {
+  if (!s.c0_from_rule)
+    return s.c0;
+  const bool round = s.shape == "disk" || s.shape == "sphere";
+  const double l_ref = s.l_ref > 0.0
+                           ? s.l_ref
+                           : (round ? s.radius : *std::max_element(s.size.begin(), s.size.end()));
+  const double u_ref = s.u_ref > 0.0 ? s.u_ref : max_initial_speed;
+  double g = 0.0;
+  for (double c : s.gravity)
+    g += c * c;
+  g = std::sqrt(g);
+  const double c0 =
+      10.0 * std::max({u_ref, std::sqrt(s.sigma / (s.rho0 * l_ref)), std::sqrt(g * l_ref)});
+  if (!(c0 > 0.0))
+    throw SceneError({s.file + ": fluid.c0: the c0 rule gives 0 (no initial speed, gravity or "
+                               "surface tension): set fluid.c0 or fluid.u_ref"});
+  return c0;
+}
+
+} // namespace tensio

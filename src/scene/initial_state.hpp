@@ -1,0 +1,25 @@
+#pragma once
+// The particles a scene starts from, on the host: the cell-centred lattice of methods.md
+// (positions (i + 1/2) dx about the shape's centre, kept where inside the shape) and the initial
+// velocity field.
+#include "scene/scene.hpp"
+
+#include <vector>
+
+namespace tensio {
+
+struct InitialState {
+  int dimension = 2;
+  int count = 0;
+  std::vector<double> x; // count * dimension, particle-major
+  std::vector<double> v;
+  double max_speed = 0.0;
+};
+
+InitialState make_initial_state(const Scene& scene);
+
+// c0 from the scene, or from the rule c0 = 10 max(u_ref, sqrt(sigma / (rho0 l_ref)),
+// sqrt(|g| l_ref)). Throws SceneError naming fluid.c0 when the rule gives no speed.
+double sound_speed(const Scene& scene, double max_initial_speed);
+
+} // namespace tensio

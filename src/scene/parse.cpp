@@ -1,0 +1,465 @@
+#include "scene/parse.hpp"
+
+#include "scene/schema.hpp"
+
+// CUDA's and HIP's headers define __noinline__ as a macro, which breaks toml++'s
+// __has_attribute(__noinline__) test when this file is compiled by nvcc or hipcc.
+#pragma push_macro("__noinline__")
+#undef __noinline__
+#include <toml++/toml.h>
+#pragma pop_macro("__noinline__")
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <sstream>
+
+namespace tensio {
+
+namespace {
+
+std::string join_lines(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines)
+    s += (s.empty() ? "" : "\n") + l;
+  return s;
+}
+
+std::string format_number(double v) {
+  std::ostringstream s;
+  s.precision(12);
+  s << v;
+  return s.str();
+}
+
+// One key's value as written, and where it was written.
+struct Entry {
+  const KeySpec* spec = nullptr;
+  const toml::node* node = nullptr;
+  std::string where; // "file:line:column" or "--set key=value"
+};
+
+class Reader {
+public:
+  Reader(std::string file, std::vector<std::string> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
+
+  void parse() {
+    std::ifstream in(file_);
+    if (!in)
+      throw SceneError({file_ + ": cannot read the scene file"});
+    std::stringstream buffer;
+    buffer << in.rdbuf();
+    text_ = buffer.str();
+    try {
+      root_ = toml::parse(text_, file_);
+    } catch (const toml::parse_error& e) {
+      throw SceneError(
+          {where(e.source()) + ": TOML syntax error: " + std::string(e.description())});
+    }
+    collect_file_entries();
+    collect_overrides();
+    if (!errors_.empty())
+      throw SceneError(errors_);
+    dimension_ = integer_or("case.dimension", 2) == 3 ? 3 : 2;
+    check_values();
+    if (!errors_.empty())
+      throw SceneError(errors_);
+  }
+
+  const std::string& text() const { return text_; }
+  int dimension() const { return dimension_; }
+  bool has(const std::string& path) const { return entries_.count(path) != 0; }
+  const std::string& where(const std::string& path) const { return entries_.at(path).where; }
+
+  double number_or(const std::string& path, double fallback) const {
+    const auto* e = find(path);
+    return e ? *e->node->value<double>() : fallback;
+  }
+  long integer_or(const std::string& path, long fallback) const {
+    const auto* e = find(path);
+    if (!e || !e->node->is_integer())
+      return fallback;
+    return static_cast<long>(*e->node->value<int64_t>());
+  }
+  bool boolean_or(const std::string& path, bool fallback) const {
+    const auto* e = find(path);
+    return e ? *e->node->value<bool>() : fallback;
+  }
+  std::string string_or(const std::string& path, const std::string& fallback) const {
+    const auto* e = find(path);
+    return e ? *e->node->value<std::string>() : fallback;
+  }
+  Vec3 vector_or(const std::string& path, const Vec3& fallback) const {
+    const auto* e = find(path);
+    if (!e)
+      return fallback;
+    Vec3 v{};
+    const auto& array = *e->node->as_array();
+    for (std::size_t d = 0; d < array.size() && d < 3; ++d)
+      v[d] = *array[d].value<double>();
+    return v;
+  }
+
+  // An error about one key: "where: key: message".
+  void fail(const std::string& path, const std::string& message) {
+    errors_.push_back((has(path) ? where(path) : file_) + ": " + path + ": " + message);
+  }
+  // An error about two keys that cannot be used together.
+  void fail_pair(const std::string& a, const std::string& b, const std::string& message) {
+    const std::string at = has(a) ? where(a) : (has(b) ? where(b) : file_);
+    std::string also = has(b) && has(a) ? " (" + b + " at " + where(b) + ")" : "";
+    errors_.push_back(at + ": " + a + " and " + b + ": " + message + also);
+  }
+  void throw_if_failed() const {
+    if (!errors_.empty())
+      throw SceneError(errors_);
+  }
+
+private:
+  std::string where(const toml::source_region& s) const {
+    return file_ + ":" + std::to_string(s.begin.line) + ":" + std::to_string(s.begin.column);
+  }
+  const Entry* find(const std::string& path) const {
+    const auto it = entries_.find(path);
+    return it == entries_.end() ? nullptr : &it->second;
+  }
+
+  void unknown(const std::string& at, const std::string& path) {
+    const std::string suggestion = closest_key(path);
+    errors_.push_back(at + ": unknown key '" + path + "'" +
+                      (suggestion.empty() ? "" : " (did you mean '" + suggestion + "'?)"));
+  }
+
+  void collect_file_entries() {
+    for (auto&& [section, value] : root_) {
+      const std::string name(section.str());
+      const auto* table = value.as_table();
+      if (!table) {
+        unknown(where(section.source()), name);
+        continue;
+      }
+      for (auto&& [k, v] : *table) {
+        const std::string path = name + "." + std::string(k.str());
+        const KeySpec* spec = find_key(path);
+        if (!spec)
+          unknown(where(k.source()), path);
+        else
+          entries_[path] = Entry{spec, &v, where(k.source())};
+      }
+    }
+  }
+
+  void collect_overrides() {
+    for (const auto& o : overrides_) {
+      const std::string at = "--set " + o;
+      const auto eq = o.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        errors_.push_back(at + ": expected section.key=value");
+        continue;
+      }
+      const std::string path = o.substr(0, eq);
+      const std::string value = o.substr(eq + 1);
+      const KeySpec* spec = find_key(path);
+      if (!spec) {
+        unknown(at, path);
+        continue;
+      }
+      // the value in TOML syntax; a bare word that is not TOML is taken as a string
+      auto table = std::make_unique<toml::table>();
+      try {
+        *table = toml::parse("value = " + value);
+      } catch (const toml::parse_error&) {
+        table->insert_or_assign("value", value);
+      }
+      entries_[path] = Entry{spec, table->get("value"), at};
+      override_tables_.push_back(std::move(table));
+    }
+  }
+
+  bool within(const KeySpec& k, double v) const {
+    if (k.lower.active && (k.lower.inclusive ? v < k.lower.value : v <= k.lower.value))
+      return false;
+    if (k.upper.active && (k.upper.inclusive ? v > k.upper.value : v >= k.upper.value))
+      return false;
+    return true;
+  }
+  std::string range_text(const KeySpec& k) const {
+    std::string s;
+    if (k.lower.active)
+      s += std::string(k.lower.inclusive ? ">= " : "> ") + format_number(k.lower.value);
+    if (k.upper.active)
+      s += (s.empty() ? "" : " and ") + std::string(k.upper.inclusive ? "<= " : "< ") +
+           format_number(k.upper.value);
+    return s;
+  }
+  static std::string kind_of(const toml::node& n) {
+    switch (n.type()) {
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "a boolean";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
+    }
+  }
+
+  void check_values() {
+    for (const auto& [path, e] : entries_) {
+      const KeySpec& k = *e.spec;
+      const toml::node& n = *e.node;
+      const std::string unit = k.unit.empty() ? "" : " (" + k.unit + ")";
+      const std::string expected = "expected " + type_name(k.type) + unit + ", got " + kind_of(n);
+      switch (k.type) {
+      case ValueType::number:
+        if (!n.is_number())
+          fail(path, expected);
+        else if (const double v = *n.value<double>(); !std::isfinite(v) || !within(k, v))
+          fail(path, "must be " + range_text(k) + unit + ", got " + format_number(v));
+        break;
+      case ValueType::integer:
+        if (!n.is_integer())
+          fail(path, expected);
+        else if (const double v = static_cast<double>(*n.value<int64_t>()); !within(k, v))
+          fail(path, "must be " + range_text(k) + ", got " + format_number(v));
+        else if (!k.choices.empty() &&
+                 std::find(k.choices.begin(), k.choices.end(), format_number(v)) == k.choices.end())
+          fail(path, "must be one of " + choices_text(k) + ", got " + format_number(v));
+        break;
+      case ValueType::boolean:
+        if (!n.is_boolean())
+          fail(path, expected);
+        break;
+      case ValueType::string:
+        if (!n.is_string())
+          fail(path, expected);
+        else if (const auto s = *n.value<std::string>();
+                 !k.choices.empty() &&
+                 std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end())
+          fail(path, "must be one of " + choices_text(k) + ", got \"" + s + "\"");
+        break;
+      case ValueType::vector:
+        check_vector(path, k, n, unit);
+        break;
+      }
+    }
+  }
+
+  void check_vector(const std::string& path, const KeySpec& k, const toml::node& n,
+                    const std::string& unit) {
+    const auto* array = n.as_array();
+    if (!array) {
+      fail(path, "expected an array of " + std::to_string(dimension_) + " numbers" + unit +
+                     ", got " + kind_of(n));
+      return;
+    }
+    if (static_cast<int>(array->size()) != dimension_) {
+      fail(path, "expected " + std::to_string(dimension_) + " components (case.dimension = " +
+                     std::to_string(dimension_) + "), got " + std::to_string(array->size()));
+      return;
+    }
+    for (const auto& c : *array) {
+      if (!c.is_number()) {
+        fail(path, "expected numbers" + unit + ", got " + kind_of(c) + " in the array");
+        return;
+      }
+      if (const double v = *c.value<double>(); !std::isfinite(v) || !within(k, v)) {
+        fail(path, "every component must be " + range_text(k) + unit + ", got " + format_number(v));
+        return;
+      }
+    }
+  }
+
+  static std::string choices_text(const KeySpec& k) {
+    std::string s;
+    for (const auto& c : k.choices)
+      s += (s.empty() ? "" : ", ") + c;
+    return s;
+  }
+
+  std::string file_;
+  std::vector<std::string> overrides_;
+  std::string text_;
+  toml::table root_;
+  std::vector<std::unique_ptr<toml::table>> override_tables_;
+  std::map<std::string, Entry> entries_;
+  std::vector<std::string> errors_;
+  int dimension_ = 2;
+};
+
+double kernel_support(const std::string& kernel) {
+  return (kernel == "cubic_spline" || kernel == "wendland_c2") ? 2.0 : 3.0;
+}
+
+void read_case_and_geometry(Reader& r, Scene& s) {
+  s.dimension = r.dimension();
+  s.name = r.string_or("case.name", std::filesystem::path(s.file).stem().string());
+  s.description = r.string_or("case.description", "");
+  s.reference = r.string_or("case.reference", "none");
+
+  if (!r.has("geometry.shape"))
+    r.fail("geometry.shape", "is required (disk, rectangle, sphere or box)");
+  if (!r.has("geometry.dx"))
+    r.fail("geometry.dx", "is required (the initial particle spacing, in m)");
+  s.shape = r.string_or("geometry.shape", "");
+  s.dx = r.number_or("geometry.dx", 0.0);
+  s.center = r.vector_or("geometry.center", Vec3{});
+  s.radius = r.number_or("geometry.radius", 0.0);
+  s.size = r.vector_or("geometry.size", Vec3{});
+  s.hole_radius = r.number_or("geometry.hole_radius", 0.0);
+
+  const bool round = s.shape == "disk" || s.shape == "sphere";
+  const bool flat_2d = s.shape == "disk" || s.shape == "rectangle";
+  if (!s.shape.empty() && flat_2d != (s.dimension == 2))
+    r.fail_pair("geometry.shape", "case.dimension",
+                "a " + s.shape + " needs case.dimension = " + (flat_2d ? "2" : "3"));
+  if (round && !r.has("geometry.radius"))
+    r.fail("geometry.radius", "is required for a " + s.shape);
+  if (round && r.has("geometry.size"))
+    r.fail_pair("geometry.size", "geometry.shape", "a " + s.shape + " has a radius, not a size");
+  if (!round && !s.shape.empty() && !r.has("geometry.size"))
+    r.fail("geometry.size", "is required for a " + s.shape);
+  if (!round && !s.shape.empty() && r.has("geometry.radius"))
+    r.fail_pair("geometry.radius", "geometry.shape", "a " + s.shape + " has a size, not a radius");
+  if (r.has("geometry.hole_radius") && !round)
+    r.fail_pair("geometry.hole_radius", "geometry.shape", "a hole needs a disk or a sphere");
+  if (round && s.hole_radius >= s.radius && s.radius > 0.0)
+    r.fail_pair("geometry.hole_radius", "geometry.radius",
+                "the hole must be smaller than the body");
+  if (s.dx > 0.0) {
+    const double extent =
+        round ? 2.0 * s.radius : *std::min_element(s.size.begin(), s.size.begin() + s.dimension);
+    if (extent > 0.0 && extent < s.dx)
+      r.fail("geometry.dx", "is larger than the body (" + format_number(extent) + " m across)");
+  }
+
+  Vec3 half{};
+  for (int d = 0; d < s.dimension; ++d)
+    half[d] = round ? s.radius : 0.5 * s.size[d];
+  Vec3 lo{}, hi{};
+  for (int d = 0; d < s.dimension; ++d) {
+    lo[d] = s.center[d] - 10.0 * half[d];
+    hi[d] = s.center[d] + 10.0 * half[d];
+  }
+  s.domain_min = r.vector_or("domain.min", lo);
+  s.domain_max = r.vector_or("domain.max", hi);
+  for (int d = 0; d < s.dimension; ++d) {
+    if (s.domain_min[d] >= s.domain_max[d]) {
+      r.fail_pair("domain.min", "domain.max", "min must be below max in every component");
+      break;
+    }
+    if (s.center[d] - half[d] < s.domain_min[d] || s.center[d] + half[d] > s.domain_max[d]) {
+      r.fail_pair("domain.min", "domain.max", "the domain must contain the initial " + s.shape);
+      break;
+    }
+  }
+}
+
+void read_fluid_and_kernel(Reader& r, Scene& s) {
+  s.rho0 = r.number_or("fluid.rho0", 1000.0);
+  s.mu = r.number_or("fluid.mu", 0.001);
+  s.sigma = r.number_or("fluid.sigma", 0.0);
+  s.c0_from_rule = !r.has("fluid.c0");
+  s.c0 = r.number_or("fluid.c0", 0.0);
+  s.gamma = r.number_or("fluid.gamma", 7.0);
+  s.u_ref = r.number_or("fluid.u_ref", 0.0);
+  s.l_ref = r.number_or("fluid.l_ref", 0.0);
+  if (!s.c0_from_rule && (r.has("fluid.u_ref") || r.has("fluid.l_ref")))
+    r.fail_pair(r.has("fluid.u_ref") ? "fluid.u_ref" : "fluid.l_ref", "fluid.c0",
+                "the reference speed and length only enter the c0 rule; c0 is given");
+
+  s.kernel = r.string_or("kernel.name", "spiky3");
+  const double support = kernel_support(s.kernel);
+  if (r.has("kernel.support_over_dx") && r.has("kernel.h_over_dx"))
+    r.fail_pair("kernel.support_over_dx", "kernel.h_over_dx", "give one of the two, not both");
+  if (r.has("kernel.h_over_dx") && !r.has("kernel.support_over_dx")) {
+    s.h = r.number_or("kernel.h_over_dx", 1.0) * s.dx;
+    s.support_over_dx = support * r.number_or("kernel.h_over_dx", 1.0);
+  } else {
+    s.support_over_dx = r.number_or("kernel.support_over_dx", 3.0);
+    s.h = s.support_over_dx * s.dx / support;
+  }
+  s.support_radius = s.support_over_dx * s.dx;
+  if (s.dx > 0.0 && s.h < s.dx * (1.0 - 1e-12)) {
+    const std::string used =
+        r.has("kernel.h_over_dx") ? "kernel.h_over_dx" : "kernel.support_over_dx";
+    r.fail(used, "gives h = " + format_number(s.h / s.dx) + " dx for " + s.kernel + " (support " +
+                     format_number(support) + " h): h must be at least dx");
+  }
+}
+
+void read_motion_and_run(Reader& r, Scene& s) {
+  s.velocity = r.string_or("initial_velocity.type", "rest");
+  s.velocity_value = r.vector_or("initial_velocity.value", Vec3{});
+  s.u0 = r.number_or("initial_velocity.u0", 2.0);
+  s.r0 = r.number_or("initial_velocity.r0", 0.05);
+  if (r.has("initial_velocity.value") && s.velocity != "uniform")
+    r.fail_pair("initial_velocity.value", "initial_velocity.type",
+                "a value is only used by type = \"uniform\"");
+  for (const char* k : {"initial_velocity.u0", "initial_velocity.r0"})
+    if (r.has(k) && s.velocity != "oscillating_drop")
+      r.fail_pair(k, "initial_velocity.type", "only used by type = \"oscillating_drop\"");
+  if (s.velocity == "oscillating_drop" && s.dimension != 2)
+    r.fail_pair("initial_velocity.type", "case.dimension",
+                "the oscillating-drop field of eqs. 22-23 is two-dimensional");
+  s.gravity = r.vector_or("body_force.gravity", Vec3{});
+
+  s.integrate = r.boolean_or("run.integrate", true);
+  if (s.integrate && !r.has("run.t_end"))
+    r.fail("run.t_end", "is required (the end time, in s, > 0)");
+  if (!s.integrate) {
+    for (const char* k : {"run.t_end", "run.output_interval", "run.diagnostics_interval",
+                          "run.checkpoint_interval", "run.dt", "run.cfl", "run.max_steps"})
+      if (r.has(k))
+        r.fail_pair(k, "run.integrate", "has no effect in a scene without time integration");
+  }
+  s.t_end = r.number_or("run.t_end", 0.0);
+  s.output_interval = r.number_or("run.output_interval", s.t_end / 20.0);
+  s.diagnostics_interval = r.number_or("run.diagnostics_interval", s.t_end / 1000.0);
+  s.checkpoint_interval = r.number_or("run.checkpoint_interval", s.output_interval);
+  s.dt = r.number_or("run.dt", 0.0);
+  s.cfl = r.number_or("run.cfl", 0.25);
+  s.max_steps = r.integer_or("run.max_steps", 0);
+  if (r.has("run.dt") && r.has("run.cfl"))
+    r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
+  s.snapshots = r.boolean_or("output.snapshots", true);
+
+  s.surface_tension = r.string_or("surface_tension.method", "none");
+  if (s.surface_tension == "none" && s.sigma > 0.0)
+    r.fail_pair("fluid.sigma", "surface_tension.method",
+                "sigma > 0 has no effect without a surface-tension method");
+  if (s.reference == "free_fall" && !r.has("body_force.gravity"))
+    r.fail_pair("case.reference", "body_force.gravity", "free fall needs a gravity");
+}
+
+} // namespace
+
+SceneError::SceneError(std::vector<std::string> messages)
+    : std::runtime_error(join_lines(messages)), messages_(std::move(messages)) {}
+
+Scene load_scene(const std::string& file, const std::vector<std::string>& overrides) {
+  Reader reader(file, overrides);
+  reader.parse();
+  Scene s;
+  s.file = file;
+  s.overrides = overrides;
+  s.text = reader.text();
+  read_case_and_geometry(reader, s);
+  read_fluid_and_kernel(reader, s);
+  read_motion_and_run(reader, s);
+  reader.throw_if_failed();
+  return s;
+}
+
+} // namespace tensio

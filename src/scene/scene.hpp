@@ -1,0 +1,76 @@
+#pragma once
+// A validated scene: every value in SI units, every default filled in, every cross-key rule
+// checked (see schema.cpp for the keys and parse.cpp for the checks).
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tensio {
+
+using Vec3 = std::array<double, 3>; // components beyond the scene's dimension are 0
+
+struct Scene {
+  std::string file; // the scene file as given on the command line
+  std::string text; // the file's contents, with the --set overrides listed after it
+  std::vector<std::string> overrides;
+
+  // [case]
+  std::string name;
+  std::string description;
+  int dimension = 2;
+  std::string reference = "none";
+
+  // [geometry]
+  std::string shape;
+  double dx = 0.0;
+  Vec3 center{};
+  double radius = 0.0;
+  Vec3 size{};
+  double hole_radius = 0.0;
+
+  // [domain]
+  Vec3 domain_min{}, domain_max{};
+
+  // [fluid]
+  double rho0 = 1000.0;
+  double mu = 0.0;
+  double sigma = 0.0;
+  double c0 = 0.0; // after the rule when the scene gives none
+  bool c0_from_rule = true;
+  double gamma = 7.0;
+  double u_ref = 0.0;
+  double l_ref = 0.0;
+
+  // [kernel]
+  std::string kernel = "spiky3";
+  double support_over_dx = 3.0; // r_c / dx
+  double h = 0.0;               // smoothing length
+  double support_radius = 0.0;  // r_c
+
+  // [initial_velocity]
+  std::string velocity = "rest";
+  Vec3 velocity_value{};
+  double u0 = 0.0;
+  double r0 = 0.0;
+
+  // [body_force]
+  Vec3 gravity{};
+
+  // [run]
+  bool integrate = true;
+  double t_end = 0.0;
+  double output_interval = 0.0;
+  double diagnostics_interval = 0.0;
+  double checkpoint_interval = 0.0;
+  double dt = 0.0; // 0: adaptive
+  double cfl = 0.25;
+  long max_steps = 0; // 0: no limit
+
+  // [output]
+  bool snapshots = true;
+
+  // [surface_tension]
+  std::string surface_tension = "none";
+};
+
+} // namespace tensio

@@ -1,0 +1,221 @@
+#include "scene/schema.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace tensio {
+namespace {
+
+Bound above(double v) {
+  return {v, false, true};
+}
+Bound at_least(double v) {
+  return {v, true, true};
+}
+Bound at_most(double v) {
+  return {v, true, true};
+}
+
+KeySpec key(std::string path, ValueType type, std::string unit, std::string def, std::string doc) {
+  KeySpec k;
+  k.path = std::move(path);
+  k.type = type;
+  k.unit = std::move(unit);
+  k.default_text = std::move(def);
+  k.doc = std::move(doc);
+  return k;
+}
+KeySpec with_choices(KeySpec k, std::vector<std::string> choices) {
+  k.choices = std::move(choices);
+  return k;
+}
+KeySpec bounded(KeySpec k, Bound lower, Bound upper = {}) {
+  k.lower = lower;
+  k.upper = upper;
+  return k;
+}
+
+std::vector<KeySpec> make_keys() {
+  using T = ValueType;
+  return {
+      key("case.name", T::string, "", "the file's stem",
+          "Name of the case in outputs and reports."),
+      key("case.description", T::string, "", "\"\"", "One line on what the case shows."),
+      with_choices(key("case.dimension", T::integer, "", "2", "Spatial dimension."), {"2", "3"}),
+      with_choices(key("case.reference", T::string, "", "\"none\"",
+                       "Analytic reference the run's metrics are measured against: `free_fall` "
+                       "(centre of mass against x0 + v0 t + g t^2/2), `rest` (a liquid that must "
+                       "stay at rest: largest speed and kinetic energy)."),
+                   {"none", "free_fall", "rest"}),
+
+      with_choices(key("geometry.shape", T::string, "", "required",
+                       "Initial liquid body: `disk` or `rectangle` in 2D, `sphere` or `box` in "
+                       "3D, filled on the cell-centred lattice about its centre."),
+                   {"disk", "rectangle", "sphere", "box"}),
+      bounded(key("geometry.dx", T::number, "m", "required", "Initial particle spacing."),
+              above(0.0)),
+      key("geometry.center", T::vector, "m", "origin", "Centre of the shape."),
+      bounded(key("geometry.radius", T::number, "m", "required for disk and sphere",
+                  "Radius of a disk or sphere."),
+              above(0.0)),
+      bounded(key("geometry.size", T::vector, "m", "required for rectangle and box",
+                  "Side lengths of a rectangle or box."),
+              above(0.0)),
+      bounded(key("geometry.hole_radius", T::number, "m", "0",
+                  "Radius of an empty hole about the centre (an interior void)."),
+              at_least(0.0)),
+
+      key("domain.min", T::vector, "m", "centre - 5 x extent",
+          "Lower corner of the computational box; a particle that leaves it stops the run."),
+      key("domain.max", T::vector, "m", "centre + 5 x extent",
+          "Upper corner of the computational box (default: 10 times the shape's extent)."),
+
+      bounded(key("fluid.rho0", T::number, "kg/m^3", "1000", "Reference density."), above(0.0)),
+      bounded(key("fluid.mu", T::number, "Pa s", "0.001", "Dynamic viscosity."), at_least(0.0)),
+      bounded(key("fluid.sigma", T::number, "N/m", "0", "Surface tension coefficient."),
+              at_least(0.0)),
+      bounded(key("fluid.c0", T::number, "m/s", "the rule",
+                  "Artificial speed of sound. Default: c0 = 10 max(u_ref, sqrt(sigma/(rho0 "
+                  "l_ref)), sqrt(|g| l_ref))."),
+              above(0.0)),
+      bounded(key("fluid.gamma", T::number, "", "7", "Tait exponent."), above(0.0)),
+      bounded(key("fluid.u_ref", T::number, "m/s", "largest initial speed",
+                  "Reference speed for the c0 rule."),
+              at_least(0.0)),
+      bounded(key("fluid.l_ref", T::number, "m", "radius, or largest side",
+                  "Reference length for the c0 rule."),
+              above(0.0)),
+
+      with_choices(key("kernel.name", T::string, "", "\"spiky3\"", "Smoothing kernel."),
+                   {"cubic_spline", "wendland_c2", "quintic_spline", "spiky3"}),
+      bounded(key("kernel.support_over_dx", T::number, "", "3",
+                  "Support radius over spacing, r_c/dx; h = r_c / (kernel's support in h)."),
+              above(0.0)),
+      bounded(key("kernel.h_over_dx", T::number, "", "from support_over_dx",
+                  "Smoothing length over spacing, h/dx (instead of support_over_dx, never both)."),
+              above(0.0)),
+
+      with_choices(key("initial_velocity.type", T::string, "", "\"rest\"",
+                       "`rest`, `uniform` (value) or `oscillating_drop` (eqs. 22-23 with u0, r0)."),
+                   {"rest", "uniform", "oscillating_drop"}),
+      key("initial_velocity.value", T::vector, "m/s", "zero", "Velocity of `uniform`."),
+      bounded(key("initial_velocity.u0", T::number, "m/s", "2", "u0 of eqs. 22-23."),
+              at_least(0.0)),
+      bounded(key("initial_velocity.r0", T::number, "m", "0.05", "r0 of eqs. 22-23."), above(0.0)),
+
+      key("body_force.gravity", T::vector, "m/s^2", "zero", "Gravitational acceleration g."),
+
+      key("run.integrate", T::boolean, "", "true",
+          "false: a geometry-only scene (the plan has no time integration)."),
+      bounded(key("run.t_end", T::number, "s", "required when integrating",
+                  "The run stops at the first step with t >= t_end."),
+              above(0.0)),
+      bounded(key("run.output_interval", T::number, "s", "t_end / 20", "Time between snapshots."),
+              above(0.0)),
+      bounded(key("run.diagnostics_interval", T::number, "s", "t_end / 1000",
+                  "Time between rows of diagnostics.csv."),
+              above(0.0)),
+      bounded(key("run.checkpoint_interval", T::number, "s", "output_interval",
+                  "Time between checkpoints (one is always written at the end)."),
+              above(0.0)),
+      bounded(key("run.dt", T::number, "s", "adaptive", "A fixed time step instead of the limits."),
+              above(0.0)),
+      bounded(key("run.cfl", T::number, "", "0.25", "Acoustic factor C in dt <= C h/(c0 + |v|)."),
+              above(0.0), at_most(1.0)),
+      bounded(
+          key("run.max_steps", T::integer, "", "0", "Stop after this many steps (0: no limit)."),
+          at_least(0.0)),
+
+      key("output.snapshots", T::boolean, "", "true", "Write HDF5 snapshots and the XDMF index."),
+
+      with_choices(key("surface_tension.method", T::string, "", "\"none\"",
+                       "Surface-tension model (`none`: no surface-tension stages)."),
+                   {"none"}),
+  };
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+std::string escape_cell(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += c == '|' ? std::string("\\|") : std::string(1, c);
+  return out;
+}
+
+} // namespace
+
+const std::vector<KeySpec>& scene_keys() {
+  static const std::vector<KeySpec> keys = make_keys();
+  return keys;
+}
+
+const KeySpec* find_key(const std::string& path) {
+  for (const auto& k : scene_keys())
+    if (k.path == path)
+      return &k;
+  return nullptr;
+}
+
+std::string closest_key(const std::string& path) {
+  std::string best;
+  std::size_t best_distance = 4; // farther than 3 edits is no suggestion
+  for (const auto& k : scene_keys()) {
+    const std::size_t d = edit_distance(path, k.path);
+    if (d < best_distance) {
+      best_distance = d;
+      best = k.path;
+    }
+  }
+  return best;
+}
+
+std::string type_name(ValueType type) {
+  switch (type) {
+  case ValueType::number:
+    return "number";
+  case ValueType::integer:
+    return "integer";
+  case ValueType::boolean:
+    return "boolean";
+  case ValueType::string:
+    return "string";
+  case ValueType::vector:
+    return "array of numbers (one per dimension)";
+  }
+  return "";
+}
+
+std::string keys_markdown() {
+  std::ostringstream out;
+  out << "| key | type | unit | default | meaning |\n|---|---|---|---|---|\n";
+  for (const auto& k : scene_keys()) {
+    std::string type = k.type == ValueType::vector ? "vector" : type_name(k.type);
+    std::string doc = k.doc;
+    if (!k.choices.empty() && k.type == ValueType::string) {
+      doc += " One of:";
+      for (const auto& c : k.choices)
+        doc += " `" + c + "`";
+      doc += ".";
+    }
+    out << "| `" << k.path << "` | " << type << " | " << (k.unit.empty() ? "-" : k.unit) << " | "
+        << escape_cell(k.default_text) << " | " << escape_cell(doc) << " |\n";
+  }
+  return out.str();
+}
+
+} // namespace tensio

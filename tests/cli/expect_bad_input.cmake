@@ -1,0 +1,18 @@
+# A scene that must be rejected: exit status 2, the expected message, and nothing written.
+# -DTENSIO=<program> -DSCENE=<file> -DOUT=<dir> -DEXPECT=<regex> [-DSET=<section.key=value>]
+file(REMOVE_RECURSE "${OUT}")
+set(args run "${SCENE}" --out "${OUT}")
+if(SET)
+  list(APPEND args --set "${SET}")
+endif()
+execute_process(COMMAND "${TENSIO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "exit status ${rc}, expected 2\n${err}")
+endif()
+if(NOT err MATCHES "${EXPECT}")
+  message(FATAL_ERROR "the message does not match '${EXPECT}':\n${err}")
+endif()
+if(EXISTS "${OUT}")
+  message(FATAL_ERROR "${OUT} was created for a rejected scene")
+endif()
+message(STATUS "rejected as expected: ${err}")

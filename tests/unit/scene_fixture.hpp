@@ -1,0 +1,25 @@
+#pragma once
+// Scenes for tests, written from text to a temporary file and loaded like any scene file.
+#include "scene/parse.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+namespace tensio::test {
+
+inline std::string write_scene(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::temp_directory_path() / "tensio_tests";
+  std::filesystem::create_directories(dir);
+  const auto path = dir / (name + ".toml");
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+inline Scene scene_from_text(const std::string& name, const std::string& text,
+                             const std::vector<std::string>& overrides = {}) {
+  return load_scene(write_scene(name, text), overrides);
+}
+
+} // namespace tensio::test

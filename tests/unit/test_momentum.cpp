@@ -1,0 +1,162 @@
+// The momentum equation: internal forces of an isolated blob sum to zero, a blob in free fall
+// has centre-of-mass acceleration g, and a lattice block at rest with rho = rho0 stays at rest.
+#include "core/host_fields.hpp"
+#include "core/neighbor_grid.hpp"
+#include "core/simulation.hpp"
+#include "kernels/equation_of_state.hpp"
+#include "kernels/momentum.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace tensio;
+
+// A disk (or sphere) of lattice particles, jittered, with random velocities and densities.
+template <int Dim>
+Particles<Dim> disordered_blob(int per_radius, double dx, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> jitter(-0.2 * dx, 0.2 * dx), speed(-1.0, 1.0),
+      density(950.0, 1080.0);
+  std::vector<double> x, v, rho, m;
+  const int kz = Dim == 3 ? per_radius : 0;
+  for (int k = -kz; k <= kz; ++k)
+    for (int j = -per_radius; j <= per_radius; ++j)
+      for (int i = -per_radius; i <= per_radius; ++i) {
+        if (i * i + j * j + k * k > per_radius * per_radius)
+          continue;
+        const int c[3] = {i, j, k};
+        for (int d = 0; d < Dim; ++d) {
+          x.push_back(c[d] * dx + jitter(gen));
+          v.push_back(speed(gen));
+        }
+        rho.push_back(density(gen));
+        m.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * (rho.size() % 5) / 4.0));
+      }
+  Particles<Dim> p;
+  p.allocate_state(static_cast<int>(rho.size()));
+  from_host(HostField{"x", Dim, false, x, {}}, p.x);
+  from_host(HostField{"v", Dim, false, v, {}}, p.v);
+  from_host(HostField{"rho", 1, false, rho, {}}, p.rho);
+  from_host(HostField{"m", 1, false, m, {}}, p.m);
+  p.p = allocate<ScalarField>("p", p.n);
+  return p;
+}
+
+// sum_i m_i a_i and sum_i m_i |a_i - g| (the scale that round-off is measured against)
+template <int Dim, class Shape>
+std::pair<Vec<Dim>, double> total_force(const Vec<Dim>& g, double eta) {
+  const double dx = 1e-4;
+  Particles<Dim> p = disordered_blob<Dim>(Dim == 2 ? 12 : 6, dx, 5);
+  const smoothing::Kernel<Shape, Dim> kernel(1.5 * dx);
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = -20 * dx;
+    hi[d] = 20 * dx;
+  }
+  NeighborGrid<Dim> grid(lo, hi, kernel.support_radius);
+  grid.bin(p);
+  equation_of_state::pressure({1000.0, 5.0, 7.0}, p.rho, p.p, p.n);
+  momentum::Terms<Dim> terms;
+  terms.eta = eta;
+  terms.gravity = g;
+  momentum::acceleration(grid.grid(), kernel, terms, p.x, p.v, p.m, p.rho, p.p, p.a, p.n);
+  const auto a = to_host("a", p.a).real;
+  const auto m = to_host("m", p.m).real;
+  Vec<Dim> sum = Vec<Dim>::zero();
+  double scale = 0.0;
+  for (int i = 0; i < p.n; ++i) {
+    double internal2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      sum[d] += m[i] * a[static_cast<std::size_t>(i) * Dim + d];
+      const double internal = a[static_cast<std::size_t>(i) * Dim + d] - g[d];
+      internal2 += internal * internal;
+    }
+    scale += m[i] * std::sqrt(internal2);
+  }
+  return {sum, scale};
+}
+
+template <int Dim>
+void expect_internal_forces_cancel() {
+  const auto [sum, scale] = total_force<Dim, smoothing::Spiky3>(Vec<Dim>::zero(), 0.01);
+  EXPECT_GT(scale, 0.0);
+  for (int d = 0; d < Dim; ++d)
+    EXPECT_LT(std::fabs(sum[d]), 1e-13 * scale) << "component " << d;
+}
+
+TEST(Momentum, InternalForcesSumToZero2D) {
+  expect_internal_forces_cancel<2>();
+}
+TEST(Momentum, InternalForcesSumToZero3D) {
+  expect_internal_forces_cancel<3>();
+}
+
+template <int Dim>
+void expect_free_fall() {
+  Vec<Dim> g = Vec<Dim>::zero();
+  g[Dim - 1] = -9.81;
+  g[0] = 1.5;
+  const auto [sum, scale] = total_force<Dim, smoothing::WendlandC2>(g, 0.003);
+  double mass = 0.0;
+  {
+    const auto p = disordered_blob<Dim>(Dim == 2 ? 12 : 6, 1e-4, 5);
+    for (double m : to_host("m", p.m).real)
+      mass += m;
+  }
+  for (int d = 0; d < Dim; ++d)
+    EXPECT_NEAR(sum[d] / mass, g[d], 1e-13 * scale / mass + 1e-13 * std::fabs(g[d]))
+        << "component " << d;
+}
+
+TEST(Momentum, FreeFallCentreOfMassAccelerationIsG2D) {
+  expect_free_fall<2>();
+}
+TEST(Momentum, FreeFallCentreOfMassAccelerationIsG3D) {
+  expect_free_fall<3>();
+}
+
+// With v = 0 and rho = rho0 the pressure is exactly 0 and so is every force: 50 steps later
+// every particle is exactly where it started.
+template <int Dim>
+void expect_block_at_rest() {
+  const std::string size = Dim == 2 ? "[2.0e-3, 1.0e-3]" : "[1.0e-3, 1.0e-3, 6.0e-4]";
+  const Scene scene = test::scene_from_text(
+      "rest_" + std::to_string(Dim),
+      "[case]\ndimension = " + std::to_string(Dim) +
+          "\nreference = \"rest\"\n[geometry]\nshape = \"" + (Dim == 2 ? "rectangle" : "box") +
+          "\"\nsize = " + size +
+          "\ndx = 1.0e-4\n[fluid]\nmu = 0.001\nc0 = 10.0\n[run]\nt_end = 1.0\nmax_steps = 50\n");
+  const InitialState initial = make_initial_state(scene);
+  const Plan plan = make_plan(scene);
+  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, 10.0);
+  sim.load(initial);
+  sim.run_setup();
+  for (int s = 0; s < 50; ++s)
+    sim.run_step();
+  ASSERT_FALSE(sim.failure().failed);
+  const HostFields state = sim.state_fields();
+  const auto& x = find_field(state, "x")->real;
+  const auto& v = find_field(state, "v")->real;
+  const auto& id = find_field(state, "id")->integer;
+  for (int k = 0; k < sim.count(); ++k)
+    for (int d = 0; d < Dim; ++d) {
+      ASSERT_EQ(v[static_cast<std::size_t>(k) * Dim + d], 0.0);
+      ASSERT_EQ(x[static_cast<std::size_t>(k) * Dim + d],
+                initial.x[static_cast<std::size_t>(id[k]) * Dim + d]);
+    }
+  EXPECT_EQ(sim.steps(), 50);
+}
+
+TEST(Momentum, LatticeBlockAtRestStaysAtRest2D) {
+  expect_block_at_rest<2>();
+}
+TEST(Momentum, LatticeBlockAtRestStaysAtRest3D) {
+  expect_block_at_rest<3>();
+}
+
+} // namespace

@@ -1,0 +1,214 @@
+// The neighbour search equals brute force (random and lattice layouts, particles exactly on cell
+// faces, 2D and 3D), and binning permutes every state field consistently.
+#include "core/host_fields.hpp"
+#include "core/neighbor_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <vector>
+
+namespace {
+
+using namespace tensio;
+
+template <int Dim>
+Particles<Dim> make_particles(const std::vector<double>& positions) {
+  Particles<Dim> p;
+  const int n = static_cast<int>(positions.size()) / Dim;
+  p.allocate_state(n);
+  HostField x{"x", Dim, false, positions, {}};
+  from_host(x, p.x);
+  const auto id = p.id;
+  const auto v = p.v;
+  const auto a = p.a;
+  const auto rho = p.rho;
+  const auto m = p.m;
+  Kokkos::parallel_for(
+      "test::fill", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        id(i) = i;
+        rho(i) = 1000.0 + i;
+        m(i) = 2.0 * i + 1.0;
+        for (int d = 0; d < Dim; ++d) {
+          v(i, d) = 10.0 * i + d;
+          a(i, d) = -3.0 * i - d;
+        }
+      });
+  return p;
+}
+
+// Every neighbour of every particle, by id, as found by the cell grid.
+template <int Dim>
+std::vector<std::set<int>> grid_neighbors(const NeighborGrid<Dim>& g, const Particles<Dim>& p) {
+  constexpr int most = 512;
+  Kokkos::View<int**, MemSpace> found("found", p.n, most);
+  Kokkos::View<int*, MemSpace> count("count", p.n);
+  const auto grid = g.grid();
+  const auto x = p.x;
+  const auto id = p.id;
+  Kokkos::parallel_for(
+      "test::neighbors", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
+        int c = 0;
+        for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>&, double) {
+          if (c < most)
+            found(i, c) = id(j);
+          ++c;
+        });
+        count(i) = c;
+      });
+  const auto found_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), found);
+  const auto count_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), count);
+  const auto id_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.id);
+  std::vector<std::set<int>> result(p.n);
+  for (int i = 0; i < p.n; ++i) {
+    EXPECT_LE(count_h(i), most);
+    for (int k = 0; k < std::min(count_h(i), most); ++k)
+      result[id_h(i)].insert(found_h(i, k));
+  }
+  return result;
+}
+
+template <int Dim>
+void expect_brute_force(const std::vector<double>& x, double lo, double hi, double cutoff) {
+  Particles<Dim> p = make_particles<Dim>(x);
+  Vec<Dim> vlo, vhi;
+  for (int d = 0; d < Dim; ++d) {
+    vlo[d] = lo;
+    vhi[d] = hi;
+  }
+  NeighborGrid<Dim> grid(vlo, vhi, cutoff);
+  grid.bin(p);
+  const auto found = grid_neighbors(grid, p);
+  const int n = p.n;
+  long pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    std::set<int> expected;
+    for (int j = 0; j < n; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d)
+        r2 += (x[i * Dim + d] - x[j * Dim + d]) * (x[i * Dim + d] - x[j * Dim + d]);
+      if (j != i && r2 < cutoff * cutoff)
+        expected.insert(j);
+    }
+    pairs += static_cast<long>(expected.size());
+    ASSERT_EQ(found[i], expected) << "particle " << i;
+  }
+  EXPECT_GT(pairs, 0);
+}
+
+template <int Dim>
+std::vector<double> random_layout(int n, double lo, double hi, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<double> x(static_cast<std::size_t>(n) * Dim);
+  for (auto& c : x)
+    c = u(gen);
+  return x;
+}
+
+// A lattice of spacing `spacing` from the origin, per_side particles along each axis.
+template <int Dim>
+std::vector<double> lattice(double spacing, int per_side) {
+  std::vector<double> x;
+  const int total = Dim == 2 ? per_side * per_side : per_side * per_side * per_side;
+  for (int k = 0; k < total; ++k) {
+    int rest = k;
+    for (int d = 0; d < Dim; ++d) {
+      x.push_back((rest % per_side) * spacing);
+      rest /= per_side;
+    }
+  }
+  return x;
+}
+
+TEST(NeighborSearch, RandomLayout2D) {
+  expect_brute_force<2>(random_layout<2>(1500, 0.0, 1.0, 7), 0.0, 1.0, 0.061);
+}
+TEST(NeighborSearch, RandomLayout3D) {
+  expect_brute_force<3>(random_layout<3>(1500, -1.0, 1.0, 11), -1.0, 1.0, 0.23);
+}
+// Domain [0, 1] with r_c = 0.0999 gives 10 cells of 0.1: a lattice of spacing 0.025 puts every
+// fourth row of particles exactly on a cell face (and on the domain's lower faces).
+TEST(NeighborSearch, LatticeOnCellFaces2D) {
+  expect_brute_force<2>(lattice<2>(0.025, 40), 0.0, 1.0, 0.0999);
+}
+TEST(NeighborSearch, LatticeOnCellFaces3D) {
+  expect_brute_force<3>(lattice<3>(0.025, 16), 0.0, 1.0, 0.0999);
+}
+// Spacing 0.125 and r_c = 0.25, both exact in binary: many pairs lie exactly at r = r_c, which
+// is outside the support (r < r_c) for the grid as for brute force.
+TEST(NeighborSearch, PairsExactlyAtTheCutoff2D) {
+  expect_brute_force<2>(lattice<2>(0.125, 30), 0.0, 4.0, 0.25);
+}
+TEST(NeighborSearch, PairsExactlyAtTheCutoff3D) {
+  expect_brute_force<3>(lattice<3>(0.125, 12), 0.0, 2.0, 0.25);
+}
+
+template <int Dim>
+void expect_consistent_permutation() {
+  // a shuffled layout, so that binning has to move nearly every particle
+  Particles<Dim> p = make_particles<Dim>(random_layout<Dim>(4000, 0.0, 1.0, 3));
+  const HostFields before = [&] {
+    HostFields f;
+    p.for_each_state_field([&](const char* name, auto& view) { f.push_back(to_host(name, view)); });
+    return f;
+  }();
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = 0.0;
+    hi[d] = 1.0;
+  }
+  NeighborGrid<Dim> grid(lo, hi, 0.05);
+  grid.bin(p);
+  const auto id = to_host("id", p.id).integer;
+  int fields = 0;
+  p.for_each_state_field([&](const char* name, auto& view) {
+    const HostField after = to_host(name, view);
+    const HostField& old = *find_field(before, name);
+    ++fields;
+    for (int k = 0; k < p.n; ++k)
+      for (int c = 0; c < after.components; ++c) {
+        const std::size_t now = static_cast<std::size_t>(k) * after.components + c;
+        const std::size_t then = static_cast<std::size_t>(id[k]) * after.components + c;
+        if (after.integral)
+          ASSERT_EQ(after.integer[now], old.integer[then]) << name << " at " << k;
+        else
+          ASSERT_EQ(after.real[now], old.real[then]) << name << " at " << k;
+      }
+  });
+  EXPECT_EQ(fields, 6);
+
+  // sorted by cell, and by previous index within a cell (a stable sort)
+  const auto x = to_host("x", p.x).real;
+  const auto start =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.grid().cell_start);
+  int previous_key = -1, previous_id = -1;
+  for (int k = 0; k < p.n; ++k) {
+    Vec<Dim> xk;
+    for (int d = 0; d < Dim; ++d)
+      xk[d] = x[static_cast<std::size_t>(k) * Dim + d];
+    const int key = grid.grid().key(xk);
+    ASSERT_GE(key, previous_key);
+    if (key == previous_key) {
+      ASSERT_GT(id[k], previous_id);
+    }
+    ASSERT_GE(k, start(key));
+    ASSERT_LT(k, start(key + 1));
+    previous_key = key;
+    previous_id = id[k];
+  }
+  // binning an already sorted state changes nothing
+  grid.bin(p);
+  EXPECT_EQ(to_host("id", p.id).integer, id);
+}
+
+TEST(Binning, PermutesEveryStateField2D) {
+  expect_consistent_permutation<2>();
+}
+TEST(Binning, PermutesEveryStateField3D) {
+  expect_consistent_permutation<3>();
+}
+
+} // namespace

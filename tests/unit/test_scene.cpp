@@ -1,0 +1,196 @@
+// Scene files: defaults, the lattice of methods.md, and every class of bad input rejected with
+// the file, line and key in the message.
+#include "core/plan.hpp"
+#include "scene/initial_state.hpp"
+#include "scene/schema.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+using namespace tensio;
+using tensio::test::scene_from_text;
+using tensio::test::write_scene;
+
+const std::string disk = "[geometry]\nshape = \"disk\"\nradius = 1.7e-3\ndx = 1.0e-4\n"
+                         "[run]\nt_end = 0.01\n";
+
+// The messages of a scene that must fail, joined.
+std::string errors_of(const std::string& name, const std::string& text,
+                      const std::vector<std::string>& overrides = {}) {
+  try {
+    scene_from_text(name, text, overrides);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << name << " was accepted";
+  return "";
+}
+
+TEST(Scene, DefaultsAndDerivedLengths) {
+  const Scene s = scene_from_text("defaults", disk);
+  EXPECT_EQ(s.name, "defaults");
+  EXPECT_EQ(s.dimension, 2);
+  EXPECT_EQ(s.kernel, "spiky3");
+  EXPECT_DOUBLE_EQ(s.support_radius, 3.0e-4);
+  EXPECT_DOUBLE_EQ(s.h, 1.0e-4); // spiky3: r_c = 3 h
+  EXPECT_DOUBLE_EQ(s.rho0, 1000.0);
+  EXPECT_DOUBLE_EQ(s.output_interval, 0.01 / 20);
+  EXPECT_DOUBLE_EQ(s.domain_min[0], -10 * 1.7e-3);
+  EXPECT_DOUBLE_EQ(s.domain_max[1], 10 * 1.7e-3);
+  const Scene cubic = scene_from_text("cubic", disk + "[kernel]\nname = \"cubic_spline\"\n");
+  EXPECT_DOUBLE_EQ(cubic.h, 1.5e-4); // cubic spline: r_c = 2 h
+  const Scene by_h = scene_from_text("by_h", disk + "[kernel]\nh_over_dx = 1.3\n");
+  EXPECT_DOUBLE_EQ(by_h.h, 1.3e-4);
+  EXPECT_DOUBLE_EQ(by_h.support_radius, 3.0 * 1.3e-4);
+}
+
+// methods.md: the cell-centred lattice gives 912 particles for the oscillating drop, 2500 for
+// the square drop and 872 for the 5 mm disk.
+TEST(Scene, LatticeParticleCounts) {
+  EXPECT_EQ(make_initial_state(scene_from_text("drop", disk)).count, 912);
+  EXPECT_EQ(make_initial_state(
+                scene_from_text("square", "[geometry]\nshape = \"rectangle\"\nsize = "
+                                          "[5.0e-3, 5.0e-3]\ndx = 1.0e-4\n[run]\nt_end = 1.0\n"))
+                .count,
+            2500);
+  EXPECT_EQ(make_initial_state(scene_from_text("static_disk",
+                                               "[geometry]\nshape = \"disk\"\nradius = 5.0e-3\ndx "
+                                               "= 3.0e-4\n[run]\nintegrate = false\n"))
+                .count,
+            872);
+  const auto ball = make_initial_state(
+      scene_from_text("ball", "[case]\ndimension = 3\n[geometry]\nshape = \"sphere\"\nradius = "
+                              "1.0e-3\ndx = 2.0e-4\n[run]\nt_end = 1.0\n"));
+  // the lattice points (i + 1/2, j + 1/2, k + 1/2) dx inside a sphere of radius 5 dx
+  int expected = 0;
+  for (int i = -6; i < 6; ++i)
+    for (int j = -6; j < 6; ++j)
+      for (int k = -6; k < 6; ++k)
+        expected += (i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5) + (k + 0.5) * (k + 0.5) < 25.0;
+  EXPECT_EQ(ball.count, expected);
+}
+
+TEST(Scene, OscillatingDropVelocityField) {
+  const Scene s = scene_from_text(
+      "oscillating",
+      disk + "[initial_velocity]\ntype = \"oscillating_drop\"\nu0 = 2.0\nr0 = 0.05\n");
+  const auto state = make_initial_state(s);
+  // eqs. 22-23 at a particle, from its position
+  for (int i = 0; i < state.count; i += 97) {
+    const double x = state.x[2 * i], y = state.x[2 * i + 1], r = std::hypot(x, y);
+    const double e = std::exp(-r / 0.05);
+    EXPECT_NEAR(state.v[2 * i], 2.0 * (x / 0.05) * (1.0 - y * y / (0.05 * r)) * e, 1e-15);
+    EXPECT_NEAR(state.v[2 * i + 1], -2.0 * (y / 0.05) * (1.0 - x * x / (0.05 * r)) * e, 1e-15);
+  }
+}
+
+TEST(Scene, UnknownKeyNamesFileLineAndSuggestion) {
+  const std::string m = errors_of("unknown", disk + "[fluid]\nrho0 = 1000.0\nmuu = 0.001\n");
+  EXPECT_NE(m.find("unknown.toml:9:1: unknown key 'fluid.muu' (did you mean 'fluid.mu'?)"),
+            std::string::npos)
+      << m;
+  const std::string section = errors_of("section", disk + "[fluids]\nmu = 0.001\n");
+  EXPECT_NE(section.find("section.toml:8:1: unknown key 'fluids.mu'"), std::string::npos)
+      << section;
+}
+
+TEST(Scene, WrongTypesAreNamed) {
+  const std::string m =
+      errors_of("types", disk + "[fluid]\nmu = \"water\"\n[case]\ndimension = 2.5\n");
+  EXPECT_NE(m.find("types.toml:8:1: fluid.mu: expected number (Pa s), got a string"),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("types.toml:10:1: case.dimension: expected integer, got a number"),
+            std::string::npos)
+      << m;
+  const std::string v = errors_of("vector", disk + "[body_force]\ngravity = [0.0, -9.81, 0.0]\n");
+  EXPECT_NE(v.find("vector.toml:8:1: body_force.gravity: expected 2 components"), std::string::npos)
+      << v;
+}
+
+TEST(Scene, UnphysicalValuesAreRejected) {
+  const std::string dx = errors_of("dx", "[geometry]\nshape = \"disk\"\nradius = 1e-3\ndx = -1e-4\n"
+                                         "[run]\nt_end = 1.0\n");
+  EXPECT_NE(dx.find("dx.toml:4:1: geometry.dx: must be > 0 (m), got -0.0001"), std::string::npos)
+      << dx;
+  const std::string t = errors_of("t_end", disk + "[fluid]\nmu = 0.001\n", {"run.t_end=0"});
+  EXPECT_NE(t.find("--set run.t_end=0: run.t_end: must be > 0 (s), got 0"), std::string::npos) << t;
+  const std::string h =
+      errors_of("h", disk + "[kernel]\nname = \"cubic_spline\"\nsupport_over_dx = 1.5\n");
+  EXPECT_NE(h.find("h.toml:9:1: kernel.support_over_dx: gives h = 0.75 dx for cubic_spline"),
+            std::string::npos)
+      << h;
+  const std::string mu = errors_of("mu", disk + "[fluid]\nmu = -0.001\n");
+  EXPECT_NE(mu.find("mu.toml:8:1: fluid.mu: must be >= 0 (Pa s)"), std::string::npos) << mu;
+}
+
+TEST(Scene, IncompatibleChoicesNameBothKeys) {
+  const std::string m =
+      errors_of("both", disk + "[kernel]\nsupport_over_dx = 3.0\nh_over_dx = 1.0\n");
+  EXPECT_NE(m.find("both.toml:8:1: kernel.support_over_dx and kernel.h_over_dx: give one of the "
+                   "two, not both (kernel.h_over_dx at "),
+            std::string::npos)
+      << m;
+  EXPECT_NE(m.find("both.toml:9:1)"), std::string::npos) << m;
+  EXPECT_EQ(m.find("h must be at least dx"), std::string::npos) << "no follow-on error: " << m;
+  const std::string shape = errors_of("shape", "[case]\ndimension = 3\n" + disk);
+  EXPECT_NE(shape.find("geometry.shape and case.dimension: a disk needs case.dimension = 2"),
+            std::string::npos)
+      << shape;
+}
+
+TEST(Scene, SyntaxErrorHasLineAndColumn) {
+  const std::string m = errors_of("syntax", disk + "[fluid\nmu = 1\n");
+  EXPECT_NE(m.find("syntax.toml:7:"), std::string::npos) << m;
+  EXPECT_NE(m.find("TOML syntax error"), std::string::npos) << m;
+}
+
+TEST(Scene, OverridesAreCheckedLikeTheFile) {
+  const Scene s = scene_from_text("set", disk, {"fluid.mu=0.01", "kernel.name=wendland_c2"});
+  EXPECT_DOUBLE_EQ(s.mu, 0.01);
+  EXPECT_EQ(s.kernel, "wendland_c2");
+  const std::string unknown = errors_of("set_unknown", disk, {"fluid.nu=1"});
+  EXPECT_NE(unknown.find("--set fluid.nu=1: unknown key 'fluid.nu' (did you mean 'fluid.mu'?)"),
+            std::string::npos)
+      << unknown;
+  const std::string choice = errors_of("set_choice", disk, {"kernel.name=gaussian"});
+  EXPECT_NE(choice.find("--set kernel.name=gaussian: kernel.name: must be one of cubic_spline, "
+                        "wendland_c2, quintic_spline, spiky3, got \"gaussian\""),
+            std::string::npos)
+      << choice;
+}
+
+TEST(Scene, EveryDocumentedKeyIsInTheReadme) {
+  std::ifstream in(std::string(TENSIO_SOURCE_DIR) + "/cases/README.md");
+  std::stringstream readme;
+  readme << in.rdbuf();
+  EXPECT_NE(readme.str().find(keys_markdown()), std::string::npos)
+      << "cases/README.md does not hold the current key table: regenerate it with `tensio keys`";
+}
+
+TEST(Plan, OnlyTheStagesTheSceneNeeds) {
+  const Plan still =
+      make_plan(scene_from_text("still", "[geometry]\nshape = \"disk\"\nradius = "
+                                         "1e-3\ndx = 1e-4\n[run]\nintegrate = false\n"));
+  EXPECT_TRUE(still.step.empty());
+  EXPECT_FALSE(still.has_field("p"));
+  const Plan inviscid = make_plan(scene_from_text("inviscid", disk + "[fluid]\nmu = 0.0\n"));
+  for (const auto& s : inviscid.step)
+    if (s.id == StageId::momentum) {
+      EXPECT_EQ(s.detail, "pressure");
+    }
+  const Plan falling =
+      make_plan(scene_from_text("falling", disk + "[body_force]\ngravity = [0.0, -9.81]\n"));
+  for (const auto& s : falling.step)
+    if (s.id == StageId::momentum) {
+      EXPECT_EQ(s.detail, "pressure, viscous, gravity");
+    }
+}
+
+} // namespace
