@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(tensio_unit_tests
   unit/main.cpp
   unit/test_momentum.cpp
+  unit/test_integration.cpp
   unit/test_neighbors.cpp
   unit/test_scene.cpp
   unit/test_smoothing_kernels.cpp)
@@ -60,5 +61,15 @@ add_test(NAME cli.run_writes_outputs
 add_test(NAME cli.xdmf_opens_every_dataset
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_xdmf.py ${_out}/outputs)
 set_tests_properties(cli.xdmf_opens_every_dataset PROPERTIES DEPENDS cli.run_writes_outputs)
+add_test(NAME cli.unstable_run_stops_and_keeps_outputs
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DSCENE=${_data}/leaves_domain.toml
+    -DOUT=${_out}/unstable "-DREASON=particle left the domain"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_unstable.cmake)
 set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads cli.restart_is_bitwise
-  PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+  cli.unstable_run_stops_and_keeps_outputs PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+
+if(NOT TENSIO_BACKEND STREQUAL "CUDA")
+  add_test(NAME cmake.rejects_kokkos_without_backend
+    COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${_out}/backend_check
+      "-DPREFIX=${CMAKE_PREFIX_PATH}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_backend_check.cmake)
+endif()

@@ -103,7 +103,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   };
   const auto write_snapshot = [&]() {
     if (scene.snapshots)
-      snapshots.write(sim.all_fields(), sim.steps(), sim.time());
+      snapshots.write(sim.output_fields(), sim.steps(), sim.time());
   };
   const auto start = std::chrono::steady_clock::now();
   const auto wall = [&]() {

@@ -19,8 +19,10 @@ struct Particles {
   VectorField<Dim> x, v, a;
   ScalarField rho, m;
 
-  // derived, allocated per plan
-  ScalarField p, drho;
+  // derived, allocated per plan and written to snapshots
+  ScalarField p;
+  // scratch of one stage, allocated per plan, never written out
+  ScalarField drho;
 
   // Applies f(name, view) to every state field.
   template <class F>
@@ -32,14 +34,13 @@ struct Particles {
     f("rho", rho);
     f("m", m);
   }
-  // Applies f(name, view) to every allocated field, state and derived.
+  // Applies f(name, view) to every field a snapshot holds: the state and the allocated derived
+  // fields (each is current after the setup and after every step).
   template <class F>
-  void for_each_allocated_field(F&& f) {
+  void for_each_output_field(F&& f) {
     for_each_state_field(f);
     if (p.data())
       f("p", p);
-    if (drho.data())
-      f("drho", drho);
   }
 
   void allocate_state(int count) {

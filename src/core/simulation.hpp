@@ -64,7 +64,7 @@ public:
   double sound_speed() const { return eos_.c0; }
 
   HostFields state_fields();
-  HostFields all_fields();
+  HostFields output_fields();
   diagnostics::Totals<Dim> totals() const {
     return diagnostics::totals<Dim>(particles_.x, particles_.v, particles_.m, particles_.n);
   }

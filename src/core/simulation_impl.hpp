@@ -103,9 +103,9 @@ HostFields Simulation<Dim, Shape>::state_fields() {
 }
 
 template <int Dim, class Shape>
-HostFields Simulation<Dim, Shape>::all_fields() {
+HostFields Simulation<Dim, Shape>::output_fields() {
   HostFields out;
-  particles_.for_each_allocated_field(
+  particles_.for_each_output_field(
       [&](const char* name, auto& view) { out.push_back(to_host(name, view)); });
   return out;
 }

@@ -1,0 +1,26 @@
+# A run that goes wrong stops with exit status 3, status "unstable" in summary.json with the step,
+# time, reason and first bad particle, and keeps its last good snapshot and checkpoint.
+# -DTENSIO=<program> -DSCENE=<file> -DOUT=<dir> -DREASON=<regex>
+file(REMOVE_RECURSE "${OUT}")
+execute_process(COMMAND "${TENSIO}" run "${SCENE}" --out "${OUT}" --quiet
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 3)
+  message(FATAL_ERROR "exit status ${rc}, expected 3\n${err}")
+endif()
+if(NOT err MATCHES "unstable at step [0-9]+, t = .*${REASON}.*particle [0-9]+ at")
+  message(FATAL_ERROR "unexpected message:\n${err}")
+endif()
+file(READ "${OUT}/summary.json" summary)
+string(JSON status GET "${summary}" status)
+string(JSON reason GET "${summary}" failure reason)
+string(JSON step GET "${summary}" failure step)
+string(JSON particle GET "${summary}" failure particle_id)
+if(NOT status STREQUAL "unstable" OR NOT reason MATCHES "${REASON}" OR step LESS 1)
+  message(FATAL_ERROR "summary: status ${status}, reason ${reason}, step ${step}")
+endif()
+file(GLOB snapshots "${OUT}/particles_*.h5")
+list(LENGTH snapshots count)
+if(count LESS 1 OR NOT EXISTS "${OUT}/particles.xdmf" OR NOT EXISTS "${OUT}/checkpoint.h5")
+  message(FATAL_ERROR "the last good outputs are missing (${count} snapshots)")
+endif()
+message(STATUS "stopped as expected at step ${step} (particle ${particle}): ${reason}")

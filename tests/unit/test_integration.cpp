@@ -1,0 +1,68 @@
+// Kick-drift-kick and the state check that stops an unstable run.
+#include "core/host_fields.hpp"
+#include "kernels/integration.hpp"
+#include "kernels/state_check.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+namespace {
+
+using namespace tensio;
+
+struct State {
+  VectorField<2> x, v, a;
+  ScalarField rho, drho;
+  int n;
+  explicit State(int count)
+      : x("x", count), v("v", count), a("a", count), rho("rho", count), drho("drho", count),
+        n(count) {
+    Kokkos::deep_copy(rho, 1000.0);
+  }
+  void set(const VectorField<2>& f, int i, int d, double value) const {
+    auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), f);
+    h(i, d) = value;
+    Kokkos::deep_copy(f, h);
+  }
+};
+
+TEST(Integration, KickDriftKickIsExactForConstantAcceleration) {
+  State s(3);
+  Kokkos::deep_copy(s.a, 2.0);
+  Kokkos::deep_copy(s.v, 1.0);
+  Kokkos::deep_copy(s.drho, -5.0);
+  const double dt = 0.125; // exact in binary: x = x0 + v0 dt + a dt^2 / 2 holds to the last bit
+  integration::kick<2>(s.v, s.a, 0.5 * dt, s.n);
+  integration::drift<2>(s.x, s.v, s.rho, s.drho, dt, s.n);
+  integration::kick<2>(s.v, s.a, 0.5 * dt, s.n);
+  const auto x = to_host("x", s.x).real, v = to_host("v", s.v).real;
+  const auto rho = to_host("rho", s.rho).real;
+  for (double c : x)
+    EXPECT_EQ(c, 1.0 * dt + 0.5 * 2.0 * dt * dt);
+  for (double c : v)
+    EXPECT_EQ(c, 1.0 + 2.0 * dt);
+  for (double r : rho)
+    EXPECT_EQ(r, 1000.0 - 5.0 * dt);
+}
+
+TEST(StateCheck, FindsTheFirstBadParticle) {
+  State s(100);
+  const Vec<2> lo{{-1.0, -1.0}}, hi{{1.0, 1.0}};
+  EXPECT_EQ(state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n).index, -1);
+  s.set(s.x, 70, 1, 1.5); // outside the domain
+  auto f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n);
+  EXPECT_EQ(f.index, 70);
+  EXPECT_EQ(f.reason, state_check::left_domain);
+  s.set(s.v, 42, 0, std::numeric_limits<double>::quiet_NaN());
+  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n);
+  EXPECT_EQ(f.index, 42);
+  EXPECT_EQ(f.reason, state_check::non_finite);
+  s.set(s.x, 7, 0, std::numeric_limits<double>::infinity());
+  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n);
+  EXPECT_EQ(f.index, 7);
+  EXPECT_EQ(f.reason, state_check::non_finite);
+}
+
+} // namespace
