@@ -106,6 +106,9 @@ cuda)
 hip)
   kokkos_flags+=(-DKokkos_ENABLE_HIP=ON -DKokkos_ARCH_VEGA908=ON -DCMAKE_CXX_COMPILER=hipcc)
   kernels_flags+=(-DCMAKE_CXX_COMPILER=hipcc)
+  # Kokkos 3.4 knows gfx908 (MI100) but not gfx90a; naming the target also stops hipcc from
+  # probing for a local GPU
+  export HCC_AMDGPU_TARGET=gfx908
   ;;
 esac
 
