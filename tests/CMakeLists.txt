@@ -4,6 +4,7 @@ add_executable(tensio_unit_tests
   unit/main.cpp
   unit/test_momentum.cpp
   unit/test_integration.cpp
+  unit/test_interface.cpp
   unit/test_neighbors.cpp
   unit/test_scene.cpp
   unit/test_smoothing_kernels.cpp)

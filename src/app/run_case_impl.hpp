@@ -125,10 +125,15 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     write_checkpoint((dir / "checkpoint.h5").string(), c);
   };
 
-  if (!restarting) {
-    if (due(next_diagnostics, scene.diagnostics_interval) || !scene.integrate)
+  if (!scene.integrate) {
+    csv << metrics.csv_row(observe_now()) << "\n";
+    write_snapshot();
+    if (scene.reference == "static_disk")
+      metrics.analyse_static_disk(sim.output_fields());
+  } else if (!restarting) {
+    if (due(next_diagnostics, scene.diagnostics_interval))
       csv << metrics.csv_row(observe_now()) << "\n";
-    if (due(next_output, scene.output_interval) || !scene.integrate)
+    if (due(next_output, scene.output_interval))
       write_snapshot();
   } else {
     metrics.observe(detail::observe(sim.totals(), sim.steps(), sim.time(), 0.0, "restart"));
@@ -164,6 +169,10 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     write_checkpoint_now();
   }
   csv.close();
+  if (plan.has_stage(StageId::correction_matrix) || plan.has_stage(StageId::interface_analysis)) {
+    metrics.record("correction_matrix_fallbacks", sim.correction_fallbacks());
+    metrics.record("correction_matrix_fallbacks_max", sim.correction_fallbacks_max());
+  }
 
   RunRecord record;
   record.particles = sim.count();

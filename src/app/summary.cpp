@@ -14,7 +14,10 @@ nlohmann::json plan_json(const Plan& plan) {
       a.push_back({{"stage", s.name}, {"detail", s.detail}});
     return a;
   };
-  return {{"setup", stages(plan.setup)}, {"step", stages(plan.step)}, {"fields", plan.fields}};
+  std::vector<std::string> fields = {"id", "x", "v", "a", "rho", "m"};
+  for (const auto& f : plan.fields)
+    fields.push_back(f.name);
+  return {{"setup", stages(plan.setup)}, {"step", stages(plan.step)}, {"fields", fields}};
 }
 
 nlohmann::json execution_json() {

@@ -1,6 +1,7 @@
 #pragma once
 // Case metrics: what a run measures against its analytic reference (case.reference), from the
 // time series of observations that diagnostics.csv also holds.
+#include "core/host_fields.hpp"
 #include "scene/scene.hpp"
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,12 @@ public:
   std::string csv_header() const;
   std::string csv_row(const Observation& o) const;
   void observe(const Observation& o);
+  // The static disk: detection counts, normal angles and curvature errors from the fields of
+  // the interface analysis (metrics.detection, .normals, .curvature_prescribed,
+  // .curvature_computed).
+  void analyse_static_disk(const HostFields& fields);
+  // A diagnostic value of the run (e.g. correction-matrix fallbacks), reported with the metrics.
+  void record(const std::string& name, double value) { recorded_[name] = value; }
   // metrics.* of summary.json
   nlohmann::json summary() const;
 
@@ -40,6 +47,8 @@ private:
 
   const Scene& scene_;
   std::vector<Observation> series_;
+  nlohmann::json recorded_ = nlohmann::json::object();
+  nlohmann::json static_disk_ = nlohmann::json::object();
 };
 
 } // namespace tensio

@@ -3,7 +3,12 @@
 // binning permutes them and checkpoints store them. Derived fields are recomputed from the state
 // after every binning, so they are neither permuted nor checkpointed. A field is allocated only
 // when the plan has a stage that reads or writes it (see plan.hpp).
+#include "core/plan.hpp"
 #include "kernels/binning.hpp"
+
+#include <map>
+#include <stdexcept>
+#include <string>
 
 #include <type_traits>
 #include <utility>
@@ -19,10 +24,42 @@ struct Particles {
   VectorField<Dim> x, v, a;
   ScalarField rho, m;
 
-  // derived, allocated per plan and written to snapshots
-  ScalarField p;
-  // scratch of one stage, allocated per plan, never written out
-  ScalarField drho;
+  // derived fields, allocated per plan (FieldSpec), by name
+  std::vector<FieldSpec> derived;
+  std::map<std::string, ScalarField> scalars;
+  std::map<std::string, VectorField<Dim>> vectors;
+  std::map<std::string, MatrixField<Dim>> matrices;
+  std::map<std::string, IndexField> indices;
+
+  void allocate_derived(const std::vector<FieldSpec>& specs) {
+    derived = specs;
+    for (const auto& f : specs) {
+      switch (f.kind) {
+      case FieldKind::scalar:
+        scalars[f.name] = allocate<ScalarField>(f.name.c_str(), n);
+        break;
+      case FieldKind::vector:
+        vectors[f.name] = allocate<VectorField<Dim>>(f.name.c_str(), n);
+        break;
+      case FieldKind::matrix:
+        matrices[f.name] = allocate<MatrixField<Dim>>(f.name.c_str(), n);
+        break;
+      case FieldKind::index:
+        indices[f.name] = allocate<IndexField>(f.name.c_str(), n);
+        break;
+      }
+    }
+  }
+  const ScalarField& scalar(const std::string& name) const { return find(scalars, name); }
+  const VectorField<Dim>& vector(const std::string& name) const { return find(vectors, name); }
+  const MatrixField<Dim>& matrix(const std::string& name) const { return find(matrices, name); }
+  const IndexField& index(const std::string& name) const { return find(indices, name); }
+  // The field, or an empty View when the plan has none of that name.
+  template <class View>
+  static View optional(const std::map<std::string, View>& fields, const std::string& name) {
+    const auto it = fields.find(name);
+    return it == fields.end() ? View() : it->second;
+  }
 
   // Applies f(name, view) to every state field.
   template <class F>
@@ -34,13 +71,22 @@ struct Particles {
     f("rho", rho);
     f("m", m);
   }
-  // Applies f(name, view) to every field a snapshot holds: the state and the allocated derived
-  // fields (each is current after the setup and after every step).
+  // Applies f(name, view) to every field a snapshot holds: the state and the derived fields
+  // marked for output (each is current after the setup and after every step).
   template <class F>
   void for_each_output_field(F&& f) {
     for_each_state_field(f);
-    if (p.data())
-      f("p", p);
+    for (const auto& spec : derived) {
+      if (!spec.output)
+        continue;
+      const char* name = spec.name.c_str();
+      if (spec.kind == FieldKind::scalar)
+        f(name, scalars.at(spec.name));
+      else if (spec.kind == FieldKind::vector)
+        f(name, vectors.at(spec.name));
+      else if (spec.kind == FieldKind::index)
+        f(name, indices.at(spec.name));
+    }
   }
 
   void allocate_state(int count) {
@@ -67,6 +113,14 @@ struct Particles {
   }
 
 private:
+  template <class View>
+  static const View& find(const std::map<std::string, View>& fields, const std::string& name) {
+    const auto it = fields.find(name);
+    if (it == fields.end())
+      throw std::logic_error("the plan has no field '" + name + "'");
+    return it->second;
+  }
+
   IndexField spare_index;
   VectorField<Dim> spare_vector;
   ScalarField spare_scalar;

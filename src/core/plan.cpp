@@ -6,7 +6,13 @@
 namespace tensio {
 
 bool Plan::has_field(const std::string& name) const {
-  return std::find(fields.begin(), fields.end(), name) != fields.end();
+  return std::any_of(fields.begin(), fields.end(),
+                     [&](const FieldSpec& f) { return f.name == name; });
+}
+
+bool Plan::has_stage(StageId id) const {
+  const auto is = [id](const Stage& s) { return s.id == id; };
+  return std::any_of(setup.begin(), setup.end(), is) || std::any_of(step.begin(), step.end(), is);
 }
 
 std::string Plan::describe() const {
@@ -21,16 +27,90 @@ std::string Plan::describe() const {
   };
   list("setup", setup);
   list("step", step);
-  out << "fields:";
+  out << "fields: id x v a rho m";
   for (const auto& f : fields)
-    out << " " << f;
+    out << " " << f.name;
   out << "\n";
   return out.str();
 }
 
+std::vector<FieldSpec> interface_analysis_fields() {
+  using K = FieldKind;
+  std::vector<FieldSpec> f = {{"colour", K::scalar},
+                              {"cover", K::vector},
+                              {"candidate", K::index, false},
+                              {"correction", K::matrix, false}};
+  for (const char* d : {"kernel_summation", "cover_vector", "disk_sectors", "combined_cover_vector",
+                        "combined_disk_sectors"})
+    f.push_back({std::string("surface_") + d, K::index});
+  for (const char* n :
+       {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}) {
+    f.push_back({std::string("normal_") + n, K::vector});
+    f.push_back({std::string("nhat_") + n, K::vector});
+  }
+  f.push_back({"nhat_prescribed", K::vector});
+  f.push_back({"band_all", K::index, false});
+  f.push_back({"band", K::index});
+  for (const char* c : {"morris", "sirotkin", "adami"}) {
+    f.push_back({std::string("curvature_prescribed_") + c, K::scalar});
+    f.push_back({std::string("curvature_") + c, K::scalar});
+  }
+  for (const char* d : {"gradient", "inverse_dx", "kernel"})
+    f.push_back({std::string("delta_") + d, K::scalar});
+  return f;
+}
+
+namespace {
+
+void add_interface_stages(const Scene& s, Plan& plan, std::vector<Stage>& stages) {
+  using K = FieldKind;
+  const SurfaceTension& t = s.surface_tension;
+  const bool cover_needed = t.detection == "cover_vector" || t.normals == "cover_vector" ||
+                            (t.detection == "combined" && t.combined_with == "cover_vector");
+  plan.fields.push_back({"colour", K::scalar});
+  stages.push_back({StageId::colour, "colour", "c_i = sum_j V_j W_ij"});
+  if (t.needs_surface_set()) {
+    plan.fields.push_back({"surface", K::index});
+    std::ostringstream d;
+    if (t.detection == "kernel_summation")
+      d << "kernel summation, c < " << t.threshold;
+    else if (t.detection == "cover_vector")
+      d << "cover vector, cone " << t.cone_angle << " deg";
+    else if (t.detection == "disk_sectors")
+      d << "disk sectors, " << (s.dimension == 2 ? std::to_string(t.sectors) : "26")
+        << " sectors, radius " << t.sector_radius_over_rc << " r_c";
+    else
+      d << "combined: c < " << t.candidate_threshold << ", then " << t.combined_with;
+    if (t.detection == "combined")
+      plan.fields.push_back({"candidate", K::index, false});
+    stages.push_back({StageId::detection, "detection", d.str()});
+  }
+  if (cover_needed)
+    plan.fields.push_back({"cover", K::vector});
+  if (t.needs_correction_matrix()) {
+    plan.fields.push_back({"correction", K::matrix, false});
+    stages.push_back({StageId::correction_matrix, "correction_matrix",
+                      "L_i^-1, identity where |det L_i| is tiny"});
+  }
+  plan.fields.push_back({"normal", K::vector});
+  plan.fields.push_back({"nhat", K::vector});
+  plan.fields.push_back({"band", K::index});
+  plan.fields.push_back({"curvature", K::scalar});
+  plan.fields.push_back({"delta", K::scalar});
+  std::ostringstream eps;
+  eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx";
+  stages.push_back({StageId::normals, "normals", eps.str()});
+  stages.push_back({StageId::band, "band", t.band});
+  stages.push_back({StageId::curvature, "curvature", t.curvature});
+  std::ostringstream delta;
+  delta << t.delta << ", lambda " << t.coefficient;
+  stages.push_back({StageId::surface_delta, "surface_delta", delta.str()});
+}
+
+} // namespace
+
 Plan make_plan(const Scene& s) {
   Plan plan;
-  plan.fields = {"id", "x", "v", "a", "rho", "m"};
   std::string terms = "pressure";
   if (s.mu > 0.0)
     terms += ", viscous";
@@ -45,28 +125,38 @@ Plan make_plan(const Scene& s) {
   const Stage eos{StageId::equation_of_state, "equation_of_state", tait.str()};
   const Stage momentum{StageId::momentum, "momentum", terms};
   plan.setup = {binning};
-  if (!s.integrate)
+  if (!s.integrate) {
+    if (s.reference == "static_disk") {
+      plan.fields = interface_analysis_fields();
+      plan.setup.push_back({StageId::interface_analysis, "interface_analysis",
+                            "every detection, normal, curvature and delta"});
+    }
     return plan;
-  plan.fields.push_back("p");
-  plan.fields.push_back("drho");
-  plan.setup.push_back(eos);
-  plan.setup.push_back(momentum);
+  }
+  plan.fields.push_back({"p", FieldKind::scalar});
+  plan.fields.push_back({"drho", FieldKind::scalar, false});
+  std::vector<Stage> forces = {eos};
+  const bool surface_tension = s.surface_tension.active();
+  if (surface_tension)
+    add_interface_stages(s, plan, forces);
+  forces.push_back(momentum);
+  if (surface_tension)
+    forces.push_back({StageId::surface_force, "surface_force",
+                      "CSF: a += -sigma kappa nhat delta / rho on the band"});
+  plan.setup.insert(plan.setup.end(), forces.begin(), forces.end());
   const Stage check{StageId::state_check, "state_check", "finite, inside the domain"};
   plan.step = {
       {StageId::time_step, "time_step",
-       s.dt > 0.0 ? "fixed"
-                  : "acoustic, viscous, capillary, "
-                    "body-force limits"},
+       s.dt > 0.0 ? "fixed" : "acoustic, viscous, capillary, body-force limits"},
       {StageId::kick, "kick", "v += dt/2 a"},
       {StageId::continuity_density, "continuity_density", "d rho/dt from the velocity divergence"},
       {StageId::drift, "drift", "x += dt v, rho += dt d rho/dt"},
       check,
       binning,
-      eos,
-      momentum,
-      {StageId::kick, "kick", "v += dt/2 a"},
-      check,
   };
+  plan.step.insert(plan.step.end(), forces.begin(), forces.end());
+  plan.step.push_back({StageId::kick, "kick", "v += dt/2 a"});
+  plan.step.push_back(check);
   return plan;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The plan: from a validated scene, the ordered stages it needs and the fields they use.
-// A scene without time integration has no step stages; a scene without viscosity has no viscous
-// term; stages that a scene does not need are simply not in its plan.
+// A scene without time integration has no step stages; a scene without surface tension has no
+// colour, detection, normal, curvature or force stage; method C has no correction matrix.
 #include "scene/scene.hpp"
 
 #include <string>
@@ -17,7 +17,16 @@ enum class StageId {
   drift,
   state_check,
   equation_of_state,
+  colour,
+  detection,
+  correction_matrix,
+  normals,
+  band,
+  curvature,
+  surface_delta,
   momentum,
+  surface_force,
+  interface_analysis,
 };
 
 struct Stage {
@@ -26,16 +35,28 @@ struct Stage {
   std::string detail; // the model or the terms it evaluates
 };
 
+enum class FieldKind { scalar, vector, matrix, index };
+
+struct FieldSpec {
+  std::string name;
+  FieldKind kind;
+  bool output = true; // written to snapshots (scratch fields are not)
+};
+
 struct Plan {
-  std::vector<Stage> setup; // once, before the first step
-  std::vector<Stage> step;  // every step, in this order
-  std::vector<std::string> fields;
+  std::vector<Stage> setup;      // once, before the first step
+  std::vector<Stage> step;       // every step, in this order
+  std::vector<FieldSpec> fields; // derived fields beyond the state (id, x, v, a, rho, m)
 
   bool has_field(const std::string& name) const;
+  bool has_stage(StageId id) const;
   // One line per stage, as printed at start and by --dry-run.
   std::string describe() const;
 };
 
 Plan make_plan(const Scene& scene);
+
+// The fields that the static-disk analysis writes: every detection, normal, curvature and delta.
+std::vector<FieldSpec> interface_analysis_fields();
 
 } // namespace tensio

@@ -3,6 +3,7 @@
 // One instance per (dimension, kernel) pair, made once when the run starts; inside the stages
 // nothing is virtual.
 #include "core/host_fields.hpp"
+#include "core/interface_stages.hpp"
 #include "core/neighbor_grid.hpp"
 #include "core/particles.hpp"
 #include "core/plan.hpp"
@@ -62,6 +63,10 @@ public:
   const StageTimes& stage_times() const { return times_; }
   int count() const { return particles_.n; }
   double sound_speed() const { return eos_.c0; }
+  // Particles whose correction matrix fell back to the identity: at the last evaluation, and the
+  // most at any one evaluation.
+  int correction_fallbacks() const { return fallbacks_; }
+  int correction_fallbacks_max() const { return fallbacks_max_; }
 
   HostFields state_fields();
   HostFields output_fields();
@@ -72,7 +77,7 @@ public:
   const CellGrid<Dim>& grid() const { return grid_.grid(); }
 
 private:
-  void allocate_derived();
+  void interface_stage(StageId id);
   void run_stages(const std::vector<Stage>& stages);
   void run_stage(const Stage& stage);
   void check_state();
@@ -83,6 +88,7 @@ private:
   equation_of_state::Tait eos_;
   momentum::Terms<Dim> terms_;
   time_step::Limits limits_;
+  InterfaceModel interface_;
   Vec<Dim> domain_lo_, domain_hi_;
   Particles<Dim> particles_;
   NeighborGrid<Dim> grid_;
@@ -92,6 +98,8 @@ private:
   double dt_ = 0.0;
   const char* dt_limit_ = "";
   long steps_ = 0;
+  int fallbacks_ = 0;
+  int fallbacks_max_ = 0;
 };
 
 } // namespace tensio

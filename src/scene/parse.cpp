@@ -435,12 +435,118 @@ void read_motion_and_run(Reader& r, Scene& s) {
     r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
   s.snapshots = r.boolean_or("output.snapshots", true);
 
-  s.surface_tension = r.string_or("surface_tension.method", "none");
-  if (s.surface_tension == "none" && s.sigma > 0.0)
-    r.fail_pair("fluid.sigma", "surface_tension.method",
-                "sigma > 0 has no effect without a surface-tension method");
   if (s.reference == "free_fall" && !r.has("body_force.gravity"))
     r.fail_pair("case.reference", "body_force.gravity", "free fall needs a gravity");
+  if (s.reference == "static_disk") {
+    if (s.integrate)
+      r.fail_pair("case.reference", "run.integrate",
+                  "the static disk is geometry only: set run.integrate = false");
+    if (s.shape != "disk" && s.shape != "sphere")
+      r.fail_pair("case.reference", "geometry.shape", "the static disk needs a disk or a sphere");
+  }
+}
+
+// The paper's Table 1 (methods.md, step 5): A = corrected normals + Sirotkin curvature +
+// gradient delta (lambda 3) on the transition band; B = the same on surface particles only with
+// lambda / dx (lambda 6.5); C = cover-vector normals + Morris curvature on surface particles
+// only, with the delta of B.
+void apply_preset(SurfaceTension& t) {
+  if (t.method == "A") {
+    t = {t.method,   "kernel_summation", "color_gradient_corrected",
+         "sirotkin", "gradient",         "transition",
+         3.0};
+  } else if (t.method == "B") {
+    t = {t.method,   "kernel_summation", "color_gradient_corrected",
+         "sirotkin", "inverse_dx",       "surface",
+         6.5};
+  } else if (t.method == "C") {
+    t = {t.method, "cover_vector", "cover_vector", "morris", "inverse_dx", "surface", 6.5};
+  }
+}
+
+void read_surface_tension(Reader& r, Scene& s) {
+  SurfaceTension& t = s.surface_tension;
+  t.method = r.string_or("surface_tension.method", "none");
+  const char* ingredients[] = {"surface_tension.normals", "surface_tension.curvature",
+                               "surface_tension.delta", "surface_tension.band"};
+  if (t.method == "none") {
+    if (s.sigma > 0.0 && s.reference != "static_disk")
+      r.fail_pair("fluid.sigma", "surface_tension.method",
+                  "sigma > 0 has no effect without a surface-tension method");
+    for (const char* section : {"surface_tension.", "detection.", "normals."})
+      for (const auto& k : scene_keys())
+        if (k.path.rfind(section, 0) == 0 && k.path != "surface_tension.method" && r.has(k.path) &&
+            s.reference != "static_disk")
+          r.fail_pair(k.path, "surface_tension.method", "has no effect with method = \"none\"");
+  } else {
+    if (!(s.sigma > 0.0))
+      r.fail_pair("fluid.sigma", "surface_tension.method",
+                  "a surface-tension method needs sigma > 0");
+    if (!s.integrate)
+      r.fail_pair("surface_tension.method", "run.integrate",
+                  "a surface-tension force needs time integration");
+  }
+  apply_preset(t);
+  if (t.method == "custom") {
+    for (const char* k : ingredients)
+      if (!r.has(k))
+        r.fail_pair(k, "surface_tension.method", "is required with method = \"custom\"");
+    t.detection = "kernel_summation";
+    t.coefficient = 1.0;
+  } else if (t.method != "none") {
+    for (const char* k : ingredients)
+      if (r.has(k))
+        r.fail_pair(k, "surface_tension.method",
+                    "is set by method = \"" + t.method +
+                        "\"; choose the ingredients with method = \"custom\"");
+  }
+  t.detection = r.string_or("surface_tension.detection", t.detection);
+  t.normals = r.string_or("surface_tension.normals", t.normals);
+  t.curvature = r.string_or("surface_tension.curvature", t.curvature);
+  t.delta = r.string_or("surface_tension.delta", t.delta);
+  t.band = r.string_or("surface_tension.band", t.band);
+  t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
+  t.allow_correction_matrix = r.boolean_or("surface_tension.allow_correction_matrix", true);
+  t.threshold = r.number_or("detection.threshold", 0.9);
+  t.candidate_threshold = r.number_or("detection.candidate_threshold", 0.97);
+  t.cone_angle = r.number_or("detection.cone_angle", 60.0);
+  t.sector_radius_over_rc = r.number_or("detection.sector_radius_over_rc", 1.0);
+  t.sectors = static_cast<int>(r.integer_or("detection.sectors", 8));
+  t.combined_with = r.string_or("detection.combined_with", "cover_vector");
+  t.epsilon_dx = r.number_or("normals.epsilon_dx", 0.01);
+  if (!t.active())
+    return;
+
+  if (r.has("detection.combined_with") && t.detection != "combined")
+    r.fail_pair("detection.combined_with", "surface_tension.detection",
+                "only used by detection = \"combined\"");
+  if (r.has("detection.sectors") && s.dimension == 3)
+    r.fail_pair("detection.sectors", "case.dimension",
+                "3D disk sectors use the 26 directions of a cube");
+  const bool no_surface_set = t.detection == "none";
+  if (no_surface_set && t.normals == "cover_vector")
+    r.fail_pair("surface_tension.normals", "surface_tension.detection",
+                "cover_vector normals need a surface set");
+  if (no_surface_set && t.normals == "ordoubadi")
+    r.fail_pair("surface_tension.normals", "surface_tension.detection",
+                "ordoubadi images are made from the surface set");
+  if (no_surface_set && t.band != "filter")
+    r.fail_pair("surface_tension.band", "surface_tension.detection",
+                "a " + t.band + " band is made from the surface set");
+  if (no_surface_set && t.delta != "gradient")
+    r.fail_pair("surface_tension.delta", "surface_tension.detection",
+                "the " + t.delta + " delta is made from the surface set");
+  if (t.delta == "gradient" && t.normals == "cover_vector")
+    r.fail_pair("surface_tension.delta", "surface_tension.normals",
+                "the gradient delta needs |n| of a colour-gradient scheme, not a cover vector");
+  if (!t.allow_correction_matrix) {
+    if (t.curvature == "sirotkin")
+      r.fail_pair("surface_tension.curvature", "surface_tension.allow_correction_matrix",
+                  "sirotkin curvature needs the correction matrix");
+    if (t.normals == "color_gradient_corrected")
+      r.fail_pair("surface_tension.normals", "surface_tension.allow_correction_matrix",
+                  "corrected normals need the correction matrix");
+  }
 }
 
 } // namespace
@@ -458,6 +564,7 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
   read_case_and_geometry(reader, s);
   read_fluid_and_kernel(reader, s);
   read_motion_and_run(reader, s);
+  read_surface_tension(reader, s);
   reader.throw_if_failed();
   return s;
 }

@@ -9,6 +9,34 @@ namespace tensio {
 
 using Vec3 = std::array<double, 3>; // components beyond the scene's dimension are 0
 
+// The interface model: the paper's Table 1 presets or a custom combination, resolved to its
+// ingredients (methods.md, steps 1 to 5).
+struct SurfaceTension {
+  std::string method = "none"; // none, A, B, C, custom
+  std::string detection;       // kernel_summation, cover_vector, disk_sectors, combined, none
+  std::string normals; // color_gradient, color_gradient_corrected, russell, ordoubadi, cover_vector
+  std::string curvature;    // morris, sirotkin, adami
+  std::string delta;        // gradient, inverse_dx, kernel
+  std::string band;         // transition, surface, filter
+  double coefficient = 1.0; // lambda of the surface delta
+  bool allow_correction_matrix = true;
+  // [detection]
+  double threshold = 0.9;
+  double candidate_threshold = 0.97;
+  double cone_angle = 60.0; // degrees, the full angle theta of the cone
+  double sector_radius_over_rc = 1.0;
+  int sectors = 8;
+  std::string combined_with = "cover_vector";
+  // [normals]
+  double epsilon_dx = 0.01; // epsilon = epsilon_dx / dx
+
+  bool active() const { return method != "none"; }
+  bool needs_correction_matrix() const {
+    return normals == "color_gradient_corrected" || curvature == "sirotkin";
+  }
+  bool needs_surface_set() const { return detection != "none"; }
+};
+
 struct Scene {
   std::string file; // the scene file as given on the command line
   std::string text; // the file's contents, with the --set overrides listed after it
@@ -69,8 +97,8 @@ struct Scene {
   // [output]
   bool snapshots = true;
 
-  // [surface_tension]
-  std::string surface_tension = "none";
+  // [surface_tension], [detection], [normals]
+  SurfaceTension surface_tension;
 };
 
 } // namespace tensio

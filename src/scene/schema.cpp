@@ -45,8 +45,9 @@ std::vector<KeySpec> make_keys() {
       with_choices(key("case.reference", T::string, "", "\"none\"",
                        "Analytic reference the run's metrics are measured against: `free_fall` "
                        "(centre of mass against x0 + v0 t + g t^2/2), `rest` (a liquid that must "
-                       "stay at rest: largest speed and kinetic energy)."),
-                   {"none", "free_fall", "rest"}),
+                       "stay at rest: largest speed and kinetic energy), `static_disk` (every "
+                       "interface model on a disk or sphere without time integration)."),
+                   {"none", "free_fall", "rest", "static_disk"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere` or `box` in "
@@ -129,8 +130,55 @@ std::vector<KeySpec> make_keys() {
       key("output.snapshots", T::boolean, "", "true", "Write HDF5 snapshots and the XDMF index."),
 
       with_choices(key("surface_tension.method", T::string, "", "\"none\"",
-                       "Surface-tension model (`none`: no surface-tension stages)."),
-                   {"none"}),
+                       "Interface model: the paper's Table 1 presets `A`, `B`, `C`, or `custom` "
+                       "with the ingredients below; `none`: no surface-tension stages."),
+                   {"none", "A", "B", "C", "custom"}),
+      with_choices(key("surface_tension.detection", T::string, "",
+                       "A, B: kernel_summation; C: cover_vector",
+                       "Surface-particle detection (`combined`: kernel summation picks "
+                       "candidates for detection.combined_with)."),
+                   {"kernel_summation", "cover_vector", "disk_sectors", "combined", "none"}),
+      with_choices(
+          key("surface_tension.normals", T::string, "", "set by the preset",
+              "Normal scheme (custom only)."),
+          {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}),
+      with_choices(key("surface_tension.curvature", T::string, "", "set by the preset",
+                       "Curvature formula (custom only)."),
+                   {"morris", "sirotkin", "adami"}),
+      with_choices(key("surface_tension.delta", T::string, "", "set by the preset",
+                       "Surface delta (custom only)."),
+                   {"gradient", "inverse_dx", "kernel"}),
+      with_choices(key("surface_tension.band", T::string, "", "set by the preset",
+                       "Particles that carry curvature and force (custom only): `transition` (a "
+                       "normal and a surface particle within r_c), `surface` (surface particles "
+                       "only), `filter` (every particle with |n| > epsilon)."),
+                   {"transition", "surface", "filter"}),
+      bounded(key("surface_tension.coefficient", T::number, "", "A: 3, B and C: 6.5, custom: 1",
+                  "lambda of the surface delta."),
+              above(0.0)),
+      key("surface_tension.allow_correction_matrix", T::boolean, "", "true",
+          "false forbids the correction-matrix stage (and the ingredients that need it)."),
+      bounded(key("detection.threshold", T::number, "", "0.9",
+                  "Kernel summation: surface where the colour c_i is below this."),
+              above(0.0), at_most(1.0)),
+      bounded(key("detection.candidate_threshold", T::number, "", "0.97",
+                  "Combined scheme: candidates where c_i is below this."),
+              above(0.0), at_most(1.0)),
+      bounded(key("detection.cone_angle", T::number, "deg", "60",
+                  "Cover vector: full angle theta of the cone about b_i."),
+              above(0.0), at_most(180.0)),
+      bounded(key("detection.sector_radius_over_rc", T::number, "", "1",
+                  "Disk sectors: radius of the disk over r_c."),
+              above(0.0), at_most(1.0)),
+      bounded(key("detection.sectors", T::integer, "", "8",
+                  "Disk sectors in 2D (3D uses the 26 directions of a cube)."),
+              at_least(3.0), at_most(64.0)),
+      with_choices(key("detection.combined_with", T::string, "", "\"cover_vector\"",
+                       "The test the combined scheme runs on its candidates."),
+                   {"cover_vector", "disk_sectors"}),
+      bounded(key("normals.epsilon_dx", T::number, "", "0.01",
+                  "Normal filter (eq. 13): keep n_i where |n_i| > epsilon_dx / dx."),
+              above(0.0)),
   };
 }
 

@@ -1,0 +1,24 @@
+#pragma once
+// The smoothed colour (the paper's eq. 5 with c^0 = 1 for every liquid particle):
+//   c_i = sum_j V_j W_ij, the sum including j = i; c ~ 1 in the bulk, lower near the surface.
+#include "kernels/cell_grid.hpp"
+#include "kernels/smoothing_kernels.hpp"
+
+namespace tensio::colour {
+
+template <int Dim, class Shape>
+void smoothed_colour(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                     const VectorField<Dim>& x, const ScalarField& m, const ScalarField& rho,
+                     const ScalarField& c, int n) {
+  Kokkos::parallel_for(
+      "tensio::colour::smoothed_colour", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        double sum = m(i) / rho(i) * kernel.value(0.0);
+        for_each_neighbor(grid, x, i, load<Dim>(x, i),
+                          [&](const int j, const Vec<Dim>&, const double r) {
+                            sum += m(j) / rho(j) * kernel.value(r);
+                          });
+        c(i) = sum;
+      });
+}
+
+} // namespace tensio::colour

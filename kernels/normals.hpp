@@ -1,0 +1,144 @@
+#pragma once
+// Interface normals (methods.md, step 3; the paper's section III.2). Convention: n_i is the
+// colour gradient, pointing INTO the liquid; the outward unit normal is nhat_i = -n_i / |n_i|.
+// The filter of eq. 13 keeps n_i where |n_i| > epsilon (0.01 / dx in the paper) and sets both
+// n_i and nhat_i to zero elsewhere: a zero nhat means "no reliable normal".
+#include "kernels/cell_grid.hpp"
+#include "kernels/matrix.hpp"
+#include "kernels/smoothing_kernels.hpp"
+
+namespace tensio::normals {
+
+enum class Scheme { color_gradient, color_gradient_corrected, russell, ordoubadi, cover_vector };
+
+template <int Dim>
+struct Inputs {
+  VectorField<Dim> x;
+  ScalarField m, rho;
+  ScalarField colour;       // all but cover_vector
+  MatrixField<Dim> inverse; // color_gradient_corrected
+  IndexField surface;       // ordoubadi, cover_vector
+  VectorField<Dim> cover;   // cover_vector
+};
+
+template <int Dim>
+struct Outputs {
+  VectorField<Dim> normal; // n_i, into the liquid
+  VectorField<Dim> nhat;   // outward unit normal, or zero
+};
+
+// n_i by the chosen scheme:
+//   color_gradient           n_i = sum_j V_j (c_j - c_i) grad W_ij                      (eq. 8)
+//   color_gradient_corrected n_i = sum_j V_j (c_j - c_i) L_i^-1 grad W_ij               (eq. 11)
+//   russell                  n_i = sum_j V_j (1/c_i + 1/c_j) grad W_ij                   (eq. 12)
+//   ordoubadi                eq. 8 plus imaginary particles of colour 0 and mass m_i, made
+//                            on the fly: for a surface particle i, an image of every
+//                            non-surface neighbour j at 2 r_i - r_j; for another particle i,
+//                            an image of i through every surface neighbour j at 2 r_j - r_i,
+//                            used where it lies within r_c of i
+//   cover_vector             n_i = -b_i on surface particles, zero elsewhere (no filter)
+// With grad W_ij pointing from i towards j, each sum points into the liquid, like the colour
+// gradient; the disk test checks this for every scheme.
+template <Scheme S, int Dim, class Shape>
+struct NormalsFunctor {
+  CellGrid<Dim> grid;
+  smoothing::Kernel<Shape, Dim> kernel;
+  Inputs<Dim> in;
+  Outputs<Dim> out;
+  double epsilon;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
+    if constexpr (S == Scheme::cover_vector) {
+      const Vec<Dim> b = load<Dim>(in.cover, i);
+      const double length = norm(b);
+      const bool kept = in.surface(i) != 0 && length > 0.0;
+      store<Dim>(out.normal, i, kept ? -1.0 * b : Vec<Dim>::zero());
+      store<Dim>(out.nhat, i, kept ? (1.0 / length) * b : Vec<Dim>::zero());
+    } else {
+      const Vec<Dim> sum = colour_gradient(i);
+      const double length = norm(sum);
+      const bool kept = length > epsilon;
+      store<Dim>(out.normal, i, kept ? sum : Vec<Dim>::zero());
+      store<Dim>(out.nhat, i, kept ? (-1.0 / length) * sum : Vec<Dim>::zero());
+    }
+  }
+
+  KOKKOS_INLINE_FUNCTION Vec<Dim> colour_gradient(const int i) const {
+    const auto& x = in.x;
+    const auto& m = in.m;
+    const auto& rho = in.rho;
+    const auto& c = in.colour;
+    const double c_i = c(i);
+    Mat<Dim> L_inv = Mat<Dim>::identity();
+    if constexpr (S == Scheme::color_gradient_corrected)
+      L_inv = load_matrix<Dim>(in.inverse, i);
+    const double image_volume = m(i) / rho(i);
+    bool surface_i = false;
+    if constexpr (S == Scheme::ordoubadi)
+      surface_i = in.surface(i) != 0;
+    Vec<Dim> sum = Vec<Dim>::zero();
+    for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
+      const double volume_j = m(j) / rho(j);
+      const Vec<Dim> grad = kernel.gradient(rij, r);
+      if constexpr (S == Scheme::russell) {
+        sum += (volume_j * (1.0 / c_i + 1.0 / c(j))) * grad;
+      } else if constexpr (S == Scheme::color_gradient_corrected) {
+        sum += (volume_j * (c(j) - c_i)) * (L_inv * grad);
+      } else {
+        sum += (volume_j * (c(j) - c_i)) * grad;
+      }
+      if constexpr (S == Scheme::ordoubadi) {
+        const bool surface_j = in.surface(j) != 0;
+        if (surface_i && !surface_j) {
+          // image of j through i: r_i - r_j' = -r_ij, at the same distance
+          sum += (image_volume * (0.0 - c_i)) * kernel.gradient(-1.0 * rij, r);
+        } else if (!surface_i && surface_j && 4.0 * r * r < grid.cutoff_squared) {
+          // image of i through j: r_i - r_j' = 2 r_ij
+          sum += (image_volume * (0.0 - c_i)) * kernel.gradient(2.0 * rij, 2.0 * r);
+        }
+      }
+    });
+    return sum;
+  }
+};
+
+template <Scheme S, int Dim, class Shape>
+void interface_normals(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                       const Inputs<Dim>& in, double epsilon, const Outputs<Dim>& out, int n) {
+  const char* labels[] = {"tensio::normals::color_gradient",
+                          "tensio::normals::color_gradient_corrected", "tensio::normals::russell",
+                          "tensio::normals::ordoubadi", "tensio::normals::cover_vector"};
+  Kokkos::parallel_for(labels[static_cast<int>(S)], each_particle(n),
+                       NormalsFunctor<S, Dim, Shape>{grid, kernel, in, out, epsilon});
+}
+
+enum class Band { transition, surface, filter };
+
+// The particles that carry curvature and force (the paper's transition band):
+//   transition: a kept normal, and a surface particle within r_c (itself included), so that
+//               interior voids without detected surface particles carry no force;
+//   surface:    the detected surface particles with a kept normal ("no smoothing");
+//   filter:     every particle with a kept normal (eq. 13 alone).
+template <int Dim>
+void band(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const VectorField<Dim>& nhat,
+          const IndexField& surface, Band rule, const IndexField& in_band, int n) {
+  Kokkos::parallel_for(
+      "tensio::normals::band", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        bool kept = false;
+        for (int d = 0; d < Dim; ++d)
+          kept = kept || nhat(i, d) != 0.0;
+        bool member = kept;
+        if (rule == Band::surface) {
+          member = kept && surface(i) != 0;
+        } else if (rule == Band::transition && kept && surface(i) == 0) {
+          bool near = false;
+          for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>&, double) {
+            near = near || surface(j) != 0;
+          });
+          member = near;
+        }
+        in_band(i) = member ? 1 : 0;
+      });
+}
+
+} // namespace tensio::normals

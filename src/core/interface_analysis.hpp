@@ -1,0 +1,93 @@
+#pragma once
+// The static-disk analysis (the paper's figures 3 to 5): every detection method, every normal
+// scheme, every curvature formula with prescribed and with computed normals, and every surface
+// delta, evaluated on the same particles and written to fields of their own names
+// (interface_analysis_fields() in plan.cpp). Geometry only: nothing moves.
+#include "core/interface_stages.hpp"
+#include "core/particles.hpp"
+
+namespace tensio {
+
+// Returns the number of correction-matrix fallbacks.
+template <int Dim, class Shape>
+int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                      const InterfaceModel& model, const Vec<Dim>& centre, Particles<Dim>& p) {
+  const int n = p.n;
+  const auto& colour = p.scalar("colour");
+  colour::smoothed_colour(grid, kernel, p.x, p.m, p.rho, colour, n);
+
+  const auto& cover = p.vector("cover");
+  const auto& candidate = p.index("candidate");
+  const auto surface = [&](const char* name) { return p.index(std::string("surface_") + name); };
+  using DM = DetectionMethod;
+  detect_surface<Dim>(DM::kernel_summation, model, grid, p.x, colour, candidate,
+                      surface("kernel_summation"), cover, n);
+  detect_surface<Dim>(DM::disk_sectors, model, grid, p.x, colour, candidate,
+                      surface("disk_sectors"), cover, n);
+  InterfaceModel combined = model;
+  combined.combined_with = DM::disk_sectors;
+  detect_surface<Dim>(DM::combined, combined, grid, p.x, colour, candidate,
+                      surface("combined_disk_sectors"), cover, n);
+  combined.combined_with = DM::cover_vector;
+  detect_surface<Dim>(DM::combined, combined, grid, p.x, colour, candidate,
+                      surface("combined_cover_vector"), cover, n);
+  // last, so that cover holds b_i of every particle for the cover-vector normals
+  detect_surface<Dim>(DM::cover_vector, model, grid, p.x, colour, candidate,
+                      surface("cover_vector"), cover, n);
+
+  const auto& inverse = p.matrix("correction");
+  const int fallbacks = correction::inverse_correction_matrix(grid, kernel, p.x, p.m, p.rho,
+                                                              inverse, model.min_det, n);
+  using S = normals::Scheme;
+  const std::pair<S, const char*> schemes[] = {
+      {S::color_gradient, "color_gradient"},
+      {S::color_gradient_corrected, "color_gradient_corrected"},
+      {S::russell, "russell"},
+      {S::ordoubadi, "ordoubadi"},
+      {S::cover_vector, "cover_vector"}};
+  for (const auto& [scheme, name] : schemes) {
+    const normals::Inputs<Dim> in{
+        p.x,     p.m,
+        p.rho,   colour,
+        inverse, scheme == S::cover_vector ? surface("cover_vector") : surface("kernel_summation"),
+        cover};
+    const normals::Outputs<Dim> out{p.vector(std::string("normal_") + name),
+                                    p.vector(std::string("nhat_") + name)};
+    compute_normals(scheme, grid, kernel, in, model.epsilon, out, n);
+  }
+
+  // prescribed outward normals nhat = (r - r_centre) / |r - r_centre| on every particle
+  const auto& prescribed = p.vector("nhat_prescribed");
+  const auto& all = p.index("band_all");
+  const auto x = p.x;
+  Kokkos::parallel_for(
+      "tensio::interface_analysis::prescribed_normals", each_particle(n),
+      KOKKOS_LAMBDA(const int i) {
+        const Vec<Dim> r = load<Dim>(x, i) - centre;
+        store<Dim>(prescribed, i, (1.0 / norm(r)) * r);
+        all(i) = 1;
+      });
+  const auto& corrected = p.vector("nhat_color_gradient_corrected");
+  const auto& in_band = p.index("band");
+  normals::band<Dim>(grid, p.x, corrected, surface("kernel_summation"), normals::Band::transition,
+                     in_band, n);
+  using F = curvature::Formula;
+  const std::pair<F, const char*> formulas[] = {
+      {F::morris, "morris"}, {F::sirotkin, "sirotkin"}, {F::adami, "adami"}};
+  for (const auto& [formula, name] : formulas) {
+    compute_curvature(formula, grid, kernel, p.x, p.m, p.rho, prescribed, all, inverse,
+                      p.scalar(std::string("curvature_prescribed_") + name), n);
+    compute_curvature(formula, grid, kernel, p.x, p.m, p.rho, corrected, in_band, inverse,
+                      p.scalar(std::string("curvature_") + name), n);
+  }
+  using D = surface_force::Delta;
+  const auto& normal = p.vector("normal_color_gradient_corrected");
+  for (const auto& [option, name] : {std::pair<D, const char*>{D::gradient, "gradient"},
+                                     {D::inverse_dx, "inverse_dx"},
+                                     {D::kernel, "kernel"}})
+    compute_delta(option, grid, kernel, p.x, normal, surface("kernel_summation"), 1.0, model.dx,
+                  p.scalar(std::string("delta_") + name), n);
+  return fallbacks;
+}
+
+} // namespace tensio

@@ -1,0 +1,219 @@
+#pragma once
+// The interface model of a scene resolved to the kernels' enums once, and the host functions
+// that pick the kernel instance for a runtime choice (the run's stages and the static-disk
+// analysis both call them, with the fields to write).
+#include "kernels/colour.hpp"
+#include "kernels/correction_matrix.hpp"
+#include "kernels/curvature.hpp"
+#include "kernels/detection.hpp"
+#include "kernels/normals.hpp"
+#include "kernels/surface_force.hpp"
+#include "scene/scene.hpp"
+
+#include <stdexcept>
+#include <string>
+
+namespace tensio {
+
+enum class DetectionMethod { kernel_summation, cover_vector, disk_sectors, combined, none };
+
+struct InterfaceModel {
+  DetectionMethod detection = DetectionMethod::none;
+  DetectionMethod combined_with = DetectionMethod::cover_vector;
+  normals::Scheme normals = normals::Scheme::color_gradient;
+  curvature::Formula curvature = curvature::Formula::morris;
+  surface_force::Delta delta = surface_force::Delta::gradient;
+  normals::Band band = normals::Band::filter;
+  double lambda = 1.0;
+  double threshold = 0.9;
+  double candidate_threshold = 0.97;
+  double half_angle = 0.0; // radians
+  double sector_radius = 0.0;
+  int sectors = 8;
+  double epsilon = 0.0; // 1/m
+  double sigma = 0.0;
+  double dx = 0.0;
+  // the minimum |det L| below which the correction matrix falls back to the identity
+  double min_det = 1e-3;
+};
+
+inline DetectionMethod detection_method(const std::string& name) {
+  if (name == "kernel_summation")
+    return DetectionMethod::kernel_summation;
+  if (name == "cover_vector")
+    return DetectionMethod::cover_vector;
+  if (name == "disk_sectors")
+    return DetectionMethod::disk_sectors;
+  if (name == "combined")
+    return DetectionMethod::combined;
+  return DetectionMethod::none;
+}
+
+inline normals::Scheme normal_scheme(const std::string& name) {
+  using S = normals::Scheme;
+  if (name == "color_gradient")
+    return S::color_gradient;
+  if (name == "color_gradient_corrected")
+    return S::color_gradient_corrected;
+  if (name == "russell")
+    return S::russell;
+  if (name == "ordoubadi")
+    return S::ordoubadi;
+  if (name == "cover_vector")
+    return S::cover_vector;
+  throw std::logic_error("unknown normal scheme " + name);
+}
+
+inline curvature::Formula curvature_formula(const std::string& name) {
+  if (name == "morris")
+    return curvature::Formula::morris;
+  if (name == "sirotkin")
+    return curvature::Formula::sirotkin;
+  if (name == "adami")
+    return curvature::Formula::adami;
+  throw std::logic_error("unknown curvature formula " + name);
+}
+
+inline surface_force::Delta delta_option(const std::string& name) {
+  if (name == "gradient")
+    return surface_force::Delta::gradient;
+  if (name == "inverse_dx")
+    return surface_force::Delta::inverse_dx;
+  if (name == "kernel")
+    return surface_force::Delta::kernel;
+  throw std::logic_error("unknown surface delta " + name);
+}
+
+inline normals::Band band_rule(const std::string& name) {
+  if (name == "transition")
+    return normals::Band::transition;
+  if (name == "surface")
+    return normals::Band::surface;
+  return normals::Band::filter;
+}
+
+// The detection parameters of a scene (used by every run, and by the static-disk analysis).
+inline InterfaceModel interface_parameters(const Scene& s) {
+  const SurfaceTension& t = s.surface_tension;
+  InterfaceModel m;
+  m.combined_with = detection_method(t.combined_with);
+  m.lambda = t.coefficient;
+  m.threshold = t.threshold;
+  m.candidate_threshold = t.candidate_threshold;
+  m.half_angle = 0.5 * t.cone_angle * smoothing::pi / 180.0;
+  m.sector_radius = t.sector_radius_over_rc * s.support_radius;
+  m.sectors = t.sectors;
+  m.epsilon = t.epsilon_dx / s.dx;
+  m.sigma = s.sigma;
+  m.dx = s.dx;
+  return m;
+}
+
+// The scene's interface model, resolved.
+inline InterfaceModel resolve_interface_model(const Scene& s) {
+  InterfaceModel m = interface_parameters(s);
+  const SurfaceTension& t = s.surface_tension;
+  if (!t.active())
+    return m;
+  m.detection = detection_method(t.detection);
+  m.normals = normal_scheme(t.normals);
+  m.curvature = curvature_formula(t.curvature);
+  m.delta = delta_option(t.delta);
+  m.band = band_rule(t.band);
+  return m;
+}
+
+// Surface flags by one method. cover receives b_i where the cover vector is computed.
+template <int Dim>
+void detect_surface(DetectionMethod method, const InterfaceModel& m, const CellGrid<Dim>& grid,
+                    const VectorField<Dim>& x, const ScalarField& colour,
+                    const IndexField& candidate, const IndexField& surface,
+                    const VectorField<Dim>& cover, int n) {
+  switch (method) {
+  case DetectionMethod::kernel_summation:
+    detection::kernel_summation(colour, m.threshold, surface, n);
+    break;
+  case DetectionMethod::cover_vector:
+    detection::cover_vector<Dim>(grid, x, m.half_angle, IndexField(), surface, cover, n);
+    break;
+  case DetectionMethod::disk_sectors:
+    detection::disk_sectors<Dim>(grid, x, m.sector_radius, m.sectors, IndexField(), surface, n);
+    break;
+  case DetectionMethod::combined:
+    detection::kernel_summation(colour, m.candidate_threshold, candidate, n);
+    if (m.combined_with == DetectionMethod::disk_sectors)
+      detection::disk_sectors<Dim>(grid, x, m.sector_radius, m.sectors, candidate, surface, n);
+    else
+      detection::cover_vector<Dim>(grid, x, m.half_angle, candidate, surface, cover, n);
+    break;
+  case DetectionMethod::none:
+    break;
+  }
+}
+
+template <int Dim, class Shape>
+void compute_normals(normals::Scheme scheme, const CellGrid<Dim>& grid,
+                     const smoothing::Kernel<Shape, Dim>& kernel, const normals::Inputs<Dim>& in,
+                     double epsilon, const normals::Outputs<Dim>& out, int n) {
+  using S = normals::Scheme;
+  switch (scheme) {
+  case S::color_gradient:
+    normals::interface_normals<S::color_gradient>(grid, kernel, in, epsilon, out, n);
+    break;
+  case S::color_gradient_corrected:
+    normals::interface_normals<S::color_gradient_corrected>(grid, kernel, in, epsilon, out, n);
+    break;
+  case S::russell:
+    normals::interface_normals<S::russell>(grid, kernel, in, epsilon, out, n);
+    break;
+  case S::ordoubadi:
+    normals::interface_normals<S::ordoubadi>(grid, kernel, in, epsilon, out, n);
+    break;
+  case S::cover_vector:
+    normals::interface_normals<S::cover_vector>(grid, kernel, in, epsilon, out, n);
+    break;
+  }
+}
+
+template <int Dim, class Shape>
+void compute_curvature(curvature::Formula formula, const CellGrid<Dim>& grid,
+                       const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
+                       const ScalarField& m, const ScalarField& rho, const VectorField<Dim>& nhat,
+                       const IndexField& in_band, const MatrixField<Dim>& inverse,
+                       const ScalarField& kappa, int n) {
+  using F = curvature::Formula;
+  switch (formula) {
+  case F::morris:
+    curvature::curvature<F::morris>(grid, kernel, x, m, rho, nhat, in_band, inverse, kappa, n);
+    break;
+  case F::sirotkin:
+    curvature::curvature<F::sirotkin>(grid, kernel, x, m, rho, nhat, in_band, inverse, kappa, n);
+    break;
+  case F::adami:
+    curvature::curvature<F::adami>(grid, kernel, x, m, rho, nhat, in_band, inverse, kappa, n);
+    break;
+  }
+}
+
+template <int Dim, class Shape>
+void compute_delta(surface_force::Delta option, const CellGrid<Dim>& grid,
+                   const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
+                   const VectorField<Dim>& normal, const IndexField& surface, double lambda,
+                   double dx, const ScalarField& delta, int n) {
+  using D = surface_force::Delta;
+  switch (option) {
+  case D::gradient:
+    surface_force::surface_delta<D::gradient>(grid, kernel, x, normal, surface, lambda, dx, delta,
+                                              n);
+    break;
+  case D::inverse_dx:
+    surface_force::surface_delta<D::inverse_dx>(grid, kernel, x, normal, surface, lambda, dx, delta,
+                                                n);
+    break;
+  case D::kernel:
+    surface_force::surface_delta<D::kernel>(grid, kernel, x, normal, surface, lambda, dx, delta, n);
+    break;
+  }
+}
+
+} // namespace tensio

@@ -1,0 +1,386 @@
+// The interface models pinned by exact properties: the corrected gradient, detection on a
+// lattice disk (with and without an interior hole), curvature with prescribed normals and the
+// sign convention, the kernel delta across a flat surface, Ordoubadi images on a flat surface.
+#include "core/host_fields.hpp"
+#include "core/interface_stages.hpp"
+#include "core/neighbor_grid.hpp"
+#include "scene/initial_state.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace tensio;
+using Spiky = smoothing::Spiky3;
+
+// Lattice particles of a scene, binned, with m = rho0 dx^d and rho = rho0.
+template <int Dim>
+struct Body {
+  Scene scene;
+  Particles<Dim> p;
+  smoothing::Kernel<Spiky, Dim> kernel;
+  NeighborGrid<Dim> grid;
+  InterfaceModel model;
+
+  static Vec<Dim> corner(const Scene& s, bool upper) {
+    Vec<Dim> v;
+    for (int d = 0; d < Dim; ++d)
+      v[d] = upper ? s.domain_max[d] : s.domain_min[d];
+    return v;
+  }
+  explicit Body(const Scene& s)
+      : scene(s), kernel(s.h), grid(corner(s, false), corner(s, true), s.support_radius),
+        model(interface_parameters(s)) {
+    const InitialState initial = make_initial_state(s);
+    p.allocate_state(initial.count);
+    from_host(HostField{"x", Dim, false, initial.x, {}}, p.x);
+    Kokkos::deep_copy(p.m, s.rho0 * std::pow(s.dx, Dim));
+    Kokkos::deep_copy(p.rho, s.rho0);
+    const auto id = p.id;
+    Kokkos::parallel_for(
+        "test::ids", each_particle(p.n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
+    grid.bin(p);
+    p.allocate_derived({{"colour", FieldKind::scalar},
+                        {"surface", FieldKind::index},
+                        {"candidate", FieldKind::index},
+                        {"cover", FieldKind::vector},
+                        {"correction", FieldKind::matrix},
+                        {"normal", FieldKind::vector},
+                        {"nhat", FieldKind::vector},
+                        {"band", FieldKind::index},
+                        {"curvature", FieldKind::scalar},
+                        {"delta", FieldKind::scalar}});
+    colour::smoothed_colour(grid.grid(), kernel, p.x, p.m, p.rho, p.scalar("colour"), p.n);
+  }
+  std::vector<double> positions() { return to_host("x", p.x).real; }
+  std::vector<int> detect(DetectionMethod method) {
+    detect_surface<Dim>(method, model, grid.grid(), p.x, p.scalar("colour"), p.index("candidate"),
+                        p.index("surface"), p.vector("cover"), p.n);
+    return to_host("surface", p.index("surface")).integer;
+  }
+  void correct() {
+    EXPECT_EQ(correction::inverse_correction_matrix(grid.grid(), kernel, p.x, p.m, p.rho,
+                                                    p.matrix("correction"), model.min_det, p.n),
+              0);
+  }
+  void normals(normals::Scheme scheme, double epsilon) {
+    compute_normals(scheme, grid.grid(), kernel,
+                    normals::Inputs<Dim>{p.x, p.m, p.rho, p.scalar("colour"),
+                                         p.matrix("correction"), p.index("surface"),
+                                         p.vector("cover")},
+                    epsilon, {p.vector("normal"), p.vector("nhat")}, p.n);
+  }
+};
+
+std::string disk_scene(int dim, double radius, double dx, double support,
+                       double hole_radius = 0.0) {
+  std::ostringstream s;
+  s << "[case]\ndimension = " << dim << "\nreference = \"static_disk\"\n[geometry]\nshape = \""
+    << (dim == 2 ? "disk" : "sphere") << "\"\nradius = " << radius << "\ndx = " << dx << "\n";
+  if (hole_radius > 0.0)
+    s << "hole_radius = " << hole_radius << "\n";
+  s << "[kernel]\nsupport_over_dx = " << support << "\n[run]\nintegrate = false\n";
+  return s.str();
+}
+
+double radius_of(const std::vector<double>& x, int i, int dim) {
+  double r2 = 0.0;
+  for (int d = 0; d < dim; ++d)
+    r2 += x[static_cast<std::size_t>(i) * dim + d] * x[static_cast<std::size_t>(i) * dim + d];
+  return std::sqrt(r2);
+}
+
+// sum_j V_j (f_j - f_i) L_i^-1 grad W_ij = g for f = a + g . r, at every particle: the
+// corrected colour gradient of a linear "colour" with no filter.
+template <int Dim>
+void expect_exact_corrected_gradient(double support) {
+  Body<Dim> body(test::scene_from_text("linear", disk_scene(Dim, 1.2e-3, 1e-4, support)));
+  auto& p = body.p;
+  const double g[3] = {3.0e3, -1.7e3, 0.9e3}, a = 0.25;
+  const auto x = p.x;
+  const auto f = p.scalar("colour");
+  Kokkos::parallel_for(
+      "test::linear_field", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
+        double v = a;
+        for (int d = 0; d < Dim; ++d)
+          v += g[d] * x(i, d);
+        f(i) = v;
+      });
+  body.correct();
+  body.normals(normals::Scheme::color_gradient_corrected, 0.0);
+  const auto n = to_host("normal", p.vector("normal")).real;
+  double scale = 0.0;
+  for (int d = 0; d < Dim; ++d)
+    scale += g[d] * g[d];
+  scale = std::sqrt(scale);
+  for (int i = 0; i < p.n; ++i)
+    for (int d = 0; d < Dim; ++d)
+      ASSERT_NEAR(n[static_cast<std::size_t>(i) * Dim + d], g[d], 1e-10 * scale)
+          << "particle " << i << ", component " << d;
+}
+
+TEST(CorrectionMatrix, LinearFieldGradientIsExactEverywhere2D) {
+  expect_exact_corrected_gradient<2>(3.0);
+  expect_exact_corrected_gradient<2>(4.5);
+}
+TEST(CorrectionMatrix, LinearFieldGradientIsExactEverywhere3D) {
+  expect_exact_corrected_gradient<3>(3.0);
+}
+
+// Every method flags the outer ring of the lattice disk (the particles with a face neighbour
+// site outside the disk) and nothing deeper than r_c. (Kernel summation at r_c = 3 dx leaves the
+// particles whose only empty neighbour site is diagonal: their colour is 0.99, above 0.9,
+// because the bulk colour of spiky3 on the lattice is 1.08.)
+template <int Dim>
+void expect_outer_ring(double support) {
+  const double R = Dim == 2 ? 3e-3 : 1.2e-3, dx = 1e-4;
+  Body<Dim> body(test::scene_from_text("ring", disk_scene(Dim, R, dx, support)));
+  const auto x = body.positions();
+  std::vector<bool> ring(body.p.n);
+  for (int i = 0; i < body.p.n; ++i)
+    for (int d = 0; d < Dim; ++d) {
+      // the face neighbour site outward along d (positions are (k + 1/2) dx)
+      double r2 = 0.0;
+      for (int c = 0; c < Dim; ++c) {
+        double u = x[static_cast<std::size_t>(i) * Dim + c];
+        if (c == d)
+          u += u > 0.0 ? dx : -dx;
+        r2 += u * u;
+      }
+      ring[i] = ring[i] || r2 >= R * R;
+    }
+  for (auto method : {DetectionMethod::kernel_summation, DetectionMethod::cover_vector,
+                      DetectionMethod::disk_sectors, DetectionMethod::combined}) {
+    const auto surface = body.detect(method);
+    int outer = 0;
+    for (int i = 0; i < body.p.n; ++i) {
+      const double r = radius_of(x, i, Dim);
+      if (ring[i]) {
+        ++outer;
+        EXPECT_EQ(surface[i], 1) << "method " << static_cast<int>(method) << ", r/R " << r / R;
+      }
+      if (r < R - support * dx) {
+        EXPECT_EQ(surface[i], 0) << "method " << static_cast<int>(method) << ", r/R " << r / R;
+      }
+    }
+    EXPECT_GT(outer, 10);
+  }
+}
+
+TEST(Detection, EveryMethodFlagsTheOuterRing2D) {
+  expect_outer_ring<2>(3.0);
+  expect_outer_ring<2>(4.5);
+}
+TEST(Detection, EveryMethodFlagsTheOuterRing3D) {
+  expect_outer_ring<3>(3.0);
+}
+
+// Surface flags within 1.5 mm of the centre of a 3 mm disk with a hole of hole_dx * dx.
+std::vector<int> flags_near_hole(double support, double hole_dx) {
+  Body<2> body(test::scene_from_text("hole", disk_scene(2, 3e-3, 1e-4, support, hole_dx * 1e-4)));
+  const auto x = body.positions();
+  std::vector<int> counts;
+  for (auto method : {DetectionMethod::kernel_summation, DetectionMethod::cover_vector,
+                      DetectionMethod::disk_sectors}) {
+    const auto surface = body.detect(method);
+    int near = 0;
+    for (int i = 0; i < body.p.n; ++i)
+      near += radius_of(x, i, 2) < 1.5e-3 && surface[i] == 1;
+    counts.push_back(near);
+  }
+  return counts;
+}
+
+// The paper's figure 1: kernel summation flags an interior cavity as free surface, the cover
+// vector and the disk sectors do not. That holds at r_c = 4.5 dx for a hole of 4 particles. At
+// r_c = 3 dx it is the other way round: the bulk colour of spiky3 on the lattice is 1.08, so the
+// hole's neighbours keep c > 0.9, while the far side of the hole lies 3 dx = r_c away, outside
+// the support, so cones and sectors towards the hole are empty.
+TEST(Detection, InteriorHoleOfFourParticles) {
+  const auto wide = flags_near_hole(4.5, 0.8);
+  EXPECT_GT(wide[0], 0) << "kernel summation flags the hole at r_c = 4.5 dx";
+  EXPECT_EQ(wide[1], 0) << "cover vector ignores the hole at r_c = 4.5 dx";
+  EXPECT_EQ(wide[2], 0) << "disk sectors ignore the hole at r_c = 4.5 dx";
+  const auto narrow = flags_near_hole(3.0, 0.8);
+  EXPECT_EQ(narrow[0], 0) << "kernel summation misses the hole at r_c = 3 dx";
+  EXPECT_GT(narrow[1], 0) << "cover vector flags the hole at r_c = 3 dx";
+  EXPECT_GT(narrow[2], 0) << "disk sectors flag the hole at r_c = 3 dx";
+  // a hole wider than the support is a free surface for every method
+  for (int count : flags_near_hole(3.0, 2.2))
+    EXPECT_GE(count, 12);
+}
+
+// Prescribed outward normals on a large disk (R = 100 dx): in the bulk every formula gives
+// 1/r. Sirotkin's and Adami's are consistent on the lattice at any support; Morris's
+// normalisation sum_j V_j W_ij is itself a lattice sum (1.08 for spiky3 at h = dx), so it is
+// consistent only once the support holds enough neighbours: measured bias 11 % at r_c = 3 dx,
+// 1.5 % at 6 dx; at 9 dx it is within 1 %.
+double bulk_curvature_error(curvature::Formula formula, double support) {
+  const double R = 1e-2, dx = 1e-4;
+  Body<2> body(test::scene_from_text("bulk", disk_scene(2, R, dx, support)));
+  auto& p = body.p;
+  const auto x = p.x;
+  const auto nhat = p.vector("nhat");
+  const auto band = p.index("band");
+  Kokkos::parallel_for(
+      "test::prescribed", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
+        const double r = compat::sqrt(x(i, 0) * x(i, 0) + x(i, 1) * x(i, 1));
+        nhat(i, 0) = x(i, 0) / r;
+        nhat(i, 1) = x(i, 1) / r;
+        band(i) = 1;
+      });
+  body.correct();
+  compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.m, p.rho, nhat, band,
+                    p.matrix("correction"), p.scalar("curvature"), p.n);
+  const auto k = to_host("curvature", p.scalar("curvature")).real;
+  const auto xs = body.positions();
+  double worst = 0.0;
+  for (int i = 0; i < p.n; ++i) {
+    const double r = radius_of(xs, i, 2);
+    if (r > 0.5 * R && r < 0.8 * R) {
+      EXPECT_GT(k[i], 0.0) << "kappa > 0 on a convex drop";
+      worst = std::max(worst, std::fabs(k[i] * r - 1.0));
+    }
+  }
+  return worst;
+}
+
+TEST(Curvature, PrescribedNormalsGiveOneOverRInTheBulk) {
+  using F = curvature::Formula;
+  for (double support : {3.0, 4.5, 9.0}) {
+    EXPECT_LT(bulk_curvature_error(F::sirotkin, support), 0.01) << "r_c/dx " << support;
+    EXPECT_LT(bulk_curvature_error(F::adami, support), 0.01) << "r_c/dx " << support;
+  }
+  EXPECT_LT(bulk_curvature_error(F::morris, 9.0), 0.01);
+  EXPECT_GT(bulk_curvature_error(F::morris, 3.0), 0.05) << "the documented bias at 3 dx";
+}
+
+// The CSF force points into the liquid on a convex drop (f = -sigma kappa nhat delta): at every
+// surface particle with prescribed normals, and in total with computed (corrected) normals,
+// whose curvature at r_c = 3 dx is noisy enough to change sign at a few lattice corners.
+TEST(SurfaceForce, PointsIntoTheDrop) {
+  Body<2> body(test::scene_from_text("force", disk_scene(2, 2e-3, 1e-4, 3.0)));
+  auto& p = body.p;
+  const auto surface = body.detect(DetectionMethod::kernel_summation);
+  body.correct();
+  const auto x = body.positions();
+  const auto radial_force = [&](bool prescribed) {
+    if (prescribed) {
+      const auto xv = p.x;
+      const auto nhat = p.vector("nhat");
+      const auto normal = p.vector("normal");
+      Kokkos::parallel_for(
+          "test::prescribed", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
+            const double r = compat::sqrt(xv(i, 0) * xv(i, 0) + xv(i, 1) * xv(i, 1));
+            for (int d = 0; d < 2; ++d) {
+              nhat(i, d) = xv(i, d) / r;
+              normal(i, d) = -nhat(i, d) / 1e-4;
+            }
+          });
+    } else {
+      body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
+    }
+    normals::band<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
+                     normals::Band::surface, p.index("band"), p.n);
+    compute_curvature(curvature::Formula::sirotkin, body.grid.grid(), body.kernel, p.x, p.m, p.rho,
+                      p.vector("nhat"), p.index("band"), p.matrix("correction"),
+                      p.scalar("curvature"), p.n);
+    compute_delta(surface_force::Delta::inverse_dx, body.grid.grid(), body.kernel, p.x,
+                  p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
+    Kokkos::deep_copy(p.a, 0.0);
+    surface_force::add_csf_acceleration<2>(0.072, p.scalar("curvature"), p.vector("nhat"),
+                                           p.scalar("delta"), p.index("band"), p.rho, p.a, p.n);
+    const auto a = to_host("a", p.a).real;
+    std::vector<double> radial;
+    for (int i = 0; i < p.n; ++i)
+      if (surface[i])
+        radial.push_back(a[2 * i] * x[2 * i] + a[2 * i + 1] * x[2 * i + 1]);
+    return radial;
+  };
+  const auto prescribed = radial_force(true);
+  EXPECT_EQ(prescribed.size(),
+            static_cast<std::size_t>(std::count(surface.begin(), surface.end(), 1)));
+  for (double f : prescribed)
+    EXPECT_LT(f, 0.0) << "every surface particle is pushed inwards";
+  double total = 0.0;
+  for (double f : radial_force(false))
+    total += f;
+  EXPECT_LT(total, 0.0);
+}
+
+// A flat free surface: the top of a 6 mm x 3 mm rectangle.
+std::string slab_scene(double support) {
+  std::ostringstream s;
+  s << "[geometry]\nshape = \"rectangle\"\nsize = [6.0e-3, 3.0e-3]\ndx = 1.0e-4\n"
+    << "[kernel]\nsupport_over_dx = " << support << "\n[run]\nt_end = 1.0\n";
+  return s.str();
+}
+
+// The kernel delta with lambda = 1 across a flat interface: along the normal through the middle
+// of the top surface, delta is symmetric about the surface row, so its integral over both sides
+// is 2 sum_(k >= 0) delta_k dx - delta_0 dx over the liquid rows k. That is the lattice sum of
+// the kernel, sum_j dx^2 W_ij, i.e. the bulk colour: 1.081 at r_c = 3 dx, 1.024 at 4.5 dx,
+// 1.010 at 6 dx for spiky3. So the integral is 1 to 2 % from r_c = 6 dx on, and 8 % high at the
+// paper's 3 dx (reported, not hidden).
+TEST(SurfaceDelta, KernelDeltaIntegratesToOneAcrossAFlatSurface) {
+  for (double support : {3.0, 4.5, 6.0}) {
+    Body<2> body(test::scene_from_text("slab", slab_scene(support)));
+    auto& p = body.p;
+    body.detect(DetectionMethod::cover_vector);
+    compute_delta(surface_force::Delta::kernel, body.grid.grid(), body.kernel, p.x,
+                  p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
+    const auto delta = to_host("delta", p.scalar("delta")).real;
+    const auto colour = to_host("colour", p.scalar("colour")).real;
+    const auto x = body.positions();
+    double top = -1.0;
+    for (int i = 0; i < p.n; ++i)
+      top = std::max(top, x[2 * i + 1]);
+    double liquid = 0.0, surface_row = 0.0, bulk_colour = 0.0;
+    for (int i = 0; i < p.n; ++i) {
+      if (std::fabs(x[2 * i] - 0.5e-4) < 1e-9 && x[2 * i + 1] > top - 1e-3) {
+        // the column at x = dx / 2, within 1 mm of the top (the bottom is a surface too)
+        liquid += delta[i] * 1e-4;
+        if (std::fabs(x[2 * i + 1] - top) < 1e-9)
+          surface_row = delta[i] * 1e-4;
+      }
+      if (std::fabs(x[2 * i]) < 1e-4 && std::fabs(x[2 * i + 1]) < 1e-4)
+        bulk_colour = colour[i];
+    }
+    const double integral = 2.0 * liquid - surface_row;
+    EXPECT_NEAR(integral, bulk_colour, 1e-12) << "r_c/dx " << support;
+    if (support >= 6.0) {
+      EXPECT_NEAR(integral, 1.0, 0.02) << "r_c/dx " << support;
+    }
+  }
+}
+
+// Ordoubadi's images on a flat surface: the normals agree with the corrected colour gradient's
+// to 1 degree on the surface particles away from the corners.
+TEST(Normals, OrdoubadiImagesAgreeWithCorrectedNormalsOnAFlatSurface) {
+  Body<2> body(test::scene_from_text("flat", slab_scene(3.0)));
+  auto& p = body.p;
+  const auto surface = body.detect(DetectionMethod::kernel_summation);
+  body.correct();
+  body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
+  const auto corrected = to_host("nhat", p.vector("nhat")).real;
+  body.normals(normals::Scheme::ordoubadi, body.model.epsilon);
+  const auto images = to_host("nhat", p.vector("nhat")).real;
+  const auto x = body.positions();
+  int compared = 0;
+  for (int i = 0; i < p.n; ++i) {
+    if (!surface[i] || std::fabs(x[2 * i]) > 2.0e-3 || x[2 * i + 1] < 1.0e-3)
+      continue; // the top surface, more than 1 mm from the corners
+    const double cosine =
+        corrected[2 * i] * images[2 * i] + corrected[2 * i + 1] * images[2 * i + 1];
+    EXPECT_GT(cosine, std::cos(M_PI / 180.0)) << "x = " << x[2 * i];
+    EXPECT_GT(images[2 * i + 1], 0.99) << "outward is +y";
+    ++compared;
+  }
+  EXPECT_GT(compared, 20);
+}
+
+} // namespace
