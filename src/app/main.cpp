@@ -64,7 +64,8 @@ Prepared prepare(const std::string& file, const std::vector<std::string>& overri
   p.initial = tensio::make_initial_state(p.scene);
   if (p.initial.count == 0)
     throw tensio::SceneError({file + ": geometry.dx: the shape holds no particle at this spacing"});
-  p.c0 = tensio::sound_speed(p.scene, p.initial.max_speed);
+  if (p.scene.integrate)
+    p.c0 = tensio::sound_speed(p.scene, p.initial.max_speed);
   p.plan = tensio::make_plan(p.scene);
   return p;
 }

@@ -41,6 +41,12 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
                  {"support_radius", s.support_radius},
                  {"support_over_dx", s.support_over_dx}};
   j["dx"] = s.dx;
+  const std::vector<double> centre(s.center.begin(), s.center.begin() + s.dimension);
+  j["geometry"] = {{"shape", s.shape}, {"center", centre}};
+  if (s.shape == "disk" || s.shape == "sphere")
+    j["geometry"]["radius"] = s.radius;
+  else
+    j["geometry"]["size"] = std::vector<double>(s.size.begin(), s.size.begin() + s.dimension);
   j["c0"] = run.c0;
   j["particles"] = run.particles;
   j["steps"] = run.steps;
