@@ -67,6 +67,7 @@ void disk_sectors(const CellGrid<Dim>& grid, const VectorField<Dim>& x, double r
           surface(i) = 0;
           return;
         }
+        const int sector_count = count;  // captured here, not inside if constexpr
         unsigned long long occupied = 0; // one bit per sector (at most 64)
         for_each_neighbor(
             grid, x, i, load<Dim>(x, i), [&](const int, const Vec<Dim>& rij, const double r) {
@@ -99,7 +100,7 @@ void disk_sectors(const CellGrid<Dim>& grid, const VectorField<Dim>& x, double r
               }
               occupied |= 1ull << sector;
             });
-        const unsigned long long full = count == 64 ? ~0ull : (1ull << count) - 1ull;
+        const unsigned long long full = sector_count == 64 ? ~0ull : (1ull << sector_count) - 1ull;
         surface(i) = occupied == full ? 0 : 1;
       });
 }

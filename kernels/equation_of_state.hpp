@@ -1,6 +1,8 @@
 #pragma once
 // Tait equation of state without background pressure (methods.md, "Fluid model"):
-//   p = rho0 c0^2 / gamma [ (rho / rho0)^gamma - 1 ].
+//   p = rho0 c0^2 / gamma [ (rho / rho0)^gamma - 1 ],
+// optionally floored at p_min (0: a liquid that sustains no tension, which keeps stretched
+// free-surface particles from the tensile instability).
 #include "kernels/compat.hpp"
 #include "kernels/fields.hpp"
 
@@ -10,8 +12,10 @@ struct Tait {
   double rho0 = 1000.0;
   double c0 = 10.0;
   double gamma = 7.0;
+  double p_min = -1e300; // no floor
   KOKKOS_INLINE_FUNCTION double pressure(double rho) const {
-    return rho0 * c0 * c0 / gamma * (compat::pow(rho / rho0, gamma) - 1.0);
+    const double p = rho0 * c0 * c0 / gamma * (compat::pow(rho / rho0, gamma) - 1.0);
+    return p > p_min ? p : p_min;
   }
 };
 

@@ -31,6 +31,11 @@ add_library(tensio_core STATIC
   app/summary.cpp
   core/host_fields.cpp
   core/metrics.cpp
+  references/free_fall.cpp
+  references/laplace.cpp
+  references/oscillation.cpp
+  references/reference.cpp
+  references/static_disk.cpp
   core/stage_times.cpp
   io/checkpoint.cpp
   io/hdf5_file.cpp

@@ -91,8 +91,10 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     last_row_step = sim.steps();
     const Observation o =
         detail::observe(sim.totals(), sim.steps(), sim.time(), sim.last_dt(), sim.last_dt_limit());
-    metrics.observe(o);
-    return o;
+    if (!metrics.needs_fields())
+      return metrics.observe(o, nullptr);
+    const HostFields fields = sim.output_fields();
+    return metrics.observe(o, &fields);
   };
   const auto due = [&](double& next, double interval) {
     if (sim.time() < next)
@@ -126,17 +128,15 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   };
 
   if (!scene.integrate) {
-    csv << metrics.csv_row(observe_now()) << "\n";
+    csv << observe_now() << "\n";
     write_snapshot();
-    if (scene.reference == "static_disk")
-      metrics.analyse_static_disk(sim.output_fields());
   } else if (!restarting) {
     if (due(next_diagnostics, scene.diagnostics_interval))
-      csv << metrics.csv_row(observe_now()) << "\n";
+      csv << observe_now() << "\n";
     if (due(next_output, scene.output_interval))
       write_snapshot();
   } else {
-    metrics.observe(detail::observe(sim.totals(), sim.steps(), sim.time(), 0.0, "restart"));
+    metrics.resume(earlier_rows);
   }
 
   const long first_step = sim.steps();
@@ -149,7 +149,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     if (sim.failure().failed)
       break;
     if (due(next_diagnostics, scene.diagnostics_interval))
-      csv << metrics.csv_row(observe_now()) << "\n";
+      csv << observe_now() << "\n";
     if (due(next_output, scene.output_interval)) {
       write_snapshot();
       last_snapshot_step = sim.steps();
@@ -163,7 +163,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   const bool failed = sim.failure().failed;
   if (!failed && scene.integrate) {
     if (last_row_step != sim.steps())
-      csv << metrics.csv_row(observe_now()) << "\n";
+      csv << observe_now() << "\n";
     if (last_snapshot_step != sim.steps())
       write_snapshot();
     write_checkpoint_now();
@@ -186,7 +186,9 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   record.failure = sim.failure();
   record.restarted_from = options.restart;
   record.stage_times = &sim.stage_times();
-  write_json((dir / "summary.json").string(), make_summary(scene, plan, record, metrics));
+  const HostFields final_fields = metrics.needs_fields() ? sim.output_fields() : HostFields();
+  write_json((dir / "summary.json").string(),
+             make_summary(scene, plan, record, metrics.summary(&final_fields)));
 
   if (failed) {
     const auto& f = sim.failure();

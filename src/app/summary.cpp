@@ -29,7 +29,7 @@ nlohmann::json execution_json() {
 }
 
 nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& run,
-                            const Metrics& metrics) {
+                            const nlohmann::json& metrics) {
   nlohmann::json j;
   j["case"] = s.name;
   j["description"] = s.description;
@@ -72,7 +72,7 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
                     {"position", run.failure.position}};
   if (!run.restarted_from.empty())
     j["restarted_from"] = run.restarted_from;
-  j["metrics"] = metrics.summary();
+  j["metrics"] = metrics;
   return j;
 }
 

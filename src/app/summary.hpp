@@ -1,7 +1,6 @@
 #pragma once
 // summary.json: what ran (case, plan, backend, threads), how long (wall and per-stage seconds),
 // how it ended (status, and where an unstable run stopped) and what it measured (metrics).
-#include "core/metrics.hpp"
 #include "core/plan.hpp"
 #include "core/simulation.hpp"
 #include "scene/scene.hpp"
@@ -28,7 +27,7 @@ struct RunRecord {
 
 nlohmann::json plan_json(const Plan& plan);
 nlohmann::json make_summary(const Scene& scene, const Plan& plan, const RunRecord& run,
-                            const Metrics& metrics);
+                            const nlohmann::json& metrics);
 // Backend and threads as Kokkos reports them.
 nlohmann::json execution_json();
 void write_json(const std::string& path, const nlohmann::json& j);

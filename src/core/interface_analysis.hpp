@@ -82,9 +82,9 @@ int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, 
   }
   using D = surface_force::Delta;
   const auto& normal = p.vector("normal_color_gradient_corrected");
-  for (const auto& [option, name] : {std::pair<D, const char*>{D::gradient, "gradient"},
-                                     {D::inverse_dx, "inverse_dx"},
-                                     {D::kernel, "kernel"}})
+  const std::pair<D, const char*> deltas[] = {
+      {D::gradient, "gradient"}, {D::inverse_dx, "inverse_dx"}, {D::kernel, "kernel"}};
+  for (const auto& [option, name] : deltas)
     compute_delta(option, grid, kernel, p.x, normal, surface("kernel_summation"), 1.0, model.dx,
                   p.scalar(std::string("delta_") + name), n);
   return fallbacks;

@@ -1,54 +1,37 @@
 #pragma once
-// Case metrics: what a run measures against its analytic reference (case.reference), from the
-// time series of observations that diagnostics.csv also holds.
-#include "core/host_fields.hpp"
-#include "scene/scene.hpp"
+// A run's measurements: the time series of observations that diagnostics.csv holds, with the
+// case reference's own columns, and the metrics of summary.json.
+#include "references/reference.hpp"
 
 #include <nlohmann/json.hpp>
 
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace tensio {
 
-// The liquid as a whole at one time.
-struct Observation {
-  long step = 0;
-  double time = 0.0;
-  double dt = 0.0;
-  std::string dt_limit;
-  double mass = 0.0;
-  double kinetic_energy = 0.0;
-  double max_speed = 0.0;
-  Vec3 center_of_mass{};
-  Vec3 lower{}, upper{};
-};
-
 class Metrics {
 public:
-  explicit Metrics(const Scene& scene) : scene_(scene) {}
+  explicit Metrics(const Scene& scene);
 
-  // The CSV header and one row for an observation (the case's own columns last).
+  // Whether observe() and finish() need the particle fields on the host.
+  bool needs_fields() const { return reference_->needs_fields(); }
   std::string csv_header() const;
-  std::string csv_row(const Observation& o) const;
-  void observe(const Observation& o);
-  // The static disk: detection counts, normal angles and curvature errors from the fields of
-  // the interface analysis (metrics.detection, .normals, .curvature_prescribed,
-  // .curvature_computed).
-  void analyse_static_disk(const HostFields& fields);
+  // Records an observation (with the reference's values) and returns its CSV row.
+  std::string observe(Observation o, const HostFields* fields);
+  // Continues the series of an earlier run from its diagnostics.csv rows (header included).
+  void resume(const std::string& csv_rows);
+  // metrics.* of summary.json, with the final fields when the reference needs them.
+  nlohmann::json summary(const HostFields* final_fields) const;
   // A diagnostic value of the run (e.g. correction-matrix fallbacks), reported with the metrics.
   void record(const std::string& name, double value) { recorded_[name] = value; }
-  // metrics.* of summary.json
-  nlohmann::json summary() const;
 
 private:
-  std::vector<std::string> case_columns() const;
-  std::vector<double> case_values(const Observation& o) const;
-
   const Scene& scene_;
+  std::unique_ptr<CaseReference> reference_;
   std::vector<Observation> series_;
   nlohmann::json recorded_ = nlohmann::json::object();
-  nlohmann::json static_disk_ = nlohmann::json::object();
 };
 
 } // namespace tensio

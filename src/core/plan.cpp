@@ -121,7 +121,7 @@ Plan make_plan(const Scene& s) {
     terms += ", gravity";
   const Stage binning{StageId::binning, "binning", "cells of r_c, stable sort"};
   std::ostringstream tait;
-  tait << "Tait, gamma " << s.gamma;
+  tait << "Tait, gamma " << s.gamma << (s.negative_pressure ? "" : ", p >= 0");
   const Stage eos{StageId::equation_of_state, "equation_of_state", tait.str()};
   const Stage momentum{StageId::momentum, "momentum", terms};
   plan.setup = {binning};

@@ -373,6 +373,7 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
   s.c0_from_rule = !r.has("fluid.c0");
   s.c0 = r.number_or("fluid.c0", 0.0);
   s.gamma = r.number_or("fluid.gamma", 7.0);
+  s.negative_pressure = r.boolean_or("fluid.negative_pressure", true);
   s.u_ref = r.number_or("fluid.u_ref", 0.0);
   s.l_ref = r.number_or("fluid.l_ref", 0.0);
   if (!s.c0_from_rule && (r.has("fluid.u_ref") || r.has("fluid.l_ref")))
@@ -448,8 +449,9 @@ void read_motion_and_run(Reader& r, Scene& s) {
 
 // The paper's Table 1 (methods.md, step 5): A = corrected normals + Sirotkin curvature +
 // gradient delta (lambda 3) on the transition band; B = the same on surface particles only with
-// lambda / dx (lambda 6.5); C = cover-vector normals + Morris curvature on surface particles
-// only, with the delta of B.
+// lambda / dx (the paper's lambda 6.5); C = cover-vector normals + Morris curvature on surface
+// particles only with lambda / dx, for which the paper gives no lambda: 1, Ehigiamusoe's 1/dx,
+// the value that integrates to one across the single layer.
 void apply_preset(SurfaceTension& t) {
   if (t.method == "A") {
     t = {t.method,   "kernel_summation", "color_gradient_corrected",
@@ -460,7 +462,7 @@ void apply_preset(SurfaceTension& t) {
          "sirotkin", "inverse_dx",       "surface",
          6.5};
   } else if (t.method == "C") {
-    t = {t.method, "cover_vector", "cover_vector", "morris", "inverse_dx", "surface", 6.5};
+    t = {t.method, "cover_vector", "cover_vector", "morris", "inverse_dx", "surface", 1.0};
   }
 }
 
@@ -514,6 +516,9 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.sectors = static_cast<int>(r.integer_or("detection.sectors", 8));
   t.combined_with = r.string_or("detection.combined_with", "cover_vector");
   t.epsilon_dx = r.number_or("normals.epsilon_dx", 0.01);
+  if ((s.reference == "laplace" || s.reference == "oscillating_drop") && !t.active())
+    r.fail_pair("case.reference", "surface_tension.method",
+                "the " + s.reference + " reference measures a surface-tension method");
   if (!t.active())
     return;
 

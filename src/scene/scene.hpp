@@ -66,6 +66,7 @@ struct Scene {
   double c0 = 0.0; // after the rule when the scene gives none
   bool c0_from_rule = true;
   double gamma = 7.0;
+  bool negative_pressure = true; // false: the EOS floors p at 0
   double u_ref = 0.0;
   double l_ref = 0.0;
 

@@ -42,12 +42,16 @@ std::vector<KeySpec> make_keys() {
           "Name of the case in outputs and reports."),
       key("case.description", T::string, "", "\"\"", "One line on what the case shows."),
       with_choices(key("case.dimension", T::integer, "", "2", "Spatial dimension."), {"2", "3"}),
-      with_choices(key("case.reference", T::string, "", "\"none\"",
-                       "Analytic reference the run's metrics are measured against: `free_fall` "
-                       "(centre of mass against x0 + v0 t + g t^2/2), `rest` (a liquid that must "
-                       "stay at rest: largest speed and kinetic energy), `static_disk` (every "
-                       "interface model on a disk or sphere without time integration)."),
-                   {"none", "free_fall", "rest", "static_disk"}),
+      with_choices(
+          key("case.reference", T::string, "", "\"none\"",
+              "Analytic reference the run's metrics are measured against: `free_fall` "
+              "(centre of mass against x0 + v0 t + g t^2/2), `rest` (a liquid that must "
+              "stay at rest: largest speed and kinetic energy), `laplace` (inside pressure "
+              "against sigma (d-1)/R of the shape's area, circularity), "
+              "`oscillating_drop` (period of the y-extent against eq. 24, decay), "
+              "`static_disk` (every interface model on a disk or sphere without time "
+              "integration)."),
+          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere` or `box` in "
@@ -80,6 +84,9 @@ std::vector<KeySpec> make_keys() {
                   "l_ref)), sqrt(|g| l_ref))."),
               above(0.0)),
       bounded(key("fluid.gamma", T::number, "", "7", "Tait exponent."), above(0.0)),
+      key("fluid.negative_pressure", T::boolean, "", "true",
+          "false floors the pressure at 0: the liquid sustains no tension (tensile instability "
+          "at stretched free surfaces)."),
       bounded(key("fluid.u_ref", T::number, "m/s", "largest initial speed",
                   "Reference speed for the c0 rule."),
               at_least(0.0)),
@@ -153,7 +160,7 @@ std::vector<KeySpec> make_keys() {
                        "normal and a surface particle within r_c), `surface` (surface particles "
                        "only), `filter` (every particle with |n| > epsilon)."),
                    {"transition", "surface", "filter"}),
-      bounded(key("surface_tension.coefficient", T::number, "", "A: 3, B and C: 6.5, custom: 1",
+      bounded(key("surface_tension.coefficient", T::number, "", "A: 3, B: 6.5, C: 1, custom: 1",
                   "lambda of the surface delta."),
               above(0.0)),
       key("surface_tension.allow_correction_matrix", T::boolean, "", "true",

@@ -1,0 +1,47 @@
+#include "references/reference.hpp"
+
+#include "references/free_fall.hpp"
+#include "references/laplace.hpp"
+#include "references/oscillation.hpp"
+#include "references/static_disk.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tensio {
+
+std::unique_ptr<CaseReference> make_reference(const Scene& s) {
+  if (s.reference == "free_fall")
+    return std::make_unique<FreeFall>(s);
+  if (s.reference == "static_disk")
+    return std::make_unique<StaticDisk>(s);
+  if (s.reference == "laplace")
+    return std::make_unique<Laplace>(s);
+  if (s.reference == "oscillating_drop")
+    return std::make_unique<Oscillation>(s);
+  return std::make_unique<CaseReference>(s); // "none" and "rest": the generic metrics only
+}
+
+double equivalent_radius(const Scene& s) {
+  const double pi = 3.14159265358979323846;
+  if (s.shape == "disk" || s.shape == "sphere")
+    return s.radius;
+  if (s.dimension == 2)
+    return std::sqrt(s.size[0] * s.size[1] / pi);
+  return std::cbrt(3.0 * s.size[0] * s.size[1] * s.size[2] / (4.0 * pi));
+}
+
+std::vector<double> distances(const HostField& x, const Vec3& centre) {
+  std::vector<double> r(x.count());
+  for (int i = 0; i < x.count(); ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < x.components; ++d) {
+      const double u = x.real[static_cast<std::size_t>(i) * x.components + d] - centre[d];
+      r2 += u * u;
+    }
+    r[i] = std::sqrt(r2);
+  }
+  return r;
+}
+
+} // namespace tensio
