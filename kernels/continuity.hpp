@@ -1,26 +1,52 @@
 #pragma once
 // Density by integration (methods.md, "Fluid model"; the paper's eq. 1):
-//   d rho_i / dt = rho_i sum_j V_j (v_i - v_j) . grad W_ij,   V_j = m_j / rho_j.
+//   d rho_i / dt = rho_i sum_j V_j (v_i - v_j) . grad W_ij,   V_j = m_j / rho_j,
+// with, where the scene asks for it, the density diffusion of Molteni & Colagrossi (2009)
+// (delta-SPH):
+//   + delta h c0 sum_j psi_ij . grad W_ij V_j,   psi_ij = 2 (rho_j - rho_i) (r_j - r_i) / |r_ij|^2,
+// a Laplacian of the density that damps the acoustic noise of weakly compressible SPH. Its pair
+// terms are antisymmetric, so it moves mass between particles and creates none.
 #include "kernels/cell_grid.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::continuity {
 
-template <int Dim, class Shape>
-void density_rate(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
-                  const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
-                  const ScalarField& rho, const ScalarField& drho, int n) {
+template <int Dim, class Shape, bool Diffusion>
+void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                       double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
+                       const ScalarField& m, const ScalarField& rho, const ScalarField& drho,
+                       int n) {
+  const char* label = Diffusion ? "tensio::continuity::density_rate_diffusive"
+                                : "tensio::continuity::density_rate";
   Kokkos::parallel_for(
-      "tensio::continuity::density_rate", each_particle(n), KOKKOS_LAMBDA(const int i) {
+      label, each_particle(n), KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> xi = load<Dim>(x, i);
         const Vec<Dim> vi = load<Dim>(v, i);
-        double sum = 0.0;
+        const double rho_i = rho(i);
+        [[maybe_unused]] const double coefficient = diffusion; // captured outside if constexpr
+        double divergence = 0.0, laplacian = 0.0;
         for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
-          const Vec<Dim> vij = vi - load<Dim>(v, j);
-          sum += m(j) / rho(j) * dot(vij, kernel.gradient(rij, r));
+          const double volume_j = m(j) / rho(j);
+          const Vec<Dim> grad = kernel.gradient(rij, r);
+          divergence += volume_j * dot(vi - load<Dim>(v, j), grad);
+          if constexpr (Diffusion) {
+            // psi_ij . grad W_ij with r_j - r_i = -r_ij
+            laplacian -= volume_j * 2.0 * (rho(j) - rho_i) * dot(rij, grad) / (r * r);
+          }
         });
-        drho(i) = rho(i) * sum;
+        drho(i) = rho_i * divergence + coefficient * laplacian;
       });
+}
+
+// diffusion = delta h c0 (0: none)
+template <int Dim, class Shape>
+void density_rate(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                  double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
+                  const ScalarField& m, const ScalarField& rho, const ScalarField& drho, int n) {
+  if (diffusion > 0.0)
+    density_rate_impl<Dim, Shape, true>(grid, kernel, diffusion, x, v, m, rho, drho, n);
+  else
+    density_rate_impl<Dim, Shape, false>(grid, kernel, 0.0, x, v, m, rho, drho, n);
 }
 
 } // namespace tensio::continuity

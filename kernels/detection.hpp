@@ -5,6 +5,7 @@
 // that are not candidates are not surface particles.
 #include "kernels/cell_grid.hpp"
 #include "kernels/smoothing_kernels.hpp"
+#include "kernels/walls.hpp"
 
 namespace tensio::detection {
 
@@ -20,9 +21,12 @@ inline void kernel_summation(const ScalarField& c, double threshold, const Index
 // of the liquid; i is a surface particle if no neighbour j lies in the cone of half-angle
 // half_angle about b_i. The cover vector is stored for the cover-vector normals.
 template <int Dim>
-void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x, double half_angle,
-                  const IndexField& candidate, const IndexField& surface,
-                  const VectorField<Dim>& cover, int n) {
+void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+                  const walls::WallSet<Dim>& walls, double half_angle, const IndexField& candidate,
+                  const IndexField& surface, const VectorField<Dim>& cover, int n) {
+  const auto wall_grid = walls.grid;
+  const auto wall_x = walls.x;
+  const bool with_walls = walls.n > 0;
   const double cos_half = compat::cos(half_angle);
   const bool all = candidate.data() == nullptr;
   Kokkos::parallel_for(
@@ -31,21 +35,29 @@ void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x, double h
         Vec<Dim> b = Vec<Dim>::zero();
         const bool tested = all || candidate(i) != 0;
         int neighbours = 0;
-        if (tested)
-          for_each_neighbor(grid, x, i, xi, [&](const int, const Vec<Dim>& rij, const double r) {
-            b += (1.0 / r) * rij;
-            ++neighbours;
-          });
+        const auto add = [&](const int, const Vec<Dim>& rij, const double r) {
+          b += (1.0 / r) * rij;
+          ++neighbours;
+        };
+        if (tested) {
+          for_each_neighbor(grid, x, i, xi, add);
+          if (with_walls)
+            for_each_neighbor(wall_grid, wall_x, -1, xi, add);
+        }
         store<Dim>(cover, i, b);
         const double b_norm = norm(b);
         // b = 0 with neighbours: a neighbourhood symmetric to round-off, so an interior particle
         int covered = neighbours > 0 && b_norm == 0.0 ? 1 : 0;
-        if (tested && b_norm > 0.0)
-          for_each_neighbor(grid, x, i, xi, [&](const int, const Vec<Dim>& rij, const double r) {
-            // r_j - r_i = -r_ij: inside the cone when its angle to b is below half_angle
-            if (-dot(rij, b) > cos_half * r * b_norm)
-              covered = 1;
-          });
+        // r_j - r_i = -r_ij: inside the cone when its angle to b is below half_angle
+        const auto cone = [&](const int, const Vec<Dim>& rij, const double r) {
+          if (-dot(rij, b) > cos_half * r * b_norm)
+            covered = 1;
+        };
+        if (tested && b_norm > 0.0) {
+          for_each_neighbor(grid, x, i, xi, cone);
+          if (with_walls)
+            for_each_neighbor(wall_grid, wall_x, -1, xi, cone);
+        }
         surface(i) = tested && !covered ? 1 : 0;
       });
 }
@@ -55,52 +67,62 @@ void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x, double h
 // 3D: the 26 directions to the neighbours of a cube's centre (faces, edges, corners); each
 // neighbour falls in the direction nearest to it, and an empty direction makes i a surface
 // particle.
+// The sector of direction u = r_j - r_i (length r): 2D, one of `count` equal angular sectors;
+// 3D, the nearest of the 26 directions to the neighbours of a cube's centre.
 template <int Dim>
-void disk_sectors(const CellGrid<Dim>& grid, const VectorField<Dim>& x, double radius, int sectors,
+KOKKOS_INLINE_FUNCTION int sector_of(const Vec<Dim>& u, double r, int count) {
+  if constexpr (Dim == 2) {
+    double angle = compat::atan2(u[1], u[0]);
+    if (angle < 0.0)
+      angle += 2.0 * smoothing::pi;
+    const int sector = static_cast<int>(angle / (2.0 * smoothing::pi) * count);
+    return sector < count ? sector : count - 1;
+  } else {
+    double best = -2.0;
+    int sector = 0, k = 0;
+    for (int a = -1; a <= 1; ++a)
+      for (int b = -1; b <= 1; ++b)
+        for (int c = -1; c <= 1; ++c) {
+          if (a == 0 && b == 0 && c == 0)
+            continue;
+          const double length = compat::sqrt(1.0 * (a * a + b * b + c * c));
+          const double cosine = (a * u[0] + b * u[1] + c * u[2]) / (length * r);
+          if (cosine > best) {
+            best = cosine;
+            sector = k;
+          }
+          ++k;
+        }
+    return sector;
+  }
+}
+
+template <int Dim>
+void disk_sectors(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+                  const walls::WallSet<Dim>& walls, double radius, int sectors,
                   const IndexField& candidate, const IndexField& surface, int n) {
   const double radius_squared = radius * radius;
   const bool all = candidate.data() == nullptr;
   const int count = Dim == 2 ? sectors : 26;
+  const auto wall_grid = walls.grid;
+  const auto wall_x = walls.x;
+  const bool with_walls = walls.n > 0;
   Kokkos::parallel_for(
       "tensio::detection::disk_sectors", each_particle(n), KOKKOS_LAMBDA(const int i) {
         if (!(all || candidate(i) != 0)) {
           surface(i) = 0;
           return;
         }
-        const int sector_count = count;  // captured here, not inside if constexpr
         unsigned long long occupied = 0; // one bit per sector (at most 64)
-        for_each_neighbor(
-            grid, x, i, load<Dim>(x, i), [&](const int, const Vec<Dim>& rij, const double r) {
-              if (r * r >= radius_squared)
-                return;
-              int sector = 0;
-              if constexpr (Dim == 2) {
-                // direction of r_j - r_i = -r_ij, angle in [0, 2 pi)
-                double angle = compat::atan2(-rij[1], -rij[0]);
-                if (angle < 0.0)
-                  angle += 2.0 * smoothing::pi;
-                sector = static_cast<int>(angle / (2.0 * smoothing::pi) * count);
-                sector = sector < count ? sector : count - 1;
-              } else {
-                double best = -2.0;
-                int k = 0;
-                for (int a = -1; a <= 1; ++a)
-                  for (int b = -1; b <= 1; ++b)
-                    for (int c = -1; c <= 1; ++c) {
-                      if (a == 0 && b == 0 && c == 0)
-                        continue;
-                      const double length = compat::sqrt(1.0 * (a * a + b * b + c * c));
-                      const double cosine = -(a * rij[0] + b * rij[1] + c * rij[2]) / (length * r);
-                      if (cosine > best) {
-                        best = cosine;
-                        sector = k;
-                      }
-                      ++k;
-                    }
-              }
-              occupied |= 1ull << sector;
-            });
-        const unsigned long long full = sector_count == 64 ? ~0ull : (1ull << sector_count) - 1ull;
+        const auto occupy = [&](const int, const Vec<Dim>& rij, const double r) {
+          if (r * r < radius_squared)
+            occupied |= 1ull << sector_of<Dim>(-1.0 * rij, r, count);
+        };
+        const Vec<Dim> xi = load<Dim>(x, i);
+        for_each_neighbor(grid, x, i, xi, occupy);
+        if (with_walls)
+          for_each_neighbor(wall_grid, wall_x, -1, xi, occupy);
+        const unsigned long long full = count == 64 ? ~0ull : (1ull << count) - 1ull;
         surface(i) = occupied == full ? 0 : 1;
       });
 }

@@ -16,14 +16,18 @@ void kick(const VectorField<Dim>& v, const VectorField<Dim>& a, double half_dt, 
       });
 }
 
+// rho_min floors the density (rho0 for a liquid that sustains no tension: a particle that
+// separates from its neighbours, as spray, keeps rho0 instead of expanding, so that it meets a
+// wall or the liquid again at p >= 0 rather than at a density deficit that no pressure resists).
 template <int Dim>
 void drift(const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& rho,
-           const ScalarField& drho, double dt, int n) {
+           const ScalarField& drho, double dt, double rho_min, int n) {
   Kokkos::parallel_for(
       "tensio::integration::drift", each_particle(n), KOKKOS_LAMBDA(const int i) {
         for (int d = 0; d < Dim; ++d)
           x(i, d) += dt * v(i, d);
-        rho(i) += dt * drho(i);
+        const double r = rho(i) + dt * drho(i);
+        rho(i) = r > rho_min ? r : rho_min;
       });
 }
 

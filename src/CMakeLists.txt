@@ -31,6 +31,7 @@ add_library(tensio_core STATIC
   app/summary.cpp
   core/host_fields.cpp
   core/metrics.cpp
+  references/dam_break.cpp
   references/free_fall.cpp
   references/laplace.cpp
   references/oscillation.cpp

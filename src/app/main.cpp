@@ -73,10 +73,10 @@ Prepared prepare(const std::string& file, const std::vector<std::string>& overri
 void print_header(const Prepared& p) {
   const auto& s = p.scene;
   std::fprintf(stderr,
-               "tensio: case %s: %dD, %d particles, dx = %g m, kernel %s, h = %g m, r_c = %g m "
-               "(%g dx), c0 = %g m/s\n",
-               s.name.c_str(), s.dimension, p.initial.count, s.dx, s.kernel.c_str(), s.h,
-               s.support_radius, s.support_over_dx, p.c0);
+               "tensio: case %s: %dD, %d particles (and %d wall particles), dx = %g m, kernel "
+               "%s, h = %g m, r_c = %g m (%g dx), c0 = %g m/s\n",
+               s.name.c_str(), s.dimension, p.initial.count, p.initial.wall_count, s.dx,
+               s.kernel.c_str(), s.h, s.support_radius, s.support_over_dx, p.c0);
   std::fprintf(stderr, "%s", p.plan.describe().c_str());
 }
 

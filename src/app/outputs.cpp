@@ -10,7 +10,7 @@ void clear_outputs(const std::filesystem::path& dir) {
     const std::string name = entry.path().filename().string();
     const bool snapshot = name.rfind("particles_", 0) == 0 && entry.path().extension() == ".h5";
     if (snapshot || name == "particles.xdmf" || name == "checkpoint.h5" || name == "summary.json" ||
-        name == "diagnostics.csv")
+        name == "diagnostics.csv" || name == "walls.h5" || name == "walls.xdmf")
       fs::remove(entry.path());
   }
 }

@@ -9,7 +9,9 @@
 #include "io/checkpoint.hpp"
 #include "io/snapshots.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,7 +70,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     clear_outputs(dir);
 
   if (restarting)
-    sim.load(resumed.state, resumed.time, resumed.step);
+    sim.load(resumed.state, initial, resumed.time, resumed.step);
   else
     sim.load(initial);
   sim.run_setup(restarting);
@@ -81,9 +83,17 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   double wall_before = 0.0;
   if (restarting) {
     snapshots.resume(resumed.snapshots);
-    next_output = resumed.next_output;
-    next_diagnostics = resumed.next_diagnostics;
-    next_checkpoint = resumed.next_checkpoint;
+    // the schedule continues where it was, unless the restart changes an interval: then it
+    // starts again at the first multiple of the new interval after the restart time
+    const auto continue_at = [&](double next, double old_interval, double interval) {
+      return old_interval == interval ? next
+                                      : (std::floor(resumed.time / interval) + 1.0) * interval;
+    };
+    next_output = continue_at(resumed.next_output, resumed.output_interval, scene.output_interval);
+    next_diagnostics = continue_at(resumed.next_diagnostics, resumed.diagnostics_interval,
+                                   scene.diagnostics_interval);
+    next_checkpoint = continue_at(resumed.next_checkpoint, resumed.checkpoint_interval,
+                                  scene.checkpoint_interval);
     wall_before = resumed.wall_seconds;
   }
   long last_row_step = -1;
@@ -104,9 +114,20 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     return true;
   };
   const auto write_snapshot = [&]() {
-    if (scene.snapshots)
-      snapshots.write(sim.output_fields(), sim.steps(), sim.time());
+    if (!scene.snapshots)
+      return;
+    sim.run_output_stages();
+    HostFields fields = sim.output_fields();
+    if (scene.has_walls())
+      fields.push_back(sim.wall_positions());
+    metrics.annotate_snapshot(fields);
+    if (scene.has_walls())
+      fields.erase(std::find_if(fields.begin(), fields.end(),
+                                [](const HostField& f) { return f.name == "wall_x"; }));
+    snapshots.write(fields, sim.steps(), sim.time());
   };
+  if (scene.has_walls() && scene.snapshots)
+    write_static_particles(dir.string(), "walls", sim.wall_positions(), Dim);
   const auto start = std::chrono::steady_clock::now();
   const auto wall = [&]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -121,6 +142,9 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     c.next_output = next_output;
     c.next_diagnostics = next_diagnostics;
     c.next_checkpoint = next_checkpoint;
+    c.output_interval = scene.output_interval;
+    c.diagnostics_interval = scene.diagnostics_interval;
+    c.checkpoint_interval = scene.checkpoint_interval;
     c.wall_seconds = wall_before + wall();
     c.snapshots = snapshots.entries();
     c.state = sim.state_fields();
@@ -186,7 +210,13 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   record.failure = sim.failure();
   record.restarted_from = options.restart;
   record.stage_times = &sim.stage_times();
-  const HostFields final_fields = metrics.needs_fields() ? sim.output_fields() : HostFields();
+  HostFields final_fields;
+  if (metrics.needs_fields()) {
+    sim.run_output_stages();
+    final_fields = sim.output_fields();
+    if (scene.has_walls())
+      final_fields.push_back(sim.wall_positions());
+  }
   write_json((dir / "summary.json").string(),
              make_summary(scene, plan, record, metrics.summary(&final_fields)));
 

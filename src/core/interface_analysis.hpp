@@ -3,6 +3,7 @@
 // scheme, every curvature formula with prescribed and with computed normals, and every surface
 // delta, evaluated on the same particles and written to fields of their own names
 // (interface_analysis_fields() in plan.cpp). Geometry only: nothing moves.
+#include "core/detection_analysis.hpp"
 #include "core/interface_stages.hpp"
 #include "core/particles.hpp"
 
@@ -13,27 +14,10 @@ template <int Dim, class Shape>
 int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
                       const InterfaceModel& model, const Vec<Dim>& centre, Particles<Dim>& p) {
   const int n = p.n;
+  analyse_detection(grid, kernel, model, walls::WallSet<Dim>(), p);
   const auto& colour = p.scalar("colour");
-  colour::smoothed_colour(grid, kernel, p.x, p.m, p.rho, colour, n);
-
   const auto& cover = p.vector("cover");
-  const auto& candidate = p.index("candidate");
   const auto surface = [&](const char* name) { return p.index(std::string("surface_") + name); };
-  using DM = DetectionMethod;
-  detect_surface<Dim>(DM::kernel_summation, model, grid, p.x, colour, candidate,
-                      surface("kernel_summation"), cover, n);
-  detect_surface<Dim>(DM::disk_sectors, model, grid, p.x, colour, candidate,
-                      surface("disk_sectors"), cover, n);
-  InterfaceModel combined = model;
-  combined.combined_with = DM::disk_sectors;
-  detect_surface<Dim>(DM::combined, combined, grid, p.x, colour, candidate,
-                      surface("combined_disk_sectors"), cover, n);
-  combined.combined_with = DM::cover_vector;
-  detect_surface<Dim>(DM::combined, combined, grid, p.x, colour, candidate,
-                      surface("combined_cover_vector"), cover, n);
-  // last, so that cover holds b_i of every particle for the cover-vector normals
-  detect_surface<Dim>(DM::cover_vector, model, grid, p.x, colour, candidate,
-                      surface("cover_vector"), cover, n);
 
   const auto& inverse = p.matrix("correction");
   const int fallbacks = correction::inverse_correction_matrix(grid, kernel, p.x, p.m, p.rho,

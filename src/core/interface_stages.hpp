@@ -126,25 +126,25 @@ inline InterfaceModel resolve_interface_model(const Scene& s) {
 // Surface flags by one method. cover receives b_i where the cover vector is computed.
 template <int Dim>
 void detect_surface(DetectionMethod method, const InterfaceModel& m, const CellGrid<Dim>& grid,
-                    const VectorField<Dim>& x, const ScalarField& colour,
-                    const IndexField& candidate, const IndexField& surface,
-                    const VectorField<Dim>& cover, int n) {
+                    const VectorField<Dim>& x, const walls::WallSet<Dim>& walls,
+                    const ScalarField& colour, const IndexField& candidate,
+                    const IndexField& surface, const VectorField<Dim>& cover, int n) {
   switch (method) {
   case DetectionMethod::kernel_summation:
     detection::kernel_summation(colour, m.threshold, surface, n);
     break;
   case DetectionMethod::cover_vector:
-    detection::cover_vector<Dim>(grid, x, m.half_angle, IndexField(), surface, cover, n);
+    detection::cover_vector<Dim>(grid, x, walls, m.half_angle, IndexField(), surface, cover, n);
     break;
   case DetectionMethod::disk_sectors:
-    detection::disk_sectors<Dim>(grid, x, m.sector_radius, m.sectors, IndexField(), surface, n);
+    detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, IndexField(), surface, n);
     break;
   case DetectionMethod::combined:
     detection::kernel_summation(colour, m.candidate_threshold, candidate, n);
     if (m.combined_with == DetectionMethod::disk_sectors)
-      detection::disk_sectors<Dim>(grid, x, m.sector_radius, m.sectors, candidate, surface, n);
+      detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, candidate, surface, n);
     else
-      detection::cover_vector<Dim>(grid, x, m.half_angle, candidate, surface, cover, n);
+      detection::cover_vector<Dim>(grid, x, walls, m.half_angle, candidate, surface, cover, n);
     break;
   case DetectionMethod::none:
     break;

@@ -22,6 +22,8 @@ public:
   std::string observe(Observation o, const HostFields* fields);
   // Continues the series of an earlier run from its diagnostics.csv rows (header included).
   void resume(const std::string& csv_rows);
+  // Adds the reference's own fields to a snapshot's.
+  void annotate_snapshot(HostFields& fields) const { reference_->annotate_snapshot(fields); }
   // metrics.* of summary.json, with the final fields when the reference needs them.
   nlohmann::json summary(const HostFields* final_fields) const;
   // A diagnostic value of the run (e.g. correction-matrix fallbacks), reported with the metrics.

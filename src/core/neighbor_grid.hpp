@@ -50,6 +50,19 @@ public:
     particles.permute_state(perm_);
   }
 
+  // Sorts a set of positions by cell (particles with nothing but a position, such as walls).
+  void bin(VectorField<Dim>& x, int n) {
+    if (static_cast<int>(key_.extent(0)) != n) {
+      key_ = allocate<IndexField>("tensio::binning::key", n);
+      perm_ = allocate<IndexField>("tensio::binning::perm", n);
+    }
+    binning::cell_keys(grid_, x, key_, n);
+    binning::sort_by_cell(grid_, key_, count_, perm_, n);
+    auto sorted = allocate<VectorField<Dim>>(x.label().c_str(), n);
+    binning::gather(x, sorted, perm_, n);
+    x = sorted;
+  }
+
   const CellGrid<Dim>& grid() const { return grid_; }
   // perm(k): the index before the last bin() of the particle now at k.
   const IndexField& permutation() const { return perm_; }

@@ -27,6 +27,8 @@ std::string Plan::describe() const {
   };
   list("setup", setup);
   list("step", step);
+  if (!output.empty())
+    list("before each snapshot", output);
   out << "fields: id x v a rho m";
   for (const auto& f : fields)
     out << " " << f.name;
@@ -34,15 +36,20 @@ std::string Plan::describe() const {
   return out.str();
 }
 
-std::vector<FieldSpec> interface_analysis_fields() {
+std::vector<FieldSpec> detection_analysis_fields() {
   using K = FieldKind;
-  std::vector<FieldSpec> f = {{"colour", K::scalar},
-                              {"cover", K::vector},
-                              {"candidate", K::index, false},
-                              {"correction", K::matrix, false}};
+  std::vector<FieldSpec> f = {
+      {"colour", K::scalar}, {"cover", K::vector}, {"candidate", K::index, false}};
   for (const char* d : {"kernel_summation", "cover_vector", "disk_sectors", "combined_cover_vector",
                         "combined_disk_sectors"})
     f.push_back({std::string("surface_") + d, K::index});
+  return f;
+}
+
+std::vector<FieldSpec> interface_analysis_fields() {
+  using K = FieldKind;
+  std::vector<FieldSpec> f = detection_analysis_fields();
+  f.push_back({"correction", K::matrix, false});
   for (const char* n :
        {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}) {
     f.push_back({std::string("normal_") + n, K::vector});
@@ -136,10 +143,16 @@ Plan make_plan(const Scene& s) {
   plan.fields.push_back({"p", FieldKind::scalar});
   plan.fields.push_back({"drho", FieldKind::scalar, false});
   std::vector<Stage> forces = {eos};
+  const Stage wall_boundary{StageId::wall_boundary, "wall_boundary",
+                            "Adami 2012: wall p, rho, no-slip v from the liquid"};
+  if (s.has_walls())
+    forces.push_back(wall_boundary);
   const bool surface_tension = s.surface_tension.active();
   if (surface_tension)
     add_interface_stages(s, plan, forces);
   forces.push_back(momentum);
+  if (s.has_walls())
+    forces.push_back({StageId::wall_momentum, "wall_momentum", "pressure and no-slip viscous terms of the walls"});
   if (surface_tension)
     forces.push_back({StageId::surface_force, "surface_force",
                       "CSF: a += -sigma kappa nhat delta / rho on the band"});
@@ -149,14 +162,25 @@ Plan make_plan(const Scene& s) {
       {StageId::time_step, "time_step",
        s.dt > 0.0 ? "fixed" : "acoustic, viscous, capillary, body-force limits"},
       {StageId::kick, "kick", "v += dt/2 a"},
-      {StageId::continuity_density, "continuity_density", "d rho/dt from the velocity divergence"},
-      {StageId::drift, "drift", "x += dt v, rho += dt d rho/dt"},
-      check,
-      binning,
+      {StageId::continuity_density, "continuity_density",
+       s.density_diffusion > 0.0 ? "d rho/dt from the velocity divergence, density diffusion"
+                                 : "d rho/dt from the velocity divergence"},
   };
+  if (s.has_walls())
+    plan.step.push_back({StageId::wall_continuity, "wall_continuity", "the walls' share of d rho/dt"});
+  plan.step.push_back({StageId::drift, "drift", "x += dt v, rho += dt d rho/dt"});
+  plan.step.push_back(check);
+  plan.step.push_back(binning);
   plan.step.insert(plan.step.end(), forces.begin(), forces.end());
   plan.step.push_back({StageId::kick, "kick", "v += dt/2 a"});
   plan.step.push_back(check);
+  if (s.reference == "dam_break") {
+    for (const auto& f : detection_analysis_fields())
+      if (!plan.has_field(f.name))
+        plan.fields.push_back(f);
+    plan.output.push_back({StageId::detection_analysis, "detection_analysis",
+                           "every detection method, for the snapshot"});
+  }
   return plan;
 }
 

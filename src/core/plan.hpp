@@ -27,6 +27,10 @@ enum class StageId {
   momentum,
   surface_force,
   interface_analysis,
+  wall_boundary,
+  wall_continuity,
+  wall_momentum,
+  detection_analysis,
 };
 
 struct Stage {
@@ -46,6 +50,7 @@ struct FieldSpec {
 struct Plan {
   std::vector<Stage> setup;      // once, before the first step
   std::vector<Stage> step;       // every step, in this order
+  std::vector<Stage> output;     // before each snapshot
   std::vector<FieldSpec> fields; // derived fields beyond the state (id, x, v, a, rho, m)
 
   bool has_field(const std::string& name) const;
@@ -58,5 +63,7 @@ Plan make_plan(const Scene& scene);
 
 // The fields that the static-disk analysis writes: every detection, normal, curvature and delta.
 std::vector<FieldSpec> interface_analysis_fields();
+// The fields of every detection method (surface_<method>), with the colour.
+std::vector<FieldSpec> detection_analysis_fields();
 
 } // namespace tensio

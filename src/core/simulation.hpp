@@ -14,10 +14,12 @@
 #include "kernels/momentum.hpp"
 #include "kernels/state_check.hpp"
 #include "kernels/time_step.hpp"
+#include "kernels/walls.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/scene.hpp"
 
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -50,10 +52,12 @@ public:
 
   void load(const InitialState& initial);
   // Restores a checkpoint's state fields; time and step come with them.
-  void load(const HostFields& state, double time, long step);
+  void load(const HostFields& state, const InitialState& initial, double time, long step);
   // The setup stages; a restart skips the initial acceleration, which the checkpoint holds.
   void run_setup(bool restarted = false);
   void run_step();
+  // The stages that prepare a snapshot (the plan's output list).
+  void run_output_stages();
 
   double time() const { return time_; }
   long steps() const { return steps_; }
@@ -75,9 +79,12 @@ public:
   }
   Particles<Dim>& particles() { return particles_; }
   const CellGrid<Dim>& grid() const { return grid_.grid(); }
+  // Wall particle positions (empty without walls).
+  HostField wall_positions() const;
 
 private:
   void interface_stage(StageId id);
+  void load_walls(const InitialState& initial);
   void run_stages(const std::vector<Stage>& stages);
   void run_stage(const Stage& stage);
   void check_state();
@@ -89,9 +96,11 @@ private:
   momentum::Terms<Dim> terms_;
   time_step::Limits limits_;
   InterfaceModel interface_;
+  double diffusion_ = 0.0; // delta h c0 of the density diffusion
   Vec<Dim> domain_lo_, domain_hi_;
   Particles<Dim> particles_;
   NeighborGrid<Dim> grid_;
+  walls::WallSet<Dim> walls_;
   StageTimes times_;
   Failure failure_;
   double time_ = 0.0;

@@ -33,12 +33,13 @@ inline const char* reason_text(int reason) {
 
 template <int Dim, class Shape>
 Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double c0)
-    : scene_(scene), plan_(plan), kernel_(scene.h), eos_{scene.rho0, c0, scene.gamma},
+    : scene_(scene), plan_(plan), kernel_(scene.h), eos_{scene.rho0, c0, scene.gamma, scene.negative_pressure ? -1e300 : 0.0},
       domain_lo_(detail::to_vec<Dim>(scene.domain_min)),
       domain_hi_(detail::to_vec<Dim>(scene.domain_max)),
       grid_(domain_lo_, domain_hi_, scene.support_radius) {
   interface_ = resolve_interface_model(scene);
   terms_.eta = scene.mu;
+  diffusion_ = scene.density_diffusion * scene.h * c0;
   terms_.gravity = detail::to_vec<Dim>(scene.gravity);
   limits_.h = scene.h;
   limits_.c0 = c0;
@@ -72,17 +73,51 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
           a(i, d) = 0.0;
       });
   p.allocate_derived(plan_.fields);
+  load_walls(initial);
   time_ = 0.0;
   steps_ = 0;
 }
 
+// The wall particles (from the scene, the same for a run and its restarts), binned once.
 template <int Dim, class Shape>
-void Simulation<Dim, Shape>::load(const HostFields& state, double time, long step) {
+void Simulation<Dim, Shape>::load_walls(const InitialState& initial) {
+  if (initial.wall_count == 0)
+    return;
+  walls_.n = initial.wall_count;
+  walls_.x = allocate<VectorField<Dim>>("wall_x", walls_.n);
+  walls_.normal = allocate<VectorField<Dim>>("wall_normal", walls_.n);
+  from_host(HostField{"wall_x", Dim, false, initial.wall_x, {}}, walls_.x);
+  from_host(HostField{"wall_normal", Dim, false, initial.wall_normal, {}}, walls_.normal);
+  NeighborGrid<Dim> bins(domain_lo_, domain_hi_, scene_.support_radius);
+  bins.bin(walls_.x, walls_.n);
+  auto sorted_normal = allocate<VectorField<Dim>>("wall_normal", walls_.n);
+  binning::gather(walls_.normal, sorted_normal, bins.permutation(), walls_.n);
+  walls_.normal = sorted_normal;
+  walls_.mirror = VectorField<Dim>("wall_mirror", walls_.n);
+  walls_.grid = bins.grid();
+  walls_.v = VectorField<Dim>("wall_v", walls_.n);
+  walls_.p = ScalarField("wall_p", walls_.n);
+  walls_.rho = ScalarField("wall_rho", walls_.n);
+  Kokkos::deep_copy(walls_.rho, scene_.rho0);
+  walls_.mass = scene_.rho0 * std::pow(scene_.dx, Dim);
+}
+
+template <int Dim, class Shape>
+HostField Simulation<Dim, Shape>::wall_positions() const {
+  if (walls_.n == 0)
+    return HostField{"wall_x", Dim, false, {}, {}};
+  return to_host("wall_x", walls_.x);
+}
+
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& initial,
+                                  double time, long step) {
   auto& p = particles_;
   p.allocate_state(find_field(state, "x")->count());
   p.for_each_state_field(
       [&](const char* name, auto& view) { from_host(*find_field(state, name), view); });
   p.allocate_derived(plan_.fields);
+  load_walls(initial);
   time_ = time;
   steps_ = step;
 }
@@ -119,6 +154,11 @@ void Simulation<Dim, Shape>::run_step() {
     time_ += dt_;
     ++steps_;
   }
+}
+
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::run_output_stages() {
+  run_stages(plan_.output);
 }
 
 template <int Dim, class Shape>
@@ -160,10 +200,12 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     integration::kick<Dim>(p.v, p.a, 0.5 * dt_, n);
     break;
   case StageId::continuity_density:
-    continuity::density_rate(grid_.grid(), kernel_, p.x, p.v, p.m, p.rho, p.scalar("drho"), n);
+    continuity::density_rate(grid_.grid(), kernel_, diffusion_, p.x, p.v, p.m, p.rho,
+                             p.scalar("drho"), n);
     break;
   case StageId::drift:
-    integration::drift<Dim>(p.x, p.v, p.rho, p.scalar("drho"), dt_, n);
+    integration::drift<Dim>(p.x, p.v, p.rho, p.scalar("drho"), dt_,
+                            scene_.negative_pressure ? 0.0 : scene_.rho0, n);
     break;
   case StageId::state_check:
     check_state();
@@ -174,6 +216,19 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   case StageId::momentum:
     momentum::acceleration(grid_.grid(), kernel_, terms_, p.x, p.v, p.m, p.rho, p.scalar("p"), p.a,
                            n);
+    break;
+  case StageId::wall_boundary:
+    walls::extrapolate(walls_, grid_.grid(), kernel_, p.x, p.v, p.rho, p.scalar("p"),
+                       terms_.gravity, eos_.rho0, eos_.c0, eos_.gamma);
+    break;
+  case StageId::wall_continuity:
+    walls::continuity(walls_, kernel_, p.x, p.v, p.rho, p.scalar("drho"), n);
+    break;
+  case StageId::wall_momentum:
+    walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, p.rho, p.scalar("p"), p.a, n);
+    break;
+  case StageId::detection_analysis:
+    analyse_detection(grid_.grid(), kernel_, interface_, walls_, p);
     break;
   case StageId::interface_analysis:
     fallbacks_ =
@@ -197,9 +252,11 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   switch (id) {
   case StageId::colour:
     colour::smoothed_colour(grid, kernel_, p.x, p.m, p.rho, p.scalar("colour"), n);
+    if (walls_.n > 0)
+      walls::colour(walls_, kernel_, p.x, p.scalar("colour"), n);
     break;
   case StageId::detection:
-    detect_surface<Dim>(m.detection, m, grid, p.x, p.scalar("colour"),
+    detect_surface<Dim>(m.detection, m, grid, p.x, walls_, p.scalar("colour"),
                         P::optional(p.indices, "candidate"), p.index("surface"),
                         P::optional(p.vectors, "cover"), n);
     break;

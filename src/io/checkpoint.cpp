@@ -19,6 +19,9 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
     file.set_attribute("next_output", c.next_output);
     file.set_attribute("next_diagnostics", c.next_diagnostics);
     file.set_attribute("next_checkpoint", c.next_checkpoint);
+    file.set_attribute("output_interval", c.output_interval);
+    file.set_attribute("diagnostics_interval", c.diagnostics_interval);
+    file.set_attribute("checkpoint_interval", c.checkpoint_interval);
     file.set_attribute("wall_seconds", c.wall_seconds);
     std::vector<double> index, steps, times;
     for (const auto& e : c.snapshots) {
@@ -54,6 +57,9 @@ Checkpoint read_checkpoint(const std::string& path, const std::vector<std::strin
   c.next_output = file.number("next_output");
   c.next_diagnostics = file.number("next_diagnostics");
   c.next_checkpoint = file.number("next_checkpoint");
+  c.output_interval = file.number("output_interval");
+  c.diagnostics_interval = file.number("diagnostics_interval");
+  c.checkpoint_interval = file.number("checkpoint_interval");
   c.wall_seconds = file.number("wall_seconds");
   const auto index = file.numbers("snapshot_index");
   const auto steps = file.numbers("snapshot_step");

@@ -19,6 +19,9 @@ struct Checkpoint {
   double next_output = 0.0;
   double next_diagnostics = 0.0;
   double next_checkpoint = 0.0;
+  double output_interval = 0.0;
+  double diagnostics_interval = 0.0;
+  double checkpoint_interval = 0.0;
   double wall_seconds = 0.0; // of the run so far
   std::vector<SnapshotEntry> snapshots;
   HostFields state;

@@ -92,4 +92,23 @@ void SnapshotWriter::write_index() const {
   std::filesystem::rename(path.string() + ".part", path);
 }
 
+void write_static_particles(const std::string& directory, const std::string& name,
+                            const HostField& x, int dimension) {
+  const auto dir = std::filesystem::path(directory);
+  {
+    Hdf5File file = Hdf5File::create((dir / (name + ".h5")).string());
+    file.set_attribute("dimension", static_cast<long>(dimension));
+    file.write(x, 3);
+  }
+  const int n = x.count();
+  std::ofstream out((dir / (name + ".xdmf")).string());
+  out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+      << "<Xdmf Version=\"2.0\">\n <Domain>\n  <Grid Name=\"" << name
+      << "\" GridType=\"Uniform\">\n   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\""
+      << n << "\" NodesPerElement=\"1\"/>\n   <Geometry GeometryType=\"XYZ\">\n"
+      << "    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
+      << "Format=\"HDF\">" << name << ".h5:/" << x.name << "</DataItem>\n   </Geometry>\n"
+      << "  </Grid>\n </Domain>\n</Xdmf>\n";
+}
+
 } // namespace tensio

@@ -40,4 +40,8 @@ private:
   std::vector<int> counts_;
 };
 
+// name.h5 and name.xdmf for particles that do not move (walls): their positions only.
+void write_static_particles(const std::string& directory, const std::string& name,
+                            const HostField& x, int dimension);
+
 } // namespace tensio

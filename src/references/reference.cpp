@@ -1,5 +1,6 @@
 #include "references/reference.hpp"
 
+#include "references/dam_break.hpp"
 #include "references/free_fall.hpp"
 #include "references/laplace.hpp"
 #include "references/oscillation.hpp"
@@ -19,6 +20,8 @@ std::unique_ptr<CaseReference> make_reference(const Scene& s) {
     return std::make_unique<Laplace>(s);
   if (s.reference == "oscillating_drop")
     return std::make_unique<Oscillation>(s);
+  if (s.reference == "dam_break")
+    return std::make_unique<DamBreak>(s);
   return std::make_unique<CaseReference>(s); // "none" and "rest": the generic metrics only
 }
 

@@ -41,6 +41,8 @@ public:
                                      const HostFields*) const {
     return {};
   }
+  // Fields the reference adds to each snapshot (computed on the host from the others).
+  virtual void annotate_snapshot(HostFields&) const {}
   // metrics.* at the end of the run, from the whole series and the final fields.
   virtual nlohmann::json summary(const std::vector<Observation>&, const HostFields*) const {
     return nlohmann::json::object();

@@ -33,6 +33,43 @@ Vec3 oscillating_drop_velocity(const Scene& s, const Vec3& p) {
               -s.u0 * (y / s.r0) * (1.0 - x * x / (s.r0 * r)) * decay, 0.0};
 }
 
+// Wall particles at walls_min + (i + 1/2) dx for the layers outside the inner box: below, beside
+// and (for a closed box) above it.
+void add_walls(const Scene& s, InitialState& state) {
+  const int layers = s.wall_layers;
+  int cells[3] = {1, 1, 1};
+  for (int d = 0; d < s.dimension; ++d)
+    cells[d] = static_cast<int>(std::lround((s.walls_max[d] - s.walls_min[d]) / s.dx));
+  int lo[3] = {0, 0, 0}, hi[3] = {1, 1, 1};
+  for (int d = 0; d < s.dimension; ++d) {
+    lo[d] = -layers;
+    hi[d] = cells[d] + layers;
+  }
+  if (s.walls == "tank")
+    hi[s.dimension - 1] = cells[s.dimension - 1];
+  for (int k = lo[2]; k < hi[2]; ++k)
+    for (int j = lo[1]; j < hi[1]; ++j)
+      for (int i = lo[0]; i < hi[0]; ++i) {
+        const int index[3] = {i, j, k};
+        bool outside = false;
+        for (int d = 0; d < s.dimension; ++d)
+          outside = outside || index[d] < 0 || index[d] >= cells[d];
+        if (!outside)
+          continue;
+        // the normal points from the particle to the nearest point of the inner box
+        double offset[3] = {0.0, 0.0, 0.0}, length = 0.0;
+        for (int d = 0; d < s.dimension; ++d) {
+          const double x = s.walls_min[d] + (index[d] + 0.5) * s.dx;
+          state.wall_x.push_back(x);
+          offset[d] = std::clamp(x, s.walls_min[d], s.walls_max[d]) - x;
+          length += offset[d] * offset[d];
+        }
+        for (int d = 0; d < s.dimension; ++d)
+          state.wall_normal.push_back(offset[d] / std::sqrt(length));
+        ++state.wall_count;
+      }
+}
+
 } // namespace
 
 InitialState make_initial_state(const Scene& s) {
@@ -67,6 +104,8 @@ InitialState make_initial_state(const Scene& s) {
         state.max_speed = std::max(state.max_speed, std::sqrt(speed2));
         ++state.count;
       }
+  if (s.has_walls())
+    add_walls(s, state);
   return state;
 }
 

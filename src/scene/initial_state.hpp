@@ -14,6 +14,9 @@ struct InitialState {
   std::vector<double> x; // count * dimension, particle-major
   std::vector<double> v;
   double max_speed = 0.0;
+  int wall_count = 0;
+  std::vector<double> wall_x;      // wall_count * dimension
+  std::vector<double> wall_normal; // unit normals into the liquid, wall_count * dimension
 };
 
 InitialState make_initial_state(const Scene& scene);

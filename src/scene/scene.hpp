@@ -67,6 +67,7 @@ struct Scene {
   bool c0_from_rule = true;
   double gamma = 7.0;
   bool negative_pressure = true; // false: the EOS floors p at 0
+  double density_diffusion = 0.0; // delta of delta-SPH (0: none)
   double u_ref = 0.0;
   double l_ref = 0.0;
 
@@ -84,6 +85,12 @@ struct Scene {
 
   // [body_force]
   Vec3 gravity{};
+
+  // [walls]
+  std::string walls = "none"; // none, tank (open top), box (closed)
+  Vec3 walls_min{}, walls_max{}; // the inner faces of the walls
+  int wall_layers = 0;
+  bool has_walls() const { return walls != "none"; }
 
   // [run]
   bool integrate = true;

@@ -50,8 +50,10 @@ std::vector<KeySpec> make_keys() {
               "against sigma (d-1)/R of the shape's area, circularity), "
               "`oscillating_drop` (period of the y-extent against eq. 24, decay), "
               "`static_disk` (every interface model on a disk or sphere without time "
-              "integration)."),
-          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk"}),
+              "integration), `dam_break` (every detection method in each snapshot, and "
+              "their false positives deep inside the liquid)."),
+          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk",
+           "dam_break"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere` or `box` in "
@@ -84,9 +86,14 @@ std::vector<KeySpec> make_keys() {
                   "l_ref)), sqrt(|g| l_ref))."),
               above(0.0)),
       bounded(key("fluid.gamma", T::number, "", "7", "Tait exponent."), above(0.0)),
+      bounded(key("fluid.density_diffusion", T::number, "", "0",
+                  "delta of the density diffusion of Molteni & Colagrossi (delta-SPH; 0.1 is "
+                  "usual): damps the acoustic noise of weakly compressible SPH."),
+              at_least(0.0)),
       key("fluid.negative_pressure", T::boolean, "", "true",
-          "false floors the pressure at 0: the liquid sustains no tension (tensile instability "
-          "at stretched free surfaces)."),
+          "false floors the pressure at 0 and the density at rho0: the liquid sustains no "
+          "tension (against the tensile instability of stretched free surfaces, and spray "
+          "that drifts into walls)."),
       bounded(key("fluid.u_ref", T::number, "m/s", "largest initial speed",
                   "Reference speed for the c0 rule."),
               at_least(0.0)),
@@ -112,6 +119,16 @@ std::vector<KeySpec> make_keys() {
       bounded(key("initial_velocity.r0", T::number, "m", "0.05", "r0 of eqs. 22-23."), above(0.0)),
 
       key("body_force.gravity", T::vector, "m/s^2", "zero", "Gravitational acceleration g."),
+
+      with_choices(key("walls.type", T::string, "", "\"none\"",
+                       "Solid walls of dummy particles (Adami et al. 2012): `tank` (no lid: "
+                       "the top face, along the last axis, is open) or `box` (closed)."),
+                   {"none", "tank", "box"}),
+      key("walls.min", T::vector, "m", "required with walls", "Inner lower corner of the walls."),
+      key("walls.max", T::vector, "m", "required with walls", "Inner upper corner of the walls."),
+      bounded(key("walls.layers", T::integer, "", "ceil(r_c / dx)",
+                  "Layers of wall particles (at least enough to fill r_c)."),
+              at_least(1.0)),
 
       key("run.integrate", T::boolean, "", "true",
           "false: a geometry-only scene (the plan has no time integration)."),

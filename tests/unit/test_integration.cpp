@@ -35,7 +35,7 @@ TEST(Integration, KickDriftKickIsExactForConstantAcceleration) {
   Kokkos::deep_copy(s.drho, -5.0);
   const double dt = 0.125; // exact in binary: x = x0 + v0 dt + a dt^2 / 2 holds to the last bit
   integration::kick<2>(s.v, s.a, 0.5 * dt, s.n);
-  integration::drift<2>(s.x, s.v, s.rho, s.drho, dt, s.n);
+  integration::drift<2>(s.x, s.v, s.rho, s.drho, dt, 0.0, s.n);
   integration::kick<2>(s.v, s.a, 0.5 * dt, s.n);
   const auto x = to_host("x", s.x).real, v = to_host("v", s.v).real;
   const auto rho = to_host("rho", s.rho).real;

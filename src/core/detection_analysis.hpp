@@ -1,0 +1,38 @@
+#pragma once
+// Every detection method on the same particles, each into a field of its own name
+// (surface_<method>): the static-disk analysis and the dam break's snapshots use it to compare
+// the methods (the paper's figures 1 and 3). The colour includes the walls where there are any.
+#include "core/interface_stages.hpp"
+#include "core/particles.hpp"
+#include "core/plan.hpp"
+#include "kernels/walls.hpp"
+
+namespace tensio {
+
+template <int Dim, class Shape>
+void analyse_detection(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                       const InterfaceModel& model, const walls::WallSet<Dim>& walls,
+                       Particles<Dim>& p) {
+  const int n = p.n;
+  const auto& colour = p.scalar("colour");
+  colour::smoothed_colour(grid, kernel, p.x, p.m, p.rho, colour, n);
+  if (walls.n > 0)
+    walls::colour(walls, kernel, p.x, colour, n);
+  const auto& cover = p.vector("cover");
+  const auto& candidate = p.index("candidate");
+  const auto detect = [&](DetectionMethod method, DetectionMethod with, const char* name) {
+    InterfaceModel m = model;
+    m.combined_with = with;
+    detect_surface<Dim>(method, m, grid, p.x, walls, colour, candidate,
+                        p.index(std::string("surface_") + name), cover, n);
+  };
+  using DM = DetectionMethod;
+  detect(DM::kernel_summation, DM::none, "kernel_summation");
+  detect(DM::disk_sectors, DM::none, "disk_sectors");
+  detect(DM::combined, DM::disk_sectors, "combined_disk_sectors");
+  detect(DM::combined, DM::cover_vector, "combined_cover_vector");
+  // last, so that cover holds b_i of every particle for the cover-vector normals
+  detect(DM::cover_vector, DM::none, "cover_vector");
+}
+
+} // namespace tensio
