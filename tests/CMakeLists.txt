@@ -74,3 +74,46 @@ if(NOT TENSIO_BACKEND STREQUAL "CUDA")
     COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DBUILD=${_out}/backend_check
       "-DPREFIX=${CMAKE_PREFIX_PATH}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_backend_check.cmake)
 endif()
+
+# Validation against the paper's cases (method A), sized for CI: each runs a case of cases/ and
+# checks its summary against the analytic reference; the full study with A, B and C is
+# tools/validate.py (cases/VALIDATION.md).
+function(tensio_validation name scene)
+  cmake_parse_arguments(V "" "" "SET;CHECK" ${ARGN})
+  set(sets)
+  foreach(s ${V_SET})
+    list(APPEND sets --set ${s})
+  endforeach()
+  add_test(NAME validation.${name}.run
+    COMMAND $<TARGET_FILE:tensio> run ${PROJECT_SOURCE_DIR}/cases/${scene} --quiet
+      --out ${_out}/validation_${name} ${sets})
+  add_test(NAME validation.${name}.check
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_summary.py
+      ${_out}/validation_${name} ${V_CHECK})
+  # serial: each run uses every core, and two at once would only slow both down
+  set_tests_properties(validation.${name}.run PROPERTIES FIXTURES_SETUP validation_${name}
+    ENVIRONMENT "OMP_PROC_BIND=false" LABELS validation RUN_SERIAL TRUE)
+  set_tests_properties(validation.${name}.check PROPERTIES FIXTURES_REQUIRED validation_${name}
+    LABELS validation)
+endfunction()
+
+# the paper: 21.6 ms against 21.2 ms (1.9 %); measured here 0.97 %
+tensio_validation(oscillating_droplet_A oscillating_droplet.toml
+  CHECK "status == completed" "particles == 912" "metrics.period_error < 0.03"
+        "metrics.periods_observed >= 3" "metrics.amplitude_decay < 1")
+# measured: Laplace error 0.2 %, circularity 0.0039 (the bounds leave room for the scatter of a
+# time mean over 13 breathing periods, and for lattice-scale roughness: dx / R = 0.035)
+tensio_validation(square_droplet_A square_droplet.toml
+  CHECK "status == completed" "particles == 2500" "metrics.laplace_pressure_error < 0.03"
+        "metrics.circularity < 0.01")
+# 10 capillary times (the case runs 50): spurious currents bounded by 0.005 sigma / mu (0.12 m/s;
+# CSF models reach 1e-3 to 1e-2 sigma / mu), measured 0.016 m/s; Laplace error measured 8.9 %
+tensio_validation(static_drop_A static_drop.toml SET run.t_end=0.0825
+  CHECK "status == completed" "metrics.capillary_times_run > 9.9"
+        "metrics.max_spurious_velocity < 0.12" "metrics.laplace_pressure_error < 0.1")
+# cover vector and disk sectors flag no particle deep inside the liquid; kernel summation's
+# count is printed by the check (not bounded)
+tensio_validation(dam_break dam_break.toml
+  CHECK "status == completed" "metrics.detection.cover_vector.interior_false_positives == 0"
+        "metrics.detection.disk_sectors.interior_false_positives == 0"
+        "metrics.detection.kernel_summation.interior_false_positives >= 0")
