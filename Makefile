@@ -6,7 +6,7 @@ SHELL := /bin/bash
 PRESET ?= openmp
 JOBS ?= $(shell nproc)
 OUT ?= results
-MAIN_CASE ?= cases/falling_drop.toml
+MAIN_CASE ?= cases/oscillating_droplet.toml
 BACKEND = $(firstword $(subst -, ,$(1)))
 ifdef Kokkos_ROOT
 export Kokkos_ROOT

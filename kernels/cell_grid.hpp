@@ -9,11 +9,11 @@ namespace tensio {
 
 template <int Dim>
 struct CellGrid {
-  Vec<Dim> origin;
-  Vec<Dim> inv_cell;           // per dimension: cells[d] / extent[d], at most 1 / r_c
+  Vec<Dim> origin{};
+  Vec<Dim> inv_cell{};         // per dimension: cells[d] / extent[d], at most 1 / r_c
   double cutoff_squared = 0.0; // r_c^2
-  int cells[Dim];
-  int total = 0;
+  int cells[Dim] = {};
+  int total = 0;         // 0: an empty grid (no walls)
   IndexField cell_start; // total + 1 offsets into the sorted particle order
 
   // The cell coordinate of position x along d, clamped into the grid (the state check stops a

@@ -7,6 +7,8 @@
 // execution space, and info_backend() gives its name.
 #include <Kokkos_Core.hpp>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace tensio::compat {
@@ -41,6 +43,24 @@ inline std::string threads_argument(int threads) {
 #else
   return "--kokkos-threads=" + std::to_string(threads);
 #endif
+}
+
+// What the default execution space runs on, in words: the GPU's name for CUDA and HIP (from
+// Kokkos's own configuration report), else the host processor's model.
+inline std::string device_description() {
+  std::ostringstream config;
+  Kokkos::print_configuration(config, true);
+  std::istringstream lines(config.str());
+  for (std::string line; std::getline(lines, line);) {
+    const auto at = line.find("[ 0 ] : ");
+    if (at != std::string::npos && line.find("Kokkos::") != std::string::npos)
+      return line.substr(at + 8);
+  }
+  std::ifstream cpuinfo("/proc/cpuinfo");
+  for (std::string line; std::getline(cpuinfo, line);)
+    if (line.rfind("model name", 0) == 0)
+      return line.substr(line.find(':') + 2);
+  return "unknown";
 }
 
 inline int concurrency() {

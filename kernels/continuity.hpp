@@ -16,8 +16,8 @@ void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
                        double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
                        const ScalarField& m, const ScalarField& rho, const ScalarField& drho,
                        int n) {
-  const char* label = Diffusion ? "tensio::continuity::density_rate_diffusive"
-                                : "tensio::continuity::density_rate";
+  const char* label =
+      Diffusion ? "tensio::continuity::density_rate_diffusive" : "tensio::continuity::density_rate";
   Kokkos::parallel_for(
       label, each_particle(n), KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> xi = load<Dim>(x, i);

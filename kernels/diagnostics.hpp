@@ -3,6 +3,7 @@
 // largest speed, the centre of mass and the extent of the liquid. Sums depend on the order of
 // the partial sums, so these values (never the particle state) may differ in the last bits
 // between thread counts.
+#include "kernels/cell_grid.hpp"
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -70,6 +71,22 @@ Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const S
     t.upper[d] = hi;
   }
   return t;
+}
+
+// The number of (i, j) neighbour pairs, j != i within r_c: the work of one neighbour loop.
+template <int Dim, class Grid>
+double neighbour_pairs(const Grid& grid, const VectorField<Dim>& x, int n) {
+  double pairs = 0.0;
+  Kokkos::parallel_reduce(
+      "tensio::diagnostics::neighbour_pairs", each_particle(n),
+      KOKKOS_LAMBDA(const int i, double& s) {
+        int count = 0;
+        for_each_neighbor(grid, x, i, load<Dim>(x, i),
+                          [&](const int, const Vec<Dim>&, double) { ++count; });
+        s += count;
+      },
+      pairs);
+  return pairs;
 }
 
 } // namespace tensio::diagnostics

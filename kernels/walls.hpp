@@ -7,9 +7,9 @@
 //   v_w   = 2 v_wall - v~,  v~ = sum_f v_f W_wf / sum_f W_wf   (no slip, in the viscous term)
 //   v_w*  = v~ - 2 (v~ . n_w) n_w                  (the mirror image, in the continuity equation)
 // The walls are at rest (v_wall = a_w = 0); n_w is the wall's unit normal into the liquid. A wall
-// particle without liquid neighbours keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the wall particles as neighbours in the
-// continuity equation (with v_w, see continuity()), the momentum equation (with p_w,
-// rho_w and the no-slip v_w), the colour and the detection.
+// particle without liquid neighbours keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the
+// wall particles as neighbours in the continuity equation (with v_w, see continuity()), the
+// momentum equation (with p_w, rho_w and the no-slip v_w), the colour and the detection.
 #include "kernels/cell_grid.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
@@ -24,7 +24,7 @@ struct WallSet {
   VectorField<Dim> mirror; // extrapolated velocity with its normal component mirrored
   VectorField<Dim> normal; // unit normal into the liquid
   ScalarField p, rho;
-  double mass = 0.0;    // rho0 dx^d, the same for every wall particle
+  double mass = 0.0; // rho0 dx^d, the same for every wall particle
   int n = 0;
 };
 
@@ -88,11 +88,10 @@ void continuity(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kern
       "tensio::walls::continuity", each_particle(n), KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> vi = load<Dim>(v, i);
         double sum = 0.0;
-        for_each_neighbor(wgrid, wx, -1, load<Dim>(x, i),
-                          [&](const int k, const Vec<Dim>& rij, const double r) {
-                            sum += mass / wrho(k) *
-                                   dot(vi - load<Dim>(wv, k), kernel.gradient(rij, r));
-                          });
+        for_each_neighbor(
+            wgrid, wx, -1, load<Dim>(x, i), [&](const int k, const Vec<Dim>& rij, const double r) {
+              sum += mass / wrho(k) * dot(vi - load<Dim>(wv, k), kernel.gradient(rij, r));
+            });
         drho(i) += rho(i) * sum;
       });
 }

@@ -25,6 +25,7 @@ endforeach()
 
 add_library(tensio_core STATIC
   ${_instances}
+  app/bench.cpp
   app/dispatch.cpp
   app/outputs.cpp
   app/progress.cpp

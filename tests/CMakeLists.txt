@@ -97,7 +97,7 @@ function(tensio_validation name scene)
     LABELS validation)
 endfunction()
 
-# the paper: 21.6 ms against 21.2 ms (1.9 %); measured here 0.97 %
+# the paper: 21.6 ms against 21.2 ms (1.9 %); measured here 20.88 ms (1.5 %)
 tensio_validation(oscillating_droplet_A oscillating_droplet.toml
   CHECK "status == completed" "particles == 912" "metrics.period_error < 0.03"
         "metrics.periods_observed >= 3" "metrics.amplitude_decay < 1")

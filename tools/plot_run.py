@@ -46,14 +46,17 @@ def plot_diagnostics(run, out):
     t = d["t"] * 1e3
     panels = [("kinetic_energy", "kinetic energy (J)"), ("max_speed", "max |v| (m/s)"),
               ("dt", "dt (s)")]
-    extra = [c for c in ("center_of_mass_error",) if c in d]
-    panels += [(c, c.replace("_", " ") + " (m)") for c in extra]
+    # the case reference's own columns follow the extent columns in diagnostics.csv
+    standard = {"step", "t", "dt", "dt_limit", "kinetic_energy", "max_speed"}
+    extra = [c for c in d if c not in standard and not c.startswith(("com_", "lower_", "upper_"))]
+    units = {"center_of_mass_error": "m", "y_extent": "m", "pressure_inside": "Pa"}
+    panels += [(c, f"{c.replace('_', ' ')} ({units.get(c, '-')})") for c in extra]
     fig, axes = plt.subplots(1, len(panels), figsize=(4.2 * len(panels), 3.6), layout="constrained")
     for ax, (column, label) in zip(axes, panels):
         ax.plot(t, d[column], lw=1.2)
         ax.set_xlabel("t (ms)")
         ax.set_ylabel(label)
-        if column in ("dt",) + tuple(extra):
+        if column in ("dt", "center_of_mass_error"):
             ax.set_yscale("log")
     path = os.path.join(out, "diagnostics.png")
     fig.savefig(path, dpi=120)

@@ -1,4 +1,5 @@
 // The tensio command line: run, check, info, keys.
+#include "app/bench.hpp"
 #include "app/run_case.hpp"
 #include "app/summary.hpp"
 #include "core/plan.hpp"
@@ -13,6 +14,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -109,6 +111,19 @@ int main(int argc, char** argv) {
   auto* info = app.add_subcommand("info", "Kokkos version, backend, threads and device");
   info->add_option("--threads", threads, "Threads for the OpenMP backend");
 
+  tensio::BenchOptions bench_options;
+  std::string particles = "1e4,1e5,1e6";
+  auto* bench = app.add_subcommand("bench", "Throughput of every stage of a case, scaled to "
+                                            "several particle counts");
+  bench->add_option("scene", bench_options.scene, "Scene file to scale")->required();
+  bench->add_option("--particles", particles, "Comma-separated particle counts (1e4,1e5,1e6)");
+  bench->add_option("--steps", bench_options.steps, "Timed steps per count (20)");
+  bench->add_option("--set", bench_options.overrides, "Override a key (repeatable)");
+  bench->add_option("--out", bench_options.out, "JSON file (a .md table is written beside it)");
+  bench->add_option("--threads", threads, "Threads for the OpenMP backend");
+  bench->add_flag("--detection", bench_options.detection,
+                  "Time each detection method on the case's particles (the paper's figure 2)");
+
   auto* keys = app.add_subcommand("keys", "Every scene key with its type, unit and default, as the "
                                           "Markdown table of cases/README.md");
 
@@ -117,6 +132,21 @@ int main(int argc, char** argv) {
   if (*keys) {
     std::cout << tensio::keys_markdown();
     return 0;
+  }
+  if (*bench) {
+    try {
+      std::stringstream list(particles);
+      for (std::string item; std::getline(list, item, ',');)
+        bench_options.particles.push_back(std::stod(item));
+      KokkosSession kokkos(threads);
+      return tensio::run_bench(bench_options);
+    } catch (const tensio::SceneError& e) {
+      print_scene_errors(e);
+      return tensio::exit_bad_input;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tensio: %s\n", e.what());
+      return tensio::exit_error;
+    }
   }
   if (*info) {
     KokkosSession kokkos(threads);

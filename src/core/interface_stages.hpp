@@ -137,12 +137,14 @@ void detect_surface(DetectionMethod method, const InterfaceModel& m, const CellG
     detection::cover_vector<Dim>(grid, x, walls, m.half_angle, IndexField(), surface, cover, n);
     break;
   case DetectionMethod::disk_sectors:
-    detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, IndexField(), surface, n);
+    detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, IndexField(), surface,
+                                 n);
     break;
   case DetectionMethod::combined:
     detection::kernel_summation(colour, m.candidate_threshold, candidate, n);
     if (m.combined_with == DetectionMethod::disk_sectors)
-      detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, candidate, surface, n);
+      detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, candidate, surface,
+                                   n);
     else
       detection::cover_vector<Dim>(grid, x, walls, m.half_angle, candidate, surface, cover, n);
     break;

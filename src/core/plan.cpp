@@ -152,7 +152,8 @@ Plan make_plan(const Scene& s) {
     add_interface_stages(s, plan, forces);
   forces.push_back(momentum);
   if (s.has_walls())
-    forces.push_back({StageId::wall_momentum, "wall_momentum", "pressure and no-slip viscous terms of the walls"});
+    forces.push_back({StageId::wall_momentum, "wall_momentum",
+                      "pressure and no-slip viscous terms of the walls"});
   if (surface_tension)
     forces.push_back({StageId::surface_force, "surface_force",
                       "CSF: a += -sigma kappa nhat delta / rho on the band"});
@@ -167,7 +168,8 @@ Plan make_plan(const Scene& s) {
                                  : "d rho/dt from the velocity divergence"},
   };
   if (s.has_walls())
-    plan.step.push_back({StageId::wall_continuity, "wall_continuity", "the walls' share of d rho/dt"});
+    plan.step.push_back(
+        {StageId::wall_continuity, "wall_continuity", "the walls' share of d rho/dt"});
   plan.step.push_back({StageId::drift, "drift", "x += dt v, rho += dt d rho/dt"});
   plan.step.push_back(check);
   plan.step.push_back(binning);

@@ -33,7 +33,8 @@ inline const char* reason_text(int reason) {
 
 template <int Dim, class Shape>
 Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double c0)
-    : scene_(scene), plan_(plan), kernel_(scene.h), eos_{scene.rho0, c0, scene.gamma, scene.negative_pressure ? -1e300 : 0.0},
+    : scene_(scene), plan_(plan),
+      kernel_(scene.h), eos_{scene.rho0, c0, scene.gamma, scene.negative_pressure ? -1e300 : 0.0},
       domain_lo_(detail::to_vec<Dim>(scene.domain_min)),
       domain_hi_(detail::to_vec<Dim>(scene.domain_max)),
       grid_(domain_lo_, domain_hi_, scene.support_radius) {
@@ -110,8 +111,8 @@ HostField Simulation<Dim, Shape>::wall_positions() const {
 }
 
 template <int Dim, class Shape>
-void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& initial,
-                                  double time, long step) {
+void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& initial, double time,
+                                  long step) {
   auto& p = particles_;
   p.allocate_state(find_field(state, "x")->count());
   p.for_each_state_field(

@@ -130,8 +130,8 @@ void DamBreak::annotate_snapshot(HostFields& fields) const {
 
 nlohmann::json DamBreak::summary(const std::vector<Observation>&, const HostFields* fields) const {
   const HostField& x = *find_field(*fields, "x");
-  const auto deep = deep_particles(x, find_field(*fields, "wall_x"), scene_.support_radius,
-                                   scene_.dx);
+  const auto deep =
+      deep_particles(x, find_field(*fields, "wall_x"), scene_.support_radius, scene_.dx);
   const long deep_count = std::count(deep.begin(), deep.end(), true);
   nlohmann::json detection;
   for (const char* method : {"kernel_summation", "cover_vector", "disk_sectors",

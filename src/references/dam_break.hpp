@@ -21,7 +21,6 @@ public:
 // density. A low-density region above that (where the colour drops below 0.9 and kernel
 // summation flags particles) is no cavity: its particles stay deep, and flags there are false
 // positives.
-std::vector<bool> deep_particles(const HostField& x, const HostField* walls, double r_c,
-                                 double dx);
+std::vector<bool> deep_particles(const HostField& x, const HostField* walls, double r_c, double dx);
 
 } // namespace tensio

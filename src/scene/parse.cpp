@@ -419,9 +419,9 @@ void read_walls(Reader& r, Scene& s) {
   const int needed = static_cast<int>(std::ceil(s.support_over_dx - 1e-9));
   s.wall_layers = static_cast<int>(r.integer_or("walls.layers", needed));
   if (s.wall_layers < needed)
-    r.fail("walls.layers", std::to_string(s.wall_layers) + " layers do not fill r_c = " +
-                               format_number(s.support_over_dx) + " dx (at least " +
-                               std::to_string(needed) + ")");
+    r.fail("walls.layers", std::to_string(s.wall_layers) +
+                               " layers do not fill r_c = " + format_number(s.support_over_dx) +
+                               " dx (at least " + std::to_string(needed) + ")");
   if (s.dx <= 0.0 || !r.has("walls.min") || !r.has("walls.max"))
     return;
   const bool round = s.shape == "disk" || s.shape == "sphere";
@@ -457,9 +457,9 @@ void read_walls(Reader& r, Scene& s) {
   s.domain_max = r.vector_or("domain.max", hi);
   for (int d = 0; d < s.dimension; ++d)
     if (s.domain_min[d] > s.walls_min[d] - s.wall_layers * s.dx ||
-        s.domain_max[d] < s.walls_max[d] + (s.walls == "tank" && d == s.dimension - 1
-                                                ? 0.0
-                                                : s.wall_layers * s.dx)) {
+        s.domain_max[d] <
+            s.walls_max[d] +
+                (s.walls == "tank" && d == s.dimension - 1 ? 0.0 : s.wall_layers * s.dx)) {
       r.fail_pair("domain.min", "walls.min", "the domain must contain the walls and their layers");
       break;
     }

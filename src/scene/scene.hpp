@@ -66,7 +66,7 @@ struct Scene {
   double c0 = 0.0; // after the rule when the scene gives none
   bool c0_from_rule = true;
   double gamma = 7.0;
-  bool negative_pressure = true; // false: the EOS floors p at 0
+  bool negative_pressure = true;  // false: the EOS floors p at 0
   double density_diffusion = 0.0; // delta of delta-SPH (0: none)
   double u_ref = 0.0;
   double l_ref = 0.0;
@@ -87,7 +87,7 @@ struct Scene {
   Vec3 gravity{};
 
   // [walls]
-  std::string walls = "none"; // none, tank (open top), box (closed)
+  std::string walls = "none";    // none, tank (open top), box (closed)
   Vec3 walls_min{}, walls_max{}; // the inner faces of the walls
   int wall_layers = 0;
   bool has_walls() const { return walls != "none"; }

@@ -52,8 +52,7 @@ std::vector<KeySpec> make_keys() {
               "`static_disk` (every interface model on a disk or sphere without time "
               "integration), `dam_break` (every detection method in each snapshot, and "
               "their false positives deep inside the liquid)."),
-          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk",
-           "dam_break"}),
+          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk", "dam_break"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere` or `box` in "

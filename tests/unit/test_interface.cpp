@@ -59,8 +59,7 @@ struct Body {
   std::vector<double> positions() { return to_host("x", p.x).real; }
   std::vector<int> detect(DetectionMethod method) {
     detect_surface<Dim>(method, model, grid.grid(), p.x, walls::WallSet<Dim>(), p.scalar("colour"),
-                        p.index("candidate"),
-                        p.index("surface"), p.vector("cover"), p.n);
+                        p.index("candidate"), p.index("surface"), p.vector("cover"), p.n);
     return to_host("surface", p.index("surface")).integer;
   }
   void correct() {

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Copies the shared libraries that the CUDA build's programs need and a GPU machine may lack
+# (HDF5, toml++ and their dependencies; the CUDA runtime is linked statically and the driver comes
+# with the machine) into build/cuda/runtime-libs, so that build/cuda travels to a GPU machine and
+# runs there. Run after `make cuda`.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+dir=build/cuda/runtime-libs
+mkdir -p "$dir"
+for program in build/cuda/src/tensio build/cuda/tests/tensio_unit_tests; do
+  ldd "$program" | awk '/=> \// {print $3}' | while read -r lib; do
+    case "$(basename "$lib")" in
+    libc.so* | libm.so* | libdl.so* | libpthread.so* | librt.so* | ld-linux*) ;;
+    libcuda.so*) ;;
+    *) cp -L "$lib" "$dir/" ;;
+    esac
+  done
+done
+du -sh "$dir"

@@ -1,0 +1,176 @@
+#include "app/bench.hpp"
+
+#include "app/summary.hpp"
+#include "kernels/smoothing_kernels.hpp"
+#include "scene/parse.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace tensio {
+namespace {
+
+template <int Dim>
+nlohmann::json detection_by_kernel(const Scene& s, const InitialState& i, int steps) {
+  if (s.kernel == smoothing::CubicSpline::name)
+    return bench_detection<Dim, smoothing::CubicSpline>(s, i, steps);
+  if (s.kernel == smoothing::WendlandC2::name)
+    return bench_detection<Dim, smoothing::WendlandC2>(s, i, steps);
+  if (s.kernel == smoothing::QuinticSpline::name)
+    return bench_detection<Dim, smoothing::QuinticSpline>(s, i, steps);
+  return bench_detection<Dim, smoothing::Spiky3>(s, i, steps);
+}
+
+template <int Dim>
+nlohmann::json by_kernel(const Scene& s, const Plan& p, const InitialState& i, double c0,
+                         int steps) {
+  if (s.kernel == smoothing::CubicSpline::name)
+    return bench_case<Dim, smoothing::CubicSpline>(s, p, i, c0, steps);
+  if (s.kernel == smoothing::WendlandC2::name)
+    return bench_case<Dim, smoothing::WendlandC2>(s, p, i, c0, steps);
+  if (s.kernel == smoothing::QuinticSpline::name)
+    return bench_case<Dim, smoothing::QuinticSpline>(s, p, i, c0, steps);
+  return bench_case<Dim, smoothing::Spiky3>(s, p, i, c0, steps);
+}
+
+// The case scaled to about `count` particles at its own spacing, in a domain twice its size.
+std::vector<std::string> scaled(const Scene& s, double count) {
+  const bool round = s.shape == "disk" || s.shape == "sphere";
+  const double pi = 3.14159265358979323846;
+  double half = 0.0;
+  std::ostringstream shape, lo, hi;
+  shape.precision(17);
+  lo.precision(17);
+  hi.precision(17);
+  if (round) {
+    half = s.dimension == 2 ? std::sqrt(count / pi) * s.dx
+                            : std::cbrt(3.0 * count / (4.0 * pi)) * s.dx;
+    shape << "geometry.radius=" << half;
+  } else {
+    half = 0.5 * (s.dimension == 2 ? std::sqrt(count) : std::cbrt(count)) * s.dx;
+    shape << "geometry.size=[" << 2 * half << ", " << 2 * half
+          << (s.dimension == 3 ? ", " + std::to_string(2 * half) : "") << "]";
+  }
+  lo << "domain.min=[";
+  hi << "domain.max=[";
+  for (int d = 0; d < s.dimension; ++d) {
+    lo << (d ? ", " : "") << s.center[d] - 2 * half;
+    hi << (d ? ", " : "") << s.center[d] + 2 * half;
+  }
+  lo << "]";
+  hi << "]";
+  return {shape.str(), lo.str(), hi.str(), "output.snapshots=false"};
+}
+
+std::string detection_markdown(const nlohmann::json& report) {
+  std::ostringstream md;
+  md << "# tensio bench --detection: " << report["case"].get<std::string>() << "\n\n"
+     << "Device: " << report["device"].get<std::string>() << "; backend "
+     << report["backend"].get<std::string>() << ", " << report["threads"].get<int>()
+     << " threads. Seconds per evaluation of every particle (the paper's figure 2; kernel "
+     << "summation and the combined schemes include the colour pass).\n\n| particles |";
+  const auto& first = report["results"][0]["seconds"];
+  for (auto it = first.begin(); it != first.end(); ++it)
+    md << " " << it.key() << " |";
+  md << "\n|---|";
+  for (auto it = first.begin(); it != first.end(); ++it)
+    md << "---|";
+  md << "\n";
+  char cell[64];
+  for (const auto& r : report["results"]) {
+    md << "| " << r["particles"].get<int>() << " |";
+    for (auto it = first.begin(); it != first.end(); ++it) {
+      std::snprintf(cell, sizeof(cell), " %.3e |", r["seconds"][it.key()].get<double>());
+      md << cell;
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+std::string markdown(const nlohmann::json& report) {
+  std::ostringstream md;
+  md << "# tensio bench: " << report["case"].get<std::string>() << "\n\n"
+     << "Device: " << report["device"].get<std::string>() << "; backend "
+     << report["backend"].get<std::string>() << ", " << report["threads"].get<int>()
+     << " threads, Kokkos " << report["kokkos_version"].get<std::string>() << ".\n\n"
+     << "| dim | particles | neighbours | particle-steps/s | pair interactions/s | step (ms) |\n"
+     << "|---|---|---|---|---|---|\n";
+  char line[256];
+  for (const auto& r : report["results"]) {
+    std::snprintf(
+        line, sizeof(line), "| %d | %d | %.1f | %.3e | %.3e | %.3f |\n", r["dimension"].get<int>(),
+        r["particles"].get<int>(), r["neighbours_per_particle"].get<double>(),
+        r["particle_steps_per_second"].get<double>(), r["neighbour_pairs_per_second"].get<double>(),
+        1e3 * r["step_seconds"].get<double>());
+    md << line;
+  }
+  md << "\nPer stage (particles per second):\n\n| particles |";
+  const auto& first = report["results"][0]["stages"];
+  for (auto it = first.begin(); it != first.end(); ++it)
+    md << " " << it.key() << " |";
+  md << "\n|---|";
+  for (auto it = first.begin(); it != first.end(); ++it)
+    md << "---|";
+  md << "\n";
+  for (const auto& r : report["results"]) {
+    md << "| " << r["particles"].get<int>() << " |";
+    for (auto it = first.begin(); it != first.end(); ++it) {
+      std::snprintf(line, sizeof(line), " %.2e |",
+                    r["stages"].contains(it.key())
+                        ? r["stages"][it.key()]["particles_per_second"].get<double>()
+                        : 0.0);
+      md << line;
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+} // namespace
+
+int run_bench(const BenchOptions& o) {
+  nlohmann::json report = execution_json();
+  report["device"] = compat::device_description();
+  report["case"] = o.scene;
+  report["overrides"] = o.overrides;
+  report["results"] = nlohmann::json::array();
+  for (double count : o.particles) {
+    const Scene base = load_scene(o.scene, o.overrides);
+    std::vector<std::string> overrides = o.overrides;
+    for (const auto& s : scaled(base, count))
+      overrides.push_back(s);
+    const Scene scene = load_scene(o.scene, overrides);
+    const InitialState initial = make_initial_state(scene);
+    std::fprintf(stderr, "tensio bench: %s, %dD, %d particles, %d steps\n", o.scene.c_str(),
+                 scene.dimension, initial.count, o.steps);
+    if (o.detection) {
+      report["results"].push_back(scene.dimension == 2
+                                      ? detection_by_kernel<2>(scene, initial, o.steps)
+                                      : detection_by_kernel<3>(scene, initial, o.steps));
+      continue;
+    }
+    const double c0 = sound_speed(scene, initial.max_speed);
+    const Plan plan = make_plan(scene);
+    nlohmann::json r = scene.dimension == 2 ? by_kernel<2>(scene, plan, initial, c0, o.steps)
+                                            : by_kernel<3>(scene, plan, initial, c0, o.steps);
+    std::fprintf(stderr, "  %.3e particle-steps/s, %.3e pair interactions/s\n",
+                 r["particle_steps_per_second"].get<double>(),
+                 r["neighbour_pairs_per_second"].get<double>());
+    report["results"].push_back(r);
+  }
+  const std::string md = o.detection ? detection_markdown(report) : markdown(report);
+  if (o.out.empty()) {
+    std::printf("%s", md.c_str());
+    return 0;
+  }
+  write_json(o.out, report);
+  const std::string md_path = o.out.substr(0, o.out.rfind('.')) + ".md";
+  std::ofstream(md_path) << md;
+  std::fprintf(stderr, "tensio bench: %s and %s\n", o.out.c_str(), md_path.c_str());
+  return 0;
+}
+
+} // namespace tensio

@@ -1,0 +1,101 @@
+#pragma once
+// Definition of bench_case; included only by the generated instantiation files.
+#include "app/bench.hpp"
+#include "core/simulation_impl.hpp"
+
+#include <chrono>
+
+namespace tensio {
+
+template <int Dim, class Shape>
+nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialState& initial,
+                          double c0, int steps) {
+  Simulation<Dim, Shape> sim(scene, plan, c0);
+  sim.load(initial);
+  sim.run_setup();
+  sim.run_step(); // warm-up: first allocations and first touch of the memory
+  const auto before = sim.stage_times().entries();
+  const auto start = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps && !sim.failure().failed; ++s)
+    sim.run_step();
+  Kokkos::fence();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double pairs =
+      diagnostics::neighbour_pairs<Dim>(sim.grid(), sim.particles().x, sim.count());
+  const double n = sim.count();
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [name, total] : sim.stage_times().entries()) {
+    double earlier = 0.0;
+    for (const auto& [b, t] : before)
+      if (b == name)
+        earlier = t;
+    const double per_step = (total - earlier) / steps;
+    stages[name] = {{"seconds_per_step", per_step},
+                    {"particles_per_second", per_step > 0.0 ? n / per_step : 0.0}};
+  }
+  return {{"dimension", Dim},
+          {"particles", sim.count()},
+          {"steps", steps},
+          {"status", sim.failure().failed ? "unstable" : "completed"},
+          {"neighbours_per_particle", pairs / n},
+          {"step_seconds", seconds / steps},
+          {"particle_steps_per_second", n * steps / seconds},
+          // one interaction = one (i, j) pair visited by one neighbour loop
+          {"neighbour_pairs_per_second", pairs * steps / seconds},
+          {"stages", stages}};
+}
+
+template <int Dim, class Shape>
+nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, int steps) {
+  Plan plan;
+  plan.setup.push_back({StageId::binning, "binning", ""});
+  plan.fields = detection_analysis_fields();
+  Simulation<Dim, Shape> sim(scene, plan, 1.0);
+  sim.load(initial);
+  sim.run_setup();
+  auto& p = sim.particles();
+  const smoothing::Kernel<Shape, Dim> kernel(scene.h);
+  const InterfaceModel model = interface_parameters(scene);
+  const walls::WallSet<Dim> no_walls;
+  const int n = p.n;
+  const auto time = [&](auto&& work) {
+    work(); // warm-up
+    Kokkos::fence();
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s)
+      work();
+    Kokkos::fence();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
+  };
+  const auto& colour = p.scalar("colour");
+  const auto& candidate = p.index("candidate");
+  const auto& cover = p.vector("cover");
+  const auto detect = [&](DetectionMethod method, DetectionMethod with, const char* field) {
+    InterfaceModel m = model;
+    m.combined_with = with;
+    return time([&] {
+      detect_surface<Dim>(method, m, sim.grid(), p.x, no_walls, colour, candidate, p.index(field),
+                          cover, n);
+    });
+  };
+  using DM = DetectionMethod;
+  // kernel summation needs the colour: its cost includes that neighbour pass
+  const double colour_seconds =
+      time([&] { colour::smoothed_colour(sim.grid(), kernel, p.x, p.m, p.rho, colour, n); });
+  const double summation =
+      colour_seconds + detect(DM::kernel_summation, DM::none, "surface_kernel_summation");
+  return {{"dimension", Dim},
+          {"particles", n},
+          {"repetitions", steps},
+          {"seconds",
+           {{"kernel_summation", summation},
+            {"cover_vector", detect(DM::cover_vector, DM::none, "surface_cover_vector")},
+            {"disk_sectors", detect(DM::disk_sectors, DM::none, "surface_disk_sectors")},
+            {"combined_cover_vector", colour_seconds + detect(DM::combined, DM::cover_vector,
+                                                              "surface_combined_cover_vector")},
+            {"combined_disk_sectors", colour_seconds + detect(DM::combined, DM::disk_sectors,
+                                                              "surface_combined_disk_sectors")}}}};
+}
+
+} // namespace tensio
