@@ -5,12 +5,16 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace tensio::test {
 
+// One directory per test process: CTest runs the tests of this program in parallel processes,
+// which must not overwrite each other's scene files.
 inline std::string write_scene(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::temp_directory_path() / "tensio_tests";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("tensio_tests_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const auto path = dir / (name + ".toml");
   std::ofstream(path) << text;
