@@ -27,4 +27,11 @@ inline Kokkos::RangePolicy<ExecSpace> each_particle(int n) {
   return Kokkos::RangePolicy<ExecSpace>(0, n);
 }
 
+// id(i) = i: the persistent numbers of a new set of particles.
+inline void number_particles(const IndexField& id, int n) {
+  Kokkos::parallel_for(
+      "tensio::setup::number_particles", each_particle(n),
+      KOKKOS_LAMBDA(const int i) { id(i) = i; });
+}
+
 } // namespace tensio

@@ -57,7 +57,7 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
   auto& p = sim.particles();
   const smoothing::Kernel<Shape, Dim> kernel(scene.h);
   const InterfaceModel model = interface_parameters(scene);
-  const walls::WallSet<Dim> no_walls;
+  const walls::WallSet<Dim> no_walls{};
   const int n = p.n;
   const auto time = [&](auto&& work) {
     work(); // warm-up

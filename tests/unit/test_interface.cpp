@@ -40,9 +40,7 @@ struct Body {
     from_host(HostField{"x", Dim, false, initial.x, {}}, p.x);
     Kokkos::deep_copy(p.m, s.rho0 * std::pow(s.dx, Dim));
     Kokkos::deep_copy(p.rho, s.rho0);
-    const auto id = p.id;
-    Kokkos::parallel_for(
-        "test::ids", each_particle(p.n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
+    number_particles(p.id, p.n);
     grid.bin(p);
     p.allocate_derived({{"colour", FieldKind::scalar},
                         {"surface", FieldKind::index},
@@ -259,6 +257,19 @@ TEST(Curvature, PrescribedNormalsGiveOneOverRInTheBulk) {
   EXPECT_GT(bulk_curvature_error(F::morris, 3.0), 0.05) << "the documented bias at 3 dx";
 }
 
+// nhat = r_hat (outward) and n = -r_hat / dx on every particle of a disk about the origin.
+void prescribe_radial_normals(const VectorField<2>& x, const VectorField<2>& nhat,
+                              const VectorField<2>& normal, double dx, int n) {
+  Kokkos::parallel_for(
+      "test::prescribed", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        const double r = compat::sqrt(x(i, 0) * x(i, 0) + x(i, 1) * x(i, 1));
+        for (int d = 0; d < 2; ++d) {
+          nhat(i, d) = x(i, d) / r;
+          normal(i, d) = -nhat(i, d) / dx;
+        }
+      });
+}
+
 // The CSF force points into the liquid on a convex drop (f = -sigma kappa nhat delta): at every
 // surface particle with prescribed normals, and in total with computed (corrected) normals,
 // whose curvature at r_c = 3 dx is noisy enough to change sign at a few lattice corners.
@@ -270,17 +281,7 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
   const auto x = body.positions();
   const auto radial_force = [&](bool prescribed) {
     if (prescribed) {
-      const auto xv = p.x;
-      const auto nhat = p.vector("nhat");
-      const auto normal = p.vector("normal");
-      Kokkos::parallel_for(
-          "test::prescribed", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
-            const double r = compat::sqrt(xv(i, 0) * xv(i, 0) + xv(i, 1) * xv(i, 1));
-            for (int d = 0; d < 2; ++d) {
-              nhat(i, d) = xv(i, d) / r;
-              normal(i, d) = -nhat(i, d) / 1e-4;
-            }
-          });
+      prescribe_radial_normals(p.x, p.vector("nhat"), p.vector("normal"), 1e-4, p.n);
     } else {
       body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
     }
