@@ -56,6 +56,40 @@ void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& 
       });
 }
 
+// The neighbour list of the binned particles: list_start (n + 1 offsets, by a scan of the counts)
+// and the neighbours of each particle in cell order. Returns the number of entries, so that the
+// caller can grow `list` and call again when it is too small (then nothing is written to it).
+template <int Dim>
+int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+                   const IndexField& list_start, const IndexField& list, int n) {
+  Kokkos::parallel_for(
+      "tensio::binning::count_neighbours", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        int count = 0;
+        for_each_cell_neighbor(grid, x, i, load<Dim>(x, i),
+                               [&](const int, const Vec<Dim>&, double) { ++count; });
+        list_start(i) = count;
+      });
+  int entries = 0;
+  Kokkos::parallel_scan(
+      "tensio::binning::list_offsets", Kokkos::RangePolicy<ExecSpace>(0, n + 1),
+      KOKKOS_LAMBDA(const int i, int& offset, const bool final) {
+        const int count = i < n ? list_start(i) : 0;
+        if (final)
+          list_start(i) = offset;
+        offset += count;
+      },
+      entries);
+  if (entries > static_cast<int>(list.extent(0)))
+    return entries;
+  Kokkos::parallel_for(
+      "tensio::binning::fill_list", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        int k = list_start(i);
+        for_each_cell_neighbor(grid, x, i, load<Dim>(x, i),
+                               [&](const int j, const Vec<Dim>&, double) { list(k++) = j; });
+      });
+  return entries;
+}
+
 // dst(k) = src(perm(k)) for a field of any rank up to 2.
 template <class View>
 void gather(const View& src, const View& dst, const IndexField& perm, int n) {

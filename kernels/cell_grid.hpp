@@ -1,7 +1,10 @@
 #pragma once
-// The uniform grid of cells of size >= r_c that neighbour loops walk. Particles are sorted by
-// cell (see binning.hpp), so the particles of one cell, and of a row of adjacent cells, are
-// contiguous: a neighbour loop visits 3^(Dim-1) contiguous ranges.
+// The neighbour search: a uniform grid of cells of size >= r_c over the domain and, for the
+// particles binned on it, a neighbour list. Particles are sorted by cell (see binning.hpp), so
+// the particles of one cell, and of a row of adjacent cells, are contiguous: a search visits
+// 3^(Dim-1) contiguous ranges. The list (built once per binning, in that same order) keeps, for
+// each particle, the neighbours within r_c, so that the many neighbour loops of a step do not
+// each test the two in three candidates of the cells that lie outside the support.
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -15,6 +18,8 @@ struct CellGrid {
   int cells[Dim] = {};
   int total = 0;         // 0: an empty grid (no walls)
   IndexField cell_start; // total + 1 offsets into the sorted particle order
+  IndexField list_start; // n + 1 offsets into list, or empty: search the cells
+  IndexField list;       // the neighbours of particle i at list_start(i) .. list_start(i + 1)
 
   // The cell coordinate of position x along d, clamped into the grid (the state check stops a
   // run whose particles leave the domain, so clamping never hides a lost particle).
@@ -30,12 +35,12 @@ struct CellGrid {
   }
 };
 
-// Calls f(j, r_ij, |r_ij|) for every particle j != i with |r_i - r_j| < r_c, in a fixed order
-// (cell by cell, then by sorted index): a gather, so each i sums its terms in the same order on
-// every backend and for every thread count.
+// Calls f(j, r_ij, |r_ij|) for every particle j != i within the cells adjacent to xi with
+// |xi - r_j| < r_c, in a fixed order (cell by cell, then by sorted index). i = -1 for a point that
+// is not one of the grid's particles (a wall particle looking for liquid neighbours).
 template <int Dim, class X, class F>
-KOKKOS_INLINE_FUNCTION void for_each_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
-                                              const Vec<Dim>& xi, F&& f) {
+KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
+                                                   const Vec<Dim>& xi, F&& f) {
   int c[Dim];
   for (int d = 0; d < Dim; ++d)
     c[d] = grid.coordinate(xi[d], d);
@@ -68,6 +73,29 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const CellGrid<Dim>& grid, const X
       if (r2 < grid.cutoff_squared)
         f(j, rij, compat::sqrt(r2));
     }
+  }
+}
+
+// Calls f(j, r_ij, |r_ij|) for every neighbour j != i of particle i (or of the point xi when
+// i = -1) with |r_i - r_j| < r_c, in a fixed order: the list's, which is the cells' order. A
+// gather, so each i sums its terms in the same order on every backend and for every thread count.
+template <int Dim, class X, class F>
+KOKKOS_INLINE_FUNCTION void for_each_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
+                                              const Vec<Dim>& xi, F&& f) {
+  if (i < 0 || grid.list_start.data() == nullptr) {
+    for_each_cell_neighbor(grid, x, i, xi, f);
+    return;
+  }
+  const int end = grid.list_start(i + 1);
+  for (int k = grid.list_start(i); k < end; ++k) {
+    const int j = grid.list(k);
+    Vec<Dim> rij;
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      rij[d] = xi[d] - x(j, d);
+      r2 += rij[d] * rij[d];
+    }
+    f(j, rij, compat::sqrt(r2));
   }
 }
 

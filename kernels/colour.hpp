@@ -8,14 +8,14 @@ namespace tensio::colour {
 
 template <int Dim, class Shape>
 void smoothed_colour(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
-                     const VectorField<Dim>& x, const ScalarField& m, const ScalarField& rho,
-                     const ScalarField& c, int n) {
+                     const VectorField<Dim>& x, const ScalarField& volume, const ScalarField& c,
+                     int n) {
   Kokkos::parallel_for(
       "tensio::colour::smoothed_colour", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        double sum = m(i) / rho(i) * kernel.value(0.0);
+        double sum = volume(i) * kernel.value(0.0);
         for_each_neighbor(grid, x, i, load<Dim>(x, i),
                           [&](const int j, const Vec<Dim>&, const double r) {
-                            sum += m(j) / rho(j) * kernel.value(r);
+                            sum += volume(j) * kernel.value(r);
                           });
         c(i) = sum;
       });

@@ -14,7 +14,7 @@ namespace tensio::continuity {
 template <int Dim, class Shape, bool Diffusion>
 void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
                        double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
-                       const ScalarField& m, const ScalarField& rho, const ScalarField& drho,
+                       const ScalarField& volume, const ScalarField& rho, const ScalarField& drho,
                        int n) {
   const char* label =
       Diffusion ? "tensio::continuity::density_rate_diffusive" : "tensio::continuity::density_rate";
@@ -26,7 +26,7 @@ void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
         [[maybe_unused]] const double coefficient = diffusion; // captured outside if constexpr
         double divergence = 0.0, laplacian = 0.0;
         for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
-          const double volume_j = m(j) / rho(j);
+          const double volume_j = volume(j);
           const Vec<Dim> grad = kernel.gradient(rij, r);
           divergence += volume_j * dot(vi - load<Dim>(v, j), grad);
           if constexpr (Diffusion) {
@@ -42,11 +42,12 @@ void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
 template <int Dim, class Shape>
 void density_rate(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
                   double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
-                  const ScalarField& m, const ScalarField& rho, const ScalarField& drho, int n) {
+                  const ScalarField& volume, const ScalarField& rho, const ScalarField& drho,
+                  int n) {
   if (diffusion > 0.0)
-    density_rate_impl<Dim, Shape, true>(grid, kernel, diffusion, x, v, m, rho, drho, n);
+    density_rate_impl<Dim, Shape, true>(grid, kernel, diffusion, x, v, volume, rho, drho, n);
   else
-    density_rate_impl<Dim, Shape, false>(grid, kernel, 0.0, x, v, m, rho, drho, n);
+    density_rate_impl<Dim, Shape, false>(grid, kernel, 0.0, x, v, volume, rho, drho, n);
 }
 
 } // namespace tensio::continuity

@@ -13,9 +13,8 @@ namespace tensio::correction {
 template <int Dim, class Shape>
 int inverse_correction_matrix(const CellGrid<Dim>& grid,
                               const smoothing::Kernel<Shape, Dim>& kernel,
-                              const VectorField<Dim>& x, const ScalarField& m,
-                              const ScalarField& rho, const MatrixField<Dim>& inverse,
-                              double min_det, int n) {
+                              const VectorField<Dim>& x, const ScalarField& volume,
+                              const MatrixField<Dim>& inverse, double min_det, int n) {
   int fallbacks = 0;
   Kokkos::parallel_reduce(
       "tensio::correction::inverse_correction_matrix", each_particle(n),
@@ -23,7 +22,7 @@ int inverse_correction_matrix(const CellGrid<Dim>& grid,
         Mat<Dim> L = Mat<Dim>::zero();
         for_each_neighbor(grid, x, i, load<Dim>(x, i),
                           [&](const int j, const Vec<Dim>& rij, const double r) {
-                            L.add_outer((m(j) / rho(j)) * kernel.gradient(rij, r), -1.0 * rij);
+                            L.add_outer(volume(j) * kernel.gradient(rij, r), -1.0 * rij);
                           });
         const double det = L.determinant();
         if (compat::fabs(det) < min_det) {

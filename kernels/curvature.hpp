@@ -22,7 +22,7 @@ struct CurvatureFunctor {
   CellGrid<Dim> grid;
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x;
-  ScalarField m, rho;
+  ScalarField volume;
   VectorField<Dim> nhat;
   IndexField in_band;
   MatrixField<Dim> inverse; // sirotkin
@@ -38,11 +38,11 @@ struct CurvatureFunctor {
     if constexpr (F == Formula::sirotkin)
       L_inv = load_matrix<Dim>(inverse, i);
     double numerator = 0.0;
-    double denominator = F == Formula::morris ? m(i) / rho(i) * kernel.value(0.0) : 0.0;
+    double denominator = F == Formula::morris ? volume(i) * kernel.value(0.0) : 0.0;
     for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
       if (in_band(j) == 0)
         return;
-      const double volume_j = m(j) / rho(j);
+      const double volume_j = volume(j);
       const Vec<Dim> grad = kernel.gradient(rij, r);
       const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
       if constexpr (F == Formula::sirotkin) {
@@ -66,14 +66,14 @@ struct CurvatureFunctor {
 
 template <Formula F, int Dim, class Shape>
 void curvature(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
-               const VectorField<Dim>& x, const ScalarField& m, const ScalarField& rho,
-               const VectorField<Dim>& nhat, const IndexField& in_band,
-               const MatrixField<Dim>& inverse, const ScalarField& kappa, int n) {
+               const VectorField<Dim>& x, const ScalarField& volume, const VectorField<Dim>& nhat,
+               const IndexField& in_band, const MatrixField<Dim>& inverse, const ScalarField& kappa,
+               int n) {
   const char* labels[] = {"tensio::curvature::morris", "tensio::curvature::sirotkin",
                           "tensio::curvature::adami"};
   Kokkos::parallel_for(
       labels[static_cast<int>(F)], each_particle(n),
-      CurvatureFunctor<F, Dim, Shape>{grid, kernel, x, m, rho, nhat, in_band, inverse, kappa});
+      CurvatureFunctor<F, Dim, Shape>{grid, kernel, x, volume, nhat, in_band, inverse, kappa});
 }
 
 } // namespace tensio::curvature

@@ -19,10 +19,23 @@ struct Tait {
   }
 };
 
-inline void pressure(const Tait& eos, const ScalarField& rho, const ScalarField& p, int n) {
+// p_i by the Tait law, and V_i = m_i / rho_i, the volume that every neighbour sum weighs with
+// (computed once here rather than in each pair of each sum).
+inline void pressure(const Tait& eos, const ScalarField& m, const ScalarField& rho,
+                     const ScalarField& p, const ScalarField& volume, int n) {
   Kokkos::parallel_for(
-      "tensio::equation_of_state::tait", each_particle(n),
-      KOKKOS_LAMBDA(const int i) { p(i) = eos.pressure(rho(i)); });
+      "tensio::equation_of_state::tait", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        p(i) = eos.pressure(rho(i));
+        volume(i) = m(i) / rho(i);
+      });
+}
+
+// V_i = m_i / rho_i alone, for plans without a pressure (geometry-only analyses).
+inline void volumes(const ScalarField& m, const ScalarField& rho, const ScalarField& volume,
+                    int n) {
+  Kokkos::parallel_for(
+      "tensio::equation_of_state::volume", each_particle(n),
+      KOKKOS_LAMBDA(const int i) { volume(i) = m(i) / rho(i); });
 }
 
 } // namespace tensio::equation_of_state

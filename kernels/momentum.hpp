@@ -20,7 +20,8 @@ template <int Dim, class Shape, bool Viscous>
 void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
                        const Terms<Dim>& terms, const VectorField<Dim>& x,
                        const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
-                       const ScalarField& p, const VectorField<Dim>& a, int n) {
+                       const ScalarField& volume, const ScalarField& p, const VectorField<Dim>& a,
+                       int n) {
   const char* label = Viscous ? "tensio::momentum::pressure_viscous" : "tensio::momentum::pressure";
   const double eta = terms.eta;
   const Vec<Dim> gravity = terms.gravity;
@@ -31,11 +32,11 @@ void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
         const Vec<Dim> vi = load<Dim>(v, i);
         const double rho_i = rho(i);
         const double p_i = p(i);
-        const double volume_i = m(i) / rho_i;
+        const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
         for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
           const double rho_j = rho(j);
-          const double volume_j = m(j) / rho_j;
+          const double volume_j = volume(j);
           const double volumes = volume_i * volume_i + volume_j * volume_j;
           const double dwdr = kernel.derivative(r);
           const double p_ij = (rho_j * p_i + rho_i * p(j)) / (rho_i + rho_j);
@@ -53,12 +54,12 @@ void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
 template <int Dim, class Shape>
 void acceleration(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
                   const Terms<Dim>& terms, const VectorField<Dim>& x, const VectorField<Dim>& v,
-                  const ScalarField& m, const ScalarField& rho, const ScalarField& p,
-                  const VectorField<Dim>& a, int n) {
+                  const ScalarField& m, const ScalarField& rho, const ScalarField& volume,
+                  const ScalarField& p, const VectorField<Dim>& a, int n) {
   if (terms.eta > 0.0)
-    acceleration_impl<Dim, Shape, true>(grid, kernel, terms, x, v, m, rho, p, a, n);
+    acceleration_impl<Dim, Shape, true>(grid, kernel, terms, x, v, m, rho, volume, p, a, n);
   else
-    acceleration_impl<Dim, Shape, false>(grid, kernel, terms, x, v, m, rho, p, a, n);
+    acceleration_impl<Dim, Shape, false>(grid, kernel, terms, x, v, m, rho, volume, p, a, n);
 }
 
 } // namespace tensio::momentum

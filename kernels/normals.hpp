@@ -14,7 +14,7 @@ enum class Scheme { color_gradient, color_gradient_corrected, russell, ordoubadi
 template <int Dim>
 struct Inputs {
   VectorField<Dim> x;
-  ScalarField m, rho;
+  ScalarField volume;       // V = m / rho
   ScalarField colour;       // all but cover_vector
   MatrixField<Dim> inverse; // color_gradient_corrected
   IndexField surface;       // ordoubadi, cover_vector
@@ -65,20 +65,19 @@ struct NormalsFunctor {
 
   KOKKOS_INLINE_FUNCTION Vec<Dim> colour_gradient(const int i) const {
     const auto& x = in.x;
-    const auto& m = in.m;
-    const auto& rho = in.rho;
+    const auto& volume = in.volume;
     const auto& c = in.colour;
     const double c_i = c(i);
     Mat<Dim> L_inv = Mat<Dim>::identity();
     if constexpr (S == Scheme::color_gradient_corrected)
       L_inv = load_matrix<Dim>(in.inverse, i);
-    const double image_volume = m(i) / rho(i);
+    const double image_volume = volume(i);
     bool surface_i = false;
     if constexpr (S == Scheme::ordoubadi)
       surface_i = in.surface(i) != 0;
     Vec<Dim> sum = Vec<Dim>::zero();
     for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
-      const double volume_j = m(j) / rho(j);
+      const double volume_j = volume(j);
       const Vec<Dim> grad = kernel.gradient(rij, r);
       if constexpr (S == Scheme::russell) {
         sum += (volume_j * (1.0 / c_i + 1.0 / c(j))) * grad;

@@ -101,7 +101,8 @@ void continuity(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kern
 template <int Dim, class Shape>
 void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel, double eta,
               const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
-              const ScalarField& rho, const ScalarField& p, const VectorField<Dim>& a, int n) {
+              const ScalarField& volume, const ScalarField& rho, const ScalarField& p,
+              const VectorField<Dim>& a, int n) {
   const auto wgrid = w.grid;
   const auto wx = w.x;
   const auto wv = w.v;
@@ -112,7 +113,7 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
       "tensio::walls::momentum", each_particle(n), KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> vi = load<Dim>(v, i);
         const double rho_i = rho(i), p_i = p(i);
-        const double volume_i = m(i) / rho_i;
+        const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
         for_each_neighbor(wgrid, wx, -1, load<Dim>(x, i),
                           [&](const int k, const Vec<Dim>& rij, const double r) {

@@ -69,6 +69,7 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
   };
   const auto& colour = p.scalar("colour");
+  equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), n);
   const auto& candidate = p.index("candidate");
   const auto& cover = p.vector("cover");
   const auto detect = [&](DetectionMethod method, DetectionMethod with, const char* field) {
@@ -81,8 +82,8 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
   };
   using DM = DetectionMethod;
   // kernel summation needs the colour: its cost includes that neighbour pass
-  const double colour_seconds =
-      time([&] { colour::smoothed_colour(sim.grid(), kernel, p.x, p.m, p.rho, colour, n); });
+  const double colour_seconds = time(
+      [&] { colour::smoothed_colour(sim.grid(), kernel, p.x, p.scalar("volume"), colour, n); });
   const double summation =
       colour_seconds + detect(DM::kernel_summation, DM::none, "surface_kernel_summation");
   return {{"dimension", Dim},

@@ -5,6 +5,7 @@
 #include "core/interface_stages.hpp"
 #include "core/particles.hpp"
 #include "core/plan.hpp"
+#include "kernels/equation_of_state.hpp"
 #include "kernels/walls.hpp"
 
 namespace tensio {
@@ -15,7 +16,9 @@ void analyse_detection(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
                        Particles<Dim>& p) {
   const int n = p.n;
   const auto& colour = p.scalar("colour");
-  colour::smoothed_colour(grid, kernel, p.x, p.m, p.rho, colour, n);
+  const auto& volume = p.scalar("volume");
+  equation_of_state::volumes(p.m, p.rho, volume, n);
+  colour::smoothed_colour(grid, kernel, p.x, volume, colour, n);
   if (walls.n > 0)
     walls::colour(walls, kernel, p.x, colour, n);
   const auto& cover = p.vector("cover");

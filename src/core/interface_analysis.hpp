@@ -19,9 +19,10 @@ int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, 
   const auto& cover = p.vector("cover");
   const auto surface = [&](const char* name) { return p.index(std::string("surface_") + name); };
 
+  const auto& volume = p.scalar("volume");
   const auto& inverse = p.matrix("correction");
-  const int fallbacks = correction::inverse_correction_matrix(grid, kernel, p.x, p.m, p.rho,
-                                                              inverse, model.min_det, n);
+  const int fallbacks =
+      correction::inverse_correction_matrix(grid, kernel, p.x, volume, inverse, model.min_det, n);
   using S = normals::Scheme;
   const std::pair<S, const char*> schemes[] = {
       {S::color_gradient, "color_gradient"},
@@ -30,11 +31,13 @@ int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, 
       {S::ordoubadi, "ordoubadi"},
       {S::cover_vector, "cover_vector"}};
   for (const auto& [scheme, name] : schemes) {
-    const normals::Inputs<Dim> in{
-        p.x,     p.m,
-        p.rho,   colour,
-        inverse, scheme == S::cover_vector ? surface("cover_vector") : surface("kernel_summation"),
-        cover};
+    const normals::Inputs<Dim> in{p.x,
+                                  volume,
+                                  colour,
+                                  inverse,
+                                  scheme == S::cover_vector ? surface("cover_vector")
+                                                            : surface("kernel_summation"),
+                                  cover};
     const normals::Outputs<Dim> out{p.vector(std::string("normal_") + name),
                                     p.vector(std::string("nhat_") + name)};
     compute_normals(scheme, grid, kernel, in, model.epsilon, out, n);
@@ -59,9 +62,9 @@ int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, 
   const std::pair<F, const char*> formulas[] = {
       {F::morris, "morris"}, {F::sirotkin, "sirotkin"}, {F::adami, "adami"}};
   for (const auto& [formula, name] : formulas) {
-    compute_curvature(formula, grid, kernel, p.x, p.m, p.rho, prescribed, all, inverse,
+    compute_curvature(formula, grid, kernel, p.x, volume, prescribed, all, inverse,
                       p.scalar(std::string("curvature_prescribed_") + name), n);
-    compute_curvature(formula, grid, kernel, p.x, p.m, p.rho, corrected, in_band, inverse,
+    compute_curvature(formula, grid, kernel, p.x, volume, corrected, in_band, inverse,
                       p.scalar(std::string("curvature_") + name), n);
   }
   using D = surface_force::Delta;

@@ -180,19 +180,19 @@ void compute_normals(normals::Scheme scheme, const CellGrid<Dim>& grid,
 template <int Dim, class Shape>
 void compute_curvature(curvature::Formula formula, const CellGrid<Dim>& grid,
                        const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
-                       const ScalarField& m, const ScalarField& rho, const VectorField<Dim>& nhat,
+                       const ScalarField& volume, const VectorField<Dim>& nhat,
                        const IndexField& in_band, const MatrixField<Dim>& inverse,
                        const ScalarField& kappa, int n) {
   using F = curvature::Formula;
   switch (formula) {
   case F::morris:
-    curvature::curvature<F::morris>(grid, kernel, x, m, rho, nhat, in_band, inverse, kappa, n);
+    curvature::curvature<F::morris>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, n);
     break;
   case F::sirotkin:
-    curvature::curvature<F::sirotkin>(grid, kernel, x, m, rho, nhat, in_band, inverse, kappa, n);
+    curvature::curvature<F::sirotkin>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, n);
     break;
   case F::adami:
-    curvature::curvature<F::adami>(grid, kernel, x, m, rho, nhat, in_band, inverse, kappa, n);
+    curvature::curvature<F::adami>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, n);
     break;
   }
 }

@@ -38,16 +38,25 @@ public:
 
   static constexpr double max_cells = 2.0e8;
 
-  // Sorts the particles by cell, stably, and sets the cell offsets.
+  // Sorts the particles by cell, stably, sets the cell offsets and builds the neighbour list.
   void bin(Particles<Dim>& particles) {
     const int n = particles.n;
     if (static_cast<int>(key_.extent(0)) != n) {
       key_ = allocate<IndexField>("tensio::binning::key", n);
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
+      list_start_ = allocate<IndexField>("tensio::binning::list_start", n + 1);
     }
     binning::cell_keys(grid_, particles.x, key_, n);
     binning::sort_by_cell(grid_, key_, count_, perm_, n);
     particles.permute_state(perm_);
+    const int entries = binning::neighbour_list(grid_, particles.x, list_start_, list_, n);
+    if (entries > static_cast<int>(list_.extent(0))) {
+      // room for a quarter more, so that the list is not grown at every step
+      list_ = allocate<IndexField>("tensio::binning::list", entries + entries / 4 + 1);
+      binning::neighbour_list(grid_, particles.x, list_start_, list_, n);
+    }
+    grid_.list_start = list_start_;
+    grid_.list = list_;
   }
 
   // Sorts a set of positions by cell (particles with nothing but a position, such as walls).
@@ -69,7 +78,7 @@ public:
 
 private:
   CellGrid<Dim> grid_;
-  IndexField key_, count_, perm_;
+  IndexField key_, count_, perm_, list_start_, list_;
 };
 
 } // namespace tensio

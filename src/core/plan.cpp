@@ -38,8 +38,10 @@ std::string Plan::describe() const {
 
 std::vector<FieldSpec> detection_analysis_fields() {
   using K = FieldKind;
-  std::vector<FieldSpec> f = {
-      {"colour", K::scalar}, {"cover", K::vector}, {"candidate", K::index, false}};
+  std::vector<FieldSpec> f = {{"volume", K::scalar, false},
+                              {"colour", K::scalar},
+                              {"cover", K::vector},
+                              {"candidate", K::index, false}};
   for (const char* d : {"kernel_summation", "cover_vector", "disk_sectors", "combined_cover_vector",
                         "combined_disk_sectors"})
     f.push_back({std::string("surface_") + d, K::index});
@@ -141,6 +143,7 @@ Plan make_plan(const Scene& s) {
     return plan;
   }
   plan.fields.push_back({"p", FieldKind::scalar});
+  plan.fields.push_back({"volume", FieldKind::scalar, false});
   plan.fields.push_back({"drho", FieldKind::scalar, false});
   std::vector<Stage> forces = {eos};
   const Stage wall_boundary{StageId::wall_boundary, "wall_boundary",

@@ -201,7 +201,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     integration::kick<Dim>(p.v, p.a, 0.5 * dt_, n);
     break;
   case StageId::continuity_density:
-    continuity::density_rate(grid_.grid(), kernel_, diffusion_, p.x, p.v, p.m, p.rho,
+    continuity::density_rate(grid_.grid(), kernel_, diffusion_, p.x, p.v, p.scalar("volume"), p.rho,
                              p.scalar("drho"), n);
     break;
   case StageId::drift:
@@ -212,11 +212,11 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     check_state();
     break;
   case StageId::equation_of_state:
-    equation_of_state::pressure(eos_, p.rho, p.scalar("p"), n);
+    equation_of_state::pressure(eos_, p.m, p.rho, p.scalar("p"), p.scalar("volume"), n);
     break;
   case StageId::momentum:
-    momentum::acceleration(grid_.grid(), kernel_, terms_, p.x, p.v, p.m, p.rho, p.scalar("p"), p.a,
-                           n);
+    momentum::acceleration(grid_.grid(), kernel_, terms_, p.x, p.v, p.m, p.rho, p.scalar("volume"),
+                           p.scalar("p"), p.a, n);
     break;
   case StageId::wall_boundary:
     walls::extrapolate(walls_, grid_.grid(), kernel_, p.x, p.v, p.rho, p.scalar("p"),
@@ -226,7 +226,8 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     walls::continuity(walls_, kernel_, p.x, p.v, p.rho, p.scalar("drho"), n);
     break;
   case StageId::wall_momentum:
-    walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, p.rho, p.scalar("p"), p.a, n);
+    walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, p.scalar("volume"), p.rho,
+                    p.scalar("p"), p.a, n);
     break;
   case StageId::detection_analysis:
     analyse_detection(grid_.grid(), kernel_, interface_, walls_, p);
@@ -252,7 +253,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   using P = Particles<Dim>;
   switch (id) {
   case StageId::colour:
-    colour::smoothed_colour(grid, kernel_, p.x, p.m, p.rho, p.scalar("colour"), n);
+    colour::smoothed_colour(grid, kernel_, p.x, p.scalar("volume"), p.scalar("colour"), n);
     if (walls_.n > 0)
       walls::colour(walls_, kernel_, p.x, p.scalar("colour"), n);
     break;
@@ -262,14 +263,13 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
                         P::optional(p.vectors, "cover"), n);
     break;
   case StageId::correction_matrix:
-    fallbacks_ = correction::inverse_correction_matrix(grid, kernel_, p.x, p.m, p.rho,
+    fallbacks_ = correction::inverse_correction_matrix(grid, kernel_, p.x, p.scalar("volume"),
                                                        p.matrix("correction"), m.min_det, n);
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
     const normals::Inputs<Dim> in{p.x,
-                                  p.m,
-                                  p.rho,
+                                  p.scalar("volume"),
                                   p.scalar("colour"),
                                   P::optional(p.matrices, "correction"),
                                   P::optional(p.indices, "surface"),
@@ -283,7 +283,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
                        p.index("band"), n);
     break;
   case StageId::curvature:
-    compute_curvature(m.curvature, grid, kernel_, p.x, p.m, p.rho, p.vector("nhat"),
+    compute_curvature(m.curvature, grid, kernel_, p.x, p.scalar("volume"), p.vector("nhat"),
                       p.index("band"), P::optional(p.matrices, "correction"), p.scalar("curvature"),
                       n);
     break;

@@ -4,6 +4,7 @@
 #include "core/host_fields.hpp"
 #include "core/interface_stages.hpp"
 #include "core/neighbor_grid.hpp"
+#include "kernels/equation_of_state.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
 
@@ -42,7 +43,8 @@ struct Body {
     Kokkos::deep_copy(p.rho, s.rho0);
     number_particles(p.id, p.n);
     grid.bin(p);
-    p.allocate_derived({{"colour", FieldKind::scalar},
+    p.allocate_derived({{"volume", FieldKind::scalar},
+                        {"colour", FieldKind::scalar},
                         {"surface", FieldKind::index},
                         {"candidate", FieldKind::index},
                         {"cover", FieldKind::vector},
@@ -52,7 +54,8 @@ struct Body {
                         {"band", FieldKind::index},
                         {"curvature", FieldKind::scalar},
                         {"delta", FieldKind::scalar}});
-    colour::smoothed_colour(grid.grid(), kernel, p.x, p.m, p.rho, p.scalar("colour"), p.n);
+    equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), p.n);
+    colour::smoothed_colour(grid.grid(), kernel, p.x, p.scalar("volume"), p.scalar("colour"), p.n);
   }
   std::vector<double> positions() { return to_host("x", p.x).real; }
   std::vector<int> detect(DetectionMethod method) {
@@ -61,13 +64,13 @@ struct Body {
     return to_host("surface", p.index("surface")).integer;
   }
   void correct() {
-    EXPECT_EQ(correction::inverse_correction_matrix(grid.grid(), kernel, p.x, p.m, p.rho,
+    EXPECT_EQ(correction::inverse_correction_matrix(grid.grid(), kernel, p.x, p.scalar("volume"),
                                                     p.matrix("correction"), model.min_det, p.n),
               0);
   }
   void normals(normals::Scheme scheme, double epsilon) {
     compute_normals(scheme, grid.grid(), kernel,
-                    normals::Inputs<Dim>{p.x, p.m, p.rho, p.scalar("colour"),
+                    normals::Inputs<Dim>{p.x, p.scalar("volume"), p.scalar("colour"),
                                          p.matrix("correction"), p.index("surface"),
                                          p.vector("cover")},
                     epsilon, {p.vector("normal"), p.vector("nhat")}, p.n);
@@ -232,7 +235,7 @@ double bulk_curvature_error(curvature::Formula formula, double support) {
         band(i) = 1;
       });
   body.correct();
-  compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.m, p.rho, nhat, band,
+  compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.scalar("volume"), nhat, band,
                     p.matrix("correction"), p.scalar("curvature"), p.n);
   const auto k = to_host("curvature", p.scalar("curvature")).real;
   const auto xs = body.positions();
@@ -287,8 +290,8 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
     }
     normals::band<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
                      normals::Band::surface, p.index("band"), p.n);
-    compute_curvature(curvature::Formula::sirotkin, body.grid.grid(), body.kernel, p.x, p.m, p.rho,
-                      p.vector("nhat"), p.index("band"), p.matrix("correction"),
+    compute_curvature(curvature::Formula::sirotkin, body.grid.grid(), body.kernel, p.x,
+                      p.scalar("volume"), p.vector("nhat"), p.index("band"), p.matrix("correction"),
                       p.scalar("curvature"), p.n);
     compute_delta(surface_force::Delta::inverse_dx, body.grid.grid(), body.kernel, p.x,
                   p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);

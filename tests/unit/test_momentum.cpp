@@ -43,7 +43,7 @@ Particles<Dim> disordered_blob(int per_radius, double dx, unsigned seed) {
   from_host(HostField{"v", Dim, false, v, {}}, p.v);
   from_host(HostField{"rho", 1, false, rho, {}}, p.rho);
   from_host(HostField{"m", 1, false, m, {}}, p.m);
-  p.allocate_derived({{"p", FieldKind::scalar}});
+  p.allocate_derived({{"p", FieldKind::scalar}, {"volume", FieldKind::scalar}});
   return p;
 }
 
@@ -60,11 +60,13 @@ std::pair<Vec<Dim>, double> total_force(const Vec<Dim>& g, double eta) {
   }
   NeighborGrid<Dim> grid(lo, hi, kernel.support_radius);
   grid.bin(p);
-  equation_of_state::pressure({1000.0, 5.0, 7.0}, p.rho, p.scalar("p"), p.n);
+  equation_of_state::pressure({1000.0, 5.0, 7.0}, p.m, p.rho, p.scalar("p"), p.scalar("volume"),
+                              p.n);
   momentum::Terms<Dim> terms;
   terms.eta = eta;
   terms.gravity = g;
-  momentum::acceleration(grid.grid(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("p"), p.a, p.n);
+  momentum::acceleration(grid.grid(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
+                         p.scalar("p"), p.a, p.n);
   const auto a = to_host("a", p.a).real;
   const auto m = to_host("m", p.m).real;
   Vec<Dim> sum = Vec<Dim>::zero();
