@@ -1,13 +1,20 @@
 #pragma once
 // The check that stops an unstable run: the first particle (lowest index) whose state is not
-// finite or that has left the domain. Min over indices is exact, so the answer does not depend
-// on the thread count.
+// finite, that has left the domain or whose density ratio rho / rho0 is out of bounds; and the
+// fastest particle, for a kinetic energy past its budget. Min over indices is exact, so the answer
+// does not depend on the thread count.
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
 namespace tensio::state_check {
 
-enum Reason : int { ok = 0, non_finite = 1, left_domain = 2 };
+enum Reason : int {
+  ok = 0,
+  non_finite = 1,
+  left_domain = 2,
+  density_ratio = 3,
+  kinetic_energy = 4
+};
 
 struct Finding {
   int index = -1; // -1: every particle is good
@@ -19,6 +26,7 @@ struct Classify {
   VectorField<Dim> x, v;
   ScalarField rho;
   Vec<Dim> lo, hi;
+  double rho_min, rho_max;
   KOKKOS_INLINE_FUNCTION int operator()(const int i) const {
     bool finite = compat::isfinite(rho(i));
     bool inside = true;
@@ -26,14 +34,19 @@ struct Classify {
       finite = finite && compat::isfinite(x(i, d)) && compat::isfinite(v(i, d));
       inside = inside && x(i, d) >= lo[d] && x(i, d) <= hi[d];
     }
-    return !finite ? non_finite : (!inside ? left_domain : ok);
+    if (!finite)
+      return non_finite;
+    if (!inside)
+      return left_domain;
+    return rho(i) < rho_min || rho(i) > rho_max ? density_ratio : ok;
   }
 };
 
 template <int Dim>
 Finding first_bad_particle(const VectorField<Dim>& x, const VectorField<Dim>& v,
-                           const ScalarField& rho, const Vec<Dim>& lo, const Vec<Dim>& hi, int n) {
-  const Classify<Dim> why{x, v, rho, lo, hi};
+                           const ScalarField& rho, const Vec<Dim>& lo, const Vec<Dim>& hi,
+                           double rho_min, double rho_max, int n) {
+  const Classify<Dim> why{x, v, rho, lo, hi, rho_min, rho_max};
   int first = n;
   Kokkos::parallel_reduce(
       "tensio::state_check::first_bad_particle", each_particle(n),
@@ -50,6 +63,37 @@ Finding first_bad_particle(const VectorField<Dim>& x, const VectorField<Dim>& v,
         KOKKOS_LAMBDA(const int i, int& r) { r = why(i); }, Kokkos::Max<int>(f.reason));
   }
   return f;
+}
+
+// Total kinetic energy and the fastest particle (the lowest index among equals).
+struct Motion {
+  double kinetic_energy = 0.0;
+  int fastest = -1;
+};
+
+template <int Dim>
+Motion motion(const VectorField<Dim>& v, const ScalarField& m, int n) {
+  Motion result;
+  Kokkos::parallel_reduce(
+      "tensio::state_check::kinetic_energy", each_particle(n),
+      KOKKOS_LAMBDA(const int i, double& s) {
+        s += 0.5 * m(i) * dot(load<Dim>(v, i), load<Dim>(v, i));
+      },
+      result.kinetic_energy);
+  using Loc = Kokkos::MaxLoc<double, int>;
+  typename Loc::value_type top;
+  Kokkos::parallel_reduce(
+      "tensio::state_check::fastest", each_particle(n),
+      KOKKOS_LAMBDA(const int i, typename Loc::value_type& best) {
+        const double v2 = dot(load<Dim>(v, i), load<Dim>(v, i));
+        if (v2 > best.val || (v2 == best.val && i < best.loc)) {
+          best.val = v2;
+          best.loc = i;
+        }
+      },
+      Loc(top));
+  result.fastest = top.loc;
+  return result;
 }
 
 } // namespace tensio::state_check

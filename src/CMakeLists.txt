@@ -30,6 +30,7 @@ add_library(tensio_core STATIC
   app/outputs.cpp
   app/progress.cpp
   app/summary.cpp
+  core/energy_budget.cpp
   core/host_fields.cpp
   core/metrics.cpp
   references/dam_break.cpp

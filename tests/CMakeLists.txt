@@ -66,8 +66,12 @@ add_test(NAME cli.unstable_run_stops_and_keeps_outputs
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DSCENE=${_data}/leaves_domain.toml
     -DOUT=${_out}/unstable "-DREASON=particle left the domain"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_unstable.cmake)
+add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
+    tests/sweep/tiny.toml ${_out}/sweep
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads cli.restart_is_bitwise
-  cli.unstable_run_stops_and_keeps_outputs PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+  cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
 if(NOT TENSIO_BACKEND STREQUAL "CUDA")
   add_test(NAME cmake.rejects_kokkos_without_backend

@@ -217,6 +217,8 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     if (scene.has_walls())
       final_fields.push_back(sim.wall_positions());
   }
+  if (!scene.integrate) // a geometry-only plan's work is its analysis
+    record.wall_seconds = record.wall_seconds_total = wall_before + wall();
   write_json((dir / "summary.json").string(),
              make_summary(scene, plan, record, metrics.summary(&final_fields)));
 

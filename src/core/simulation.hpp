@@ -103,6 +103,7 @@ private:
   walls::WallSet<Dim> walls_;
   StageTimes times_;
   Failure failure_;
+  double kinetic_energy_limit_ = -1.0; // set at the first state check
   double time_ = 0.0;
   double dt_ = 0.0;
   const char* dt_limit_ = "";

@@ -488,8 +488,9 @@ void read_motion_and_run(Reader& r, Scene& s) {
   if (s.integrate && !r.has("run.t_end"))
     r.fail("run.t_end", "is required (the end time, in s, > 0)");
   if (!s.integrate) {
-    for (const char* k : {"run.t_end", "run.output_interval", "run.diagnostics_interval",
-                          "run.checkpoint_interval", "run.dt", "run.cfl", "run.max_steps"})
+    for (const char* k :
+         {"run.t_end", "run.output_interval", "run.diagnostics_interval", "run.checkpoint_interval",
+          "run.dt", "run.cfl", "run.max_steps", "run.max_density_ratio", "run.energy_check"})
       if (r.has(k))
         r.fail_pair(k, "run.integrate", "has no effect in a scene without time integration");
   }
@@ -500,6 +501,8 @@ void read_motion_and_run(Reader& r, Scene& s) {
   s.dt = r.number_or("run.dt", 0.0);
   s.cfl = r.number_or("run.cfl", 0.25);
   s.max_steps = r.integer_or("run.max_steps", 0);
+  s.max_density_ratio = r.number_or("run.max_density_ratio", 1.2);
+  s.energy_check = r.boolean_or("run.energy_check", true);
   if (r.has("run.dt") && r.has("run.cfl"))
     r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
   s.snapshots = r.boolean_or("output.snapshots", true);

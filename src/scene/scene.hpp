@@ -100,7 +100,9 @@ struct Scene {
   double checkpoint_interval = 0.0;
   double dt = 0.0; // 0: adaptive
   double cfl = 0.25;
-  long max_steps = 0; // 0: no limit
+  long max_steps = 0;             // 0: no limit
+  double max_density_ratio = 1.2; // stop when rho / rho0 leaves [1 / r, r]
+  bool energy_check = true;       // stop when the kinetic energy exceeds the energy budget
 
   // [output]
   bool snapshots = true;

@@ -149,6 +149,14 @@ std::vector<KeySpec> make_keys() {
       bounded(
           key("run.max_steps", T::integer, "", "0", "Stop after this many steps (0: no limit)."),
           at_least(0.0)),
+      bounded(key("run.max_density_ratio", T::number, "", "1.2",
+                  "The run stops as unstable when a particle's density leaves [rho0 / r, r rho0] "
+                  "(weakly compressible SPH is built for about 1 % variation)."),
+              above(1.0)),
+      key("run.energy_check", T::boolean, "", "true",
+          "Stop as unstable when the kinetic energy exceeds twice the energy available to it "
+          "(initial kinetic energy, the surface energy the initial shape can release, the "
+          "gravitational energy across the domain) plus that of the whole liquid at 0.1 c0."),
 
       key("output.snapshots", T::boolean, "", "true", "Write HDF5 snapshots and the XDMF index."),
 

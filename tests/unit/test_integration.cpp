@@ -50,19 +50,48 @@ TEST(Integration, KickDriftKickIsExactForConstantAcceleration) {
 TEST(StateCheck, FindsTheFirstBadParticle) {
   State s(100);
   const Vec<2> lo{{-1.0, -1.0}}, hi{{1.0, 1.0}};
-  EXPECT_EQ(state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n).index, -1);
+  EXPECT_EQ(state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, 500.0, 2000.0, s.n).index,
+            -1);
   s.set(s.x, 70, 1, 1.5); // outside the domain
-  auto f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n);
+  auto f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, 500.0, 2000.0, s.n);
   EXPECT_EQ(f.index, 70);
   EXPECT_EQ(f.reason, state_check::left_domain);
   s.set(s.v, 42, 0, std::numeric_limits<double>::quiet_NaN());
-  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n);
+  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, 500.0, 2000.0, s.n);
   EXPECT_EQ(f.index, 42);
   EXPECT_EQ(f.reason, state_check::non_finite);
   s.set(s.x, 7, 0, std::numeric_limits<double>::infinity());
-  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, s.n);
+  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, 500.0, 2000.0, s.n);
   EXPECT_EQ(f.index, 7);
   EXPECT_EQ(f.reason, state_check::non_finite);
+}
+
+TEST(StateCheck, FlagsADensityRatioOutOfBounds) {
+  State s(50);
+  const Vec<2> lo{{-1.0, -1.0}}, hi{{1.0, 1.0}};
+  auto rho = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), s.rho);
+  rho(30) = 1199.0; // inside [1000 / 1.2, 1200]
+  rho(20) = 1201.0;
+  Kokkos::deep_copy(s.rho, rho);
+  auto f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, 1000.0 / 1.2, 1200.0, s.n);
+  EXPECT_EQ(f.index, 20);
+  EXPECT_EQ(f.reason, state_check::density_ratio);
+  rho(20) = 1000.0;
+  rho(10) = 830.0; // below 1000 / 1.2 = 833.3
+  Kokkos::deep_copy(s.rho, rho);
+  f = state_check::first_bad_particle<2>(s.x, s.v, s.rho, lo, hi, 1000.0 / 1.2, 1200.0, s.n);
+  EXPECT_EQ(f.index, 10);
+}
+
+TEST(StateCheck, MotionSumsTheKineticEnergyAndFindsTheFastestParticle) {
+  State s(64);
+  ScalarField m("m", s.n);
+  Kokkos::deep_copy(m, 2.0);
+  Kokkos::deep_copy(s.v, 0.5); // each particle: 0.5 * 2 * (0.25 + 0.25) = 0.5
+  s.set(s.v, 37, 1, -3.0);     // 0.5 * 2 * (0.25 + 9) = 9.25
+  const auto motion = state_check::motion<2>(s.v, m, s.n);
+  EXPECT_DOUBLE_EQ(motion.kinetic_energy, 63 * 0.5 + 9.25);
+  EXPECT_EQ(motion.fastest, 37);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // Scene files: defaults, the lattice of methods.md, and every class of bad input rejected with
 // the file, line and key in the message.
+#include "core/energy_budget.hpp"
 #include "core/plan.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/schema.hpp"
@@ -30,6 +31,23 @@ std::string errors_of(const std::string& name, const std::string& text,
   }
   ADD_FAILURE() << name << " was accepted";
   return "";
+}
+
+TEST(EnergyBudget, SurfaceEnergyOfTheShapeAndGravityAcrossTheDomain) {
+  const double pi = 3.14159265358979323846;
+  const Scene drop = scene_from_text(
+      "budget_disk", disk + "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"A\"\n");
+  EXPECT_NEAR(shape_measure(drop).surface, 2.0 * pi * 1.7e-3, 1e-15);
+  EXPECT_NEAR(releasable_energy(drop, 1.0), 0.0, 1e-18); // a disk is already minimal
+  const Scene square = scene_from_text(
+      "budget_square", "[geometry]\nshape = \"rectangle\"\nsize = [5e-3, 5e-3]\ndx = 1e-4\n"
+                       "[fluid]\nsigma = 0.072\n[body_force]\ngravity = [0.0, -9.81]\n"
+                       "[domain]\nmin = [-0.01, -0.02]\nmax = [0.01, 0.02]\n[run]\nt_end = 0.1\n"
+                       "[surface_tension]\nmethod = \"A\"\n");
+  const double surface = 0.072 * (4.0 * 5e-3 - 2.0 * std::sqrt(pi * 25e-6));
+  EXPECT_NEAR(releasable_energy(square, 2.0), surface + 2.0 * 9.81 * 0.04, 1e-12);
+  EXPECT_NEAR(kinetic_energy_limit(square, 4.0, 2.0, 0.5),
+              2.0 * (0.5 + surface + 2.0 * 9.81 * 0.04) + 0.5 * 2.0 * 0.16, 1e-12);
 }
 
 TEST(Scene, DefaultsAndDerivedLengths) {

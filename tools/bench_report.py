@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""Performance-portability benchmark: `tensio bench` on the square drop (2D, 1e4 to 1e6
+particles) and the cube drop (3D, 1e4 to 1e5) for each build and thread count given, the
+per-stage breakdown of the square drop with method A at 2500 and 1e6 particles, and this
+machine's measured memory bandwidth, into OUT/performance.json and OUT/performance.md.
+
+Usage: /usr/bin/python3 tools/bench_report.py --out bench/results/cpu
+           --config Serial:build/serial/src/tensio:1 --config OpenMP:build/openmp/src/tensio:1
+           --config OpenMP:build/openmp/src/tensio:2 [--steps 10] [--breakdown OpenMP:...:2]
+A GPU build is one more --config (CUDA:build/cuda/src/tensio:0)."""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+CASES = [("cases/square_droplet.toml", "1e4,1e5,1e6"), ("cases/cube_droplet.toml", "1e4,1e5")]
+BREAKDOWN = ("cases/square_droplet.toml", "2500,1e6")
+# Stages whose kernel loops over the neighbours of every particle (the rest are per particle)
+NEIGHBOUR_STAGES = {"colour", "continuity_density", "correction_matrix", "normals", "curvature",
+                    "momentum", "band", "surface_delta", "detection", "walls"}
+
+
+def bench(binary, threads, case, counts, steps, out):
+    command = [binary, "bench", case, "--particles", counts, "--steps", str(steps), "--out", out]
+    if threads:
+        command += ["--threads", str(threads)]
+    print(" ".join(command), flush=True)
+    env = dict(os.environ, OMP_PROC_BIND="false")
+    subprocess.run(command, check=True, env=env)
+    with open(out) as f:
+        return json.load(f)
+
+
+def triad_bandwidth(n=20_000_000, repeats=5):
+    """STREAM triad a = b + s c in numpy (one thread): bytes moved per second, best of repeats."""
+    b, c, a = np.ones(n), np.ones(n), np.empty(n)
+    best = 0.0
+    for _ in range(repeats):
+        start = time.perf_counter()
+        np.multiply(c, 3.0, out=a)
+        np.add(a, b, out=a)
+        seconds = time.perf_counter() - start
+        best = max(best, 5 * 8 * n / seconds)  # c read, a written, a read, b read, a written
+    return best
+
+
+def parse_config(text):
+    label, binary, threads = text.split(":")
+    return label, binary, int(threads)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--out", required=True)
+    parser.add_argument("--config", action="append", required=True, type=parse_config)
+    parser.add_argument("--breakdown", type=parse_config)
+    parser.add_argument("--steps", type=int, default=10)
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    report = {"date": time.strftime("%Y-%m-%d %H:%M"), "configs": [], "breakdown": None}
+    for label, binary, threads in args.config:
+        for case, counts in CASES:
+            name = f"{label}_{threads}t_{os.path.basename(case)[:-5]}"
+            result = bench(binary, threads, case, counts, args.steps,
+                           os.path.join(args.out, f"raw_{name}.json"))
+            report["configs"].append({"label": label, "threads": threads, "case": case,
+                                      "result": result})
+    if args.breakdown:
+        label, binary, threads = args.breakdown
+        result = bench(binary, threads, BREAKDOWN[0], BREAKDOWN[1], args.steps,
+                       os.path.join(args.out, "raw_breakdown.json"))
+        report["breakdown"] = {"label": label, "threads": threads, "result": result}
+    report["triad_bytes_per_second_one_thread"] = triad_bandwidth()
+    with open(os.path.join(args.out, "performance.json"), "w") as f:
+        json.dump(report, f, indent=1)
+    with open(os.path.join(args.out, "performance.md"), "w") as f:
+        f.write(markdown(report))
+    print(f"bench_report: {args.out}/performance.json and performance.md")
+    return 0
+
+
+def markdown(report):
+    first = report["configs"][0]["result"]
+    lines = ["# Performance: whole step and every stage", "",
+             f"Measured {report['date']} on {first['device']}, Kokkos {first['kokkos_version']}; "
+             f"`tensio bench` with the case's own plan (method A), steps timed after one warm-up "
+             f"step. Shared machine: compare ratios within this table, not with other runs.", "",
+             "## Whole step", "",
+             "| backend | threads | case | dim | particles | neighbours | particle-steps/s | "
+             "pair interactions/s | step (ms) |", "|---|---|---|---|---|---|---|---|---|"]
+    for c in report["configs"]:
+        for r in c["result"]["results"]:
+            lines.append(f"| {c['result']['backend']} | {c['threads'] or '-'} | "
+                         f"{os.path.basename(c['case'])[:-5]} | {r['dimension']} | "
+                         f"{r['particles']} | {r['neighbours_per_particle']:.1f} | "
+                         f"{r['particle_steps_per_second']:.3g} | "
+                         f"{r['neighbour_pairs_per_second']:.3g} | {1e3 * r['step_seconds']:.2f} |")
+    lines += ["", "## Every stage (particles/s; pair interactions/s for neighbour loops)", ""]
+    for c in report["configs"]:
+        for r in c["result"]["results"]:
+            lines.append(f"**{c['result']['backend']}, {c['threads'] or '-'} threads, "
+                         f"{os.path.basename(c['case'])[:-5]}, {r['particles']} particles**")
+            lines += ["", "| stage | particles/s | pair interactions/s |", "|---|---|---|"]
+            for stage, s in sorted(r["stages"].items()):
+                pairs = (f"{s['particles_per_second'] * r['neighbours_per_particle']:.3g}"
+                         if stage in NEIGHBOUR_STAGES else "-")
+                lines.append(f"| {stage} | {s['particles_per_second']:.3g} | {pairs} |")
+            lines.append("")
+    if report["breakdown"]:
+        b = report["breakdown"]
+        lines += ["## Where the time goes: square drop, method A "
+                  f"({b['result']['backend']}, {b['threads']} threads)", ""]
+        results = b["result"]["results"]
+        lines += ["| stage | " + " | ".join(f"{r['particles']} particles: ms/step (share)"
+                                            for r in results) + " |",
+                  "|---" * (1 + len(results)) + "|"]
+        stages = sorted(results[0]["stages"], key=lambda k: -results[-1]["stages"][k][
+            "seconds_per_step"])
+        for stage in stages:
+            cells = []
+            for r in results:
+                s = r["stages"][stage]["seconds_per_step"]
+                cells.append(f"{1e3 * s:.3f} ({100 * s / r['step_seconds']:.1f} %)")
+            lines.append(f"| {stage} | " + " | ".join(cells) + " |")
+        lines.append("| whole step | " + " | ".join(f"{1e3 * r['step_seconds']:.3f}"
+                                                   for r in results) + " |")
+    bandwidth = report["triad_bytes_per_second_one_thread"]
+    lines += ["", f"Measured memory bandwidth (numpy STREAM triad, one thread): "
+              f"{bandwidth / 1e9:.1f} GB/s.", ""]
+    return "\n".join(lines) + "\n"
+
+
+if __name__ == "__main__":
+    sys.exit(main())
