@@ -121,3 +121,9 @@ tensio_validation(dam_break dam_break.toml
   CHECK "status == completed" "metrics.detection.cover_vector.interior_false_positives == 0"
         "metrics.detection.disk_sectors.interior_false_positives == 0"
         "metrics.detection.kernel_summation.interior_false_positives >= 0")
+# stiff cases: water viscosity (mu = 0.001, a third of the paper's) with method A and Fickian
+# shifting for five periods (4.5 observed between the first and last crossing); measured period
+# error 1.2 %, amplitude decay 0.71
+tensio_validation(oscillating_water_shifting stiff/oscillating_water.toml
+  CHECK "status == completed" "particles == 912" "metrics.period_error < 0.03"
+        "metrics.periods_observed >= 4.5" "metrics.amplitude_decay < 1")

@@ -276,9 +276,10 @@ def plot_convergence(sweep, fits, grids, out, title):
     table has them all."""
     baseline = {}
     for g in grids:
-        for k, v in g.items():
-            if k not in ("methods", "geometry.dx"):
-                baseline.setdefault(k, value_text(v[0]))
+        if len(g.get("geometry.dx", [])) > 1:
+            for k, v in g.items():
+                if k not in ("methods", "geometry.dx"):
+                    baseline.setdefault(k, value_text(v[0]))
     shown = [f for f in fits if all(v in ("", baseline.get(k)) for k, v in f[2].items())]
     if not shown:
         return None
@@ -323,8 +324,10 @@ def write_summary(spec_path, sweep, grids, rows, out, front, fits, plots):
     lines += [f"![error against run time]({os.path.basename(plots[0])})", ""]
     if plots[1]:
         lines += [f"![error against dx]({os.path.basename(plots[1])})", ""]
-    lines += ["## Cheapest run reaching each error", "", "| target | run | error | wall (s) |",
-              "|---|---|---|---|"]
+    lines += ["## Cheapest run reaching each error", "",
+              "A single run under a target can be a cancellation of errors: trust it where the "
+              "finer runs of the same line stay under it too (see the convergence table).", "",
+              "| target | run | error | wall (s) |", "|---|---|---|---|"]
     candidates = []
     for label, column, line_rows in lines_of(sweep, rows):
         candidates += [(float(r["wall_seconds"]), float(r[column]), f"{label}: `{r['id']}`")

@@ -174,6 +174,11 @@ Plan make_plan(const Scene& s) {
     plan.step.push_back(
         {StageId::wall_continuity, "wall_continuity", "the walls' share of d rho/dt"});
   plan.step.push_back({StageId::drift, "drift", "x += dt v, rho += dt d rho/dt"});
+  if (s.shifting != "none") {
+    plan.fields.push_back({"shift", FieldKind::vector, false});
+    plan.step.push_back({StageId::shifting, "shifting",
+                         "Lind 2012 / Sun 2017: full in the bulk, tangential at the surface"});
+  }
   plan.step.push_back(check);
   plan.step.push_back(binning);
   plan.step.insert(plan.step.end(), forces.begin(), forces.end());

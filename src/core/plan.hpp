@@ -31,6 +31,7 @@ enum class StageId {
   wall_continuity,
   wall_momentum,
   detection_analysis,
+  shifting,
 };
 
 struct Stage {

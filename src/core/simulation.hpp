@@ -12,6 +12,7 @@
 #include "kernels/equation_of_state.hpp"
 #include "kernels/integration.hpp"
 #include "kernels/momentum.hpp"
+#include "kernels/shifting.hpp"
 #include "kernels/state_check.hpp"
 #include "kernels/time_step.hpp"
 #include "kernels/walls.hpp"

@@ -213,6 +213,12 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     integration::drift<Dim>(p.x, p.v, p.rho, p.scalar("drho"), dt_,
                             scene_.negative_pressure ? 0.0 : scene_.rho0, n);
     break;
+  case StageId::shifting:
+    shifting::shift_particles(grid_.grid(), kernel_, p.x, p.v, p.scalar("volume"),
+                              p.index("surface"), p.vector("nhat"), p.vector("shift"),
+                              scene_.shifting_coefficient * scene_.h * dt_, scene_.dx,
+                              scene_.shifting_max_over_dx * scene_.dx, n);
+    break;
   case StageId::state_check:
     check_state();
     break;

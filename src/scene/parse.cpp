@@ -537,6 +537,24 @@ void apply_preset(SurfaceTension& t) {
   }
 }
 
+void read_shifting(Reader& r, Scene& s) {
+  s.shifting = r.string_or("shifting.method", "none");
+  s.shifting_max_over_dx = r.number_or("shifting.max_over_dx", 0.1);
+  s.shifting_coefficient = r.number_or("shifting.coefficient", 0.5);
+  if (s.shifting == "none") {
+    for (const char* k : {"shifting.max_over_dx", "shifting.coefficient"})
+      if (r.has(k))
+        r.fail_pair(k, "shifting.method", "has no effect without shifting");
+    return;
+  }
+  if (!s.integrate)
+    r.fail_pair("shifting.method", "run.integrate", "shifting needs time integration");
+  else if (!s.surface_tension.active() || s.surface_tension.detection == "none")
+    r.fail_pair("shifting.method", "surface_tension.method",
+                "shifting needs the surface flags and normals of a surface-tension method with "
+                "a detection");
+}
+
 void read_surface_tension(Reader& r, Scene& s) {
   SurfaceTension& t = s.surface_tension;
   t.method = r.string_or("surface_tension.method", "none");
@@ -642,6 +660,7 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
   read_motion_and_run(reader, s);
   read_surface_tension(reader, s);
   read_walls(reader, s);
+  read_shifting(reader, s);
   reader.throw_if_failed();
   return s;
 }

@@ -104,6 +104,11 @@ struct Scene {
   double max_density_ratio = 1.2; // stop when rho / rho0 leaves [1 / r, r]
   bool energy_check = true;       // stop when the kinetic energy exceeds the energy budget
 
+  // [shifting]
+  std::string shifting = "none"; // or "fickian"
+  double shifting_max_over_dx = 0.1;
+  double shifting_coefficient = 0.5; // A of D = A h |v| dt
+
   // [output]
   bool snapshots = true;
 

@@ -210,6 +210,18 @@ std::vector<KeySpec> make_keys() {
       bounded(key("normals.epsilon_dx", T::number, "", "0.01",
                   "Normal filter (eq. 13): keep n_i where |n_i| > epsilon_dx / dx."),
               above(0.0)),
+      with_choices(key("shifting.method", T::string, "", "\"none\"",
+                       "Particle shifting after each drift: `fickian` (Lind et al. 2012 "
+                       "diffusion, Sun et al. 2017 surface treatment: full in the bulk, "
+                       "tangential on and near the detected surface; needs a surface-tension "
+                       "method for the surface flags and normals)."),
+                   {"none", "fickian"}),
+      bounded(key("shifting.coefficient", T::number, "", "0.5",
+                  "A of the shifting diffusion D = A h |v_i| dt (Lind et al. 2012 use 1 to 6; 2 gives a 9 % period error on the water oscillating drop, 0.5 gives 1.2 %)."),
+              above(0.0), at_most(100.0)),
+      bounded(
+          key("shifting.max_over_dx", T::number, "", "0.1", "Cap on one step's shift, over dx."),
+          above(0.0), at_most(0.5)),
   };
 }
 

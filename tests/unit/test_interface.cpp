@@ -5,6 +5,7 @@
 #include "core/interface_stages.hpp"
 #include "core/neighbor_grid.hpp"
 #include "kernels/equation_of_state.hpp"
+#include "kernels/shifting.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
 
@@ -385,6 +386,94 @@ TEST(Normals, OrdoubadiImagesAgreeWithCorrectedNormalsOnAFlatSurface) {
     ++compared;
   }
   EXPECT_GT(compared, 20);
+}
+
+} // namespace
+
+namespace {
+
+// Standard deviation of the colour over the particles deeper than depth below the surface.
+double bulk_colour_spread(Body<2>& body, double radius, double depth) {
+  const auto x = body.positions();
+  const auto c = to_host("colour", body.p.scalar("colour")).real;
+  double sum = 0.0, sum2 = 0.0;
+  int count = 0;
+  for (int i = 0; i < body.p.n; ++i)
+    if (radius_of(x, i, 2) < radius - depth) {
+      sum += c[i];
+      sum2 += c[i] * c[i];
+      ++count;
+    }
+  const double mean = sum / count;
+  return std::sqrt(std::max(sum2 / count - mean * mean, 0.0));
+}
+
+// Fickian shifting (Lind 2012, Sun 2017 at the surface) on a disk whose bulk is disordered: surface
+// particles move only along the surface, no particle crosses the initial outer radius, the count is
+// kept, and the bulk becomes more uniform.
+TEST(Shifting, MovesNoParticleAcrossTheSurfaceAndEvensOutTheBulk) {
+  const double radius = 2e-3, dx = 1e-4;
+  Body<2> body(test::scene_from_text("shifting", disk_scene(2, radius, dx, 3.0)));
+  auto& p = body.p;
+  {
+    auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.x);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> jitter(-0.15 * dx, 0.15 * dx);
+    for (int i = 0; i < p.n; ++i)
+      if (std::hypot(x(i, 0), x(i, 1)) < radius - 4.0 * dx)
+        for (int d = 0; d < 2; ++d)
+          x(i, d) += jitter(random);
+    Kokkos::deep_copy(p.x, x);
+  }
+  const int count = p.n;
+  const auto refresh = [&]() {
+    body.grid.bin(p);
+    equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), p.n);
+    colour::smoothed_colour(body.grid.grid(), body.kernel, p.x, p.scalar("volume"),
+                            p.scalar("colour"), p.n);
+    body.detect(DetectionMethod::kernel_summation);
+    body.correct();
+    body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
+  };
+  const auto largest_radius = [&]() {
+    const auto x = body.positions();
+    double r = 0.0;
+    for (int i = 0; i < p.n; ++i)
+      r = std::max(r, radius_of(x, i, 2));
+    return r;
+  };
+  refresh();
+  const double spread_before = bulk_colour_spread(body, radius, 5.0 * dx);
+  const double outer = largest_radius();
+  VectorField<2> shift("shift", p.n);
+  Kokkos::deep_copy(p.v, 0.1);                      // |v| = 0.14 m/s everywhere
+  const double scale = 2.0 * body.scene.h * 1.6e-4; // A h dt with A = 2, dt = 0.16 ms
+  for (int iteration = 0; iteration < 40; ++iteration) {
+    shifting::shift_particles(body.grid.grid(), body.kernel, p.x, p.v, p.scalar("volume"),
+                              p.index("surface"), p.vector("nhat"), shift, scale, dx, 0.1 * dx,
+                              p.n);
+    const auto dr = to_host("shift", shift).real, n = to_host("nhat", p.vector("nhat")).real;
+    const auto surface = to_host("surface", p.index("surface")).integer;
+    double largest = 0.0;
+    for (int i = 0; i < p.n; ++i) {
+      const double along = dr[2 * i] * n[2 * i] + dr[2 * i + 1] * n[2 * i + 1];
+      largest = std::max(largest, std::hypot(dr[2 * i], dr[2 * i + 1]));
+      if (surface[i]) {
+        ASSERT_LT(std::abs(along), 1e-12 * dx) << "surface particle " << i << " moved along n";
+      }
+    }
+    EXPECT_LE(largest, 0.1 * dx * (1.0 + 1e-12));
+    refresh();
+  }
+  EXPECT_EQ(p.n, count);
+  // A tangential step on a circle of radius R moves outwards by |dr|^2 / 2R at second order:
+  // 40 capped steps allow 40 (0.1 dx)^2 / 2R = 0.01 dx here; a particle pushed through the
+  // surface would stand out by a fraction of dx.
+  EXPECT_LE(largest_radius(), outer + 40.0 * 0.01 * dx * dx / (2.0 * (radius - dx)));
+  const double spread_after = bulk_colour_spread(body, radius, 5.0 * dx);
+  EXPECT_LT(spread_after, 0.5 * spread_before) << spread_before << " -> " << spread_after;
+  std::printf("bulk colour spread %.3e -> %.3e, outer radius %.6e -> %.6e m\n", spread_before,
+              spread_after, outer, largest_radius());
 }
 
 } // namespace
