@@ -53,6 +53,10 @@ add_test(NAME cli.determinism_across_threads
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/base.toml -DOUT=${_out}/determinism
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+add_test(NAME cli.determinism_across_threads_interface_shifting
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/interface_shifting.toml -DOUT=${_out}/determinism_interface
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
 add_test(NAME cli.restart_is_bitwise
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/base.toml -DOUT=${_out}/restart -DT=0.002 -DT2=0.004
@@ -70,7 +74,8 @@ add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads cli.restart_is_bitwise
+set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads
+  cli.determinism_across_threads_interface_shifting cli.restart_is_bitwise
   cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
 if(NOT TENSIO_BACKEND STREQUAL "CUDA")

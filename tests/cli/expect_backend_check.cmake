@@ -8,6 +8,7 @@ file(REMOVE_RECURSE "${BUILD}")
 if(rc EQUAL 0)
   message(FATAL_ERROR "configuring for CUDA against a Kokkos without it succeeded")
 endif()
+string(REGEX REPLACE "[ \n]+" " " err "${err}") # CMake wraps the message by path length
 if(NOT err MATCHES "backends .*OPENMP.* not CUDA")
   message(FATAL_ERROR "unexpected message:\n${err}")
 endif()
