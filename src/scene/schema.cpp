@@ -217,7 +217,8 @@ std::vector<KeySpec> make_keys() {
                        "method for the surface flags and normals)."),
                    {"none", "fickian"}),
       bounded(key("shifting.coefficient", T::number, "", "0.5",
-                  "A of the shifting diffusion D = A h |v_i| dt (Lind et al. 2012 use 1 to 6; 2 gives a 9 % period error on the water oscillating drop, 0.5 gives 1.2 %)."),
+                  "A of the shifting diffusion D = A h |v_i| dt (Lind et al. 2012 use 1 to 6; 2 "
+                  "gives a 9 % period error on the water oscillating drop, 0.5 gives 1.2 %)."),
               above(0.0), at_most(100.0)),
       bounded(
           key("shifting.max_over_dx", T::number, "", "0.1", "Cap on one step's shift, over dx."),
