@@ -311,10 +311,13 @@ def findings(results, bench):
                  f"t = 0): with lambda = 1, Ehigiamusoe's 1/dx, B is stable, with the square "
                  f"drop's pressure {100 * sqb1['laplace_pressure_error']:.0f} % low and the "
                  f"oscillating drop's period {100 * get[('oscillating_droplet', 'B (lambda 1)')]['metrics']['period_error']:.1f} % long.")
+    stops = ", ".join(f"{case.replace('_', ' ')} at {1e3 * get[(case, 'C')]['failure']['time']:.1f} ms"
+                      for case in ("square_droplet", "oscillating_droplet", "static_drop")
+                      if get[(case, "C")]["status"] != "completed")
     lines.append("- Method C (cover-vector normals, Morris curvature, surface particles only) is the "
-                 "least stable, as the paper says (not circular at 0.2 s): here the square and "
-                 "static drops break up and the oscillating drop's surface is noisy, its period "
-                 "unreliable.")
+                 "least stable, as the paper says (not circular at 0.2 s): here the runs stop as "
+                 f"unstable ({stops or 'none'}), each when a particle thrown off the noisy surface "
+                 "leaves the density bound (run.max_density_ratio).")
     cost = {m: bench["results"][-1]["seconds"][m] for m in bench["results"][-1]["seconds"]}
     base = cost["kernel_summation"]
     lines.append(f"- Detection cost (figure 2) at {bench['results'][-1]['particles']} particles: cover "
@@ -338,7 +341,8 @@ def report(results, plots, out, tensio, bench):
              "methods A, B and C (`--set surface_tension.method=...`), and B with "
              "`surface_tension.coefficient=1` beside the paper's 6.5. Machine: "
              f"{first['backend']} backend, {first['threads']} threads, Kokkos "
-             f"{first['kokkos_version']}. Regenerate: `/usr/bin/python3 tools/validate.py "
+             f"{first['kokkos_version']}, on a shared 2-core machine (wall times are ratios at "
+             f"best: other builds ran beside some of these runs). Regenerate: `/usr/bin/python3 tools/validate.py "
              f"{tensio}`.", "",
              "| case | method | status | our metric | the paper | wall (s) | particle-steps/s |",
              "|---|---|---|---|---|---|---|"]
