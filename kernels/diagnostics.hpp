@@ -19,6 +19,20 @@ struct Totals {
   Vec<Dim> upper = Vec<Dim>::zero(); // largest coordinate of any particle
 };
 
+// sum_i m_i |v_i|^2 / 2
+template <int Dim>
+double kinetic_energy(const VectorField<Dim>& v, const ScalarField& m, int n) {
+  double energy = 0.0;
+  Kokkos::parallel_reduce(
+      "tensio::diagnostics::kinetic_energy", each_particle(n),
+      KOKKOS_LAMBDA(const int i, double& s) {
+        const Vec<Dim> vi = load<Dim>(v, i);
+        s += 0.5 * m(i) * dot(vi, vi);
+      },
+      energy);
+  return energy;
+}
+
 template <int Dim>
 Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
                    int n) {
@@ -27,15 +41,7 @@ Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const S
   Kokkos::parallel_reduce(
       "tensio::diagnostics::mass", each_particle(n),
       KOKKOS_LAMBDA(const int i, double& s) { s += m(i); }, t.mass);
-  Kokkos::parallel_reduce(
-      "tensio::diagnostics::kinetic_energy", each_particle(n),
-      KOKKOS_LAMBDA(const int i, double& s) {
-        double v2 = 0.0;
-        for (int d = 0; d < Dim; ++d)
-          v2 += v(i, d) * v(i, d);
-        s += 0.5 * m(i) * v2;
-      },
-      t.kinetic_energy);
+  t.kinetic_energy = kinetic_energy<Dim>(v, m, n);
   Kokkos::parallel_reduce(
       "tensio::diagnostics::max_speed", each_particle(n),
       KOKKOS_LAMBDA(const int i, double& s) {

@@ -41,9 +41,7 @@ struct Displacement {
     Vec<Dim> dr = (-scale * norm(load<Dim>(v, i))) * sum;
     if (near_surface) {
       const Vec<Dim> n = load<Dim>(nhat, i); // zero: no reliable normal, no shift
-      dr = dr - dot(dr, n) * n;
-      if (dot(n, n) == 0.0)
-        dr = Vec<Dim>::zero();
+      dr = dot(n, n) == 0.0 ? Vec<Dim>::zero() : dr - dot(dr, n) * n;
     }
     const double length = norm(dr);
     if (length > max_shift)

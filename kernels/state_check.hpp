@@ -3,6 +3,7 @@
 // finite, that has left the domain or whose density ratio rho / rho0 is out of bounds; and the
 // fastest particle, for a kinetic energy past its budget. Min over indices is exact, so the answer
 // does not depend on the thread count.
+#include "kernels/diagnostics.hpp"
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -65,7 +66,8 @@ Finding first_bad_particle(const VectorField<Dim>& x, const VectorField<Dim>& v,
   return f;
 }
 
-// Total kinetic energy and the fastest particle (the lowest index among equals).
+// Total kinetic energy and the fastest particle (the lowest index among equals: a max and then
+// a min over indices, both exact, so the answer does not depend on the thread count).
 struct Motion {
   double kinetic_energy = 0.0;
   int fastest = -1;
@@ -74,25 +76,26 @@ struct Motion {
 template <int Dim>
 Motion motion(const VectorField<Dim>& v, const ScalarField& m, int n) {
   Motion result;
+  result.kinetic_energy = diagnostics::kinetic_energy<Dim>(v, m, n);
+  double top = 0.0;
   Kokkos::parallel_reduce(
-      "tensio::state_check::kinetic_energy", each_particle(n),
+      "tensio::state_check::top_speed", each_particle(n),
       KOKKOS_LAMBDA(const int i, double& s) {
-        s += 0.5 * m(i) * dot(load<Dim>(v, i), load<Dim>(v, i));
+        const Vec<Dim> vi = load<Dim>(v, i);
+        if (dot(vi, vi) > s)
+          s = dot(vi, vi);
       },
-      result.kinetic_energy);
-  using Loc = Kokkos::MaxLoc<double, int>;
-  typename Loc::value_type top;
+      Kokkos::Max<double>(top));
+  int first = n;
   Kokkos::parallel_reduce(
       "tensio::state_check::fastest", each_particle(n),
-      KOKKOS_LAMBDA(const int i, typename Loc::value_type& best) {
-        const double v2 = dot(load<Dim>(v, i), load<Dim>(v, i));
-        if (v2 > best.val || (v2 == best.val && i < best.loc)) {
-          best.val = v2;
-          best.loc = i;
-        }
+      KOKKOS_LAMBDA(const int i, int& f) {
+        const Vec<Dim> vi = load<Dim>(v, i);
+        if (i < f && dot(vi, vi) == top)
+          f = i;
       },
-      Loc(top));
-  result.fastest = top.loc;
+      Kokkos::Min<int>(first));
+  result.fastest = first < n ? first : -1;
   return result;
 }
 

@@ -64,14 +64,13 @@ std::vector<std::string> scaled(const Scene& s, double count) {
   return {shape.str(), lo.str(), hi.str(), "output.snapshots=false"};
 }
 
-std::string detection_markdown(const nlohmann::json& report) {
-  std::ostringstream md;
-  md << "# tensio bench --detection: " << report["case"].get<std::string>() << "\n\n"
-     << "Device: " << report["device"].get<std::string>() << "; backend "
-     << report["backend"].get<std::string>() << ", " << report["threads"].get<int>()
-     << " threads. Seconds per evaluation of every particle (the paper's figure 2; kernel "
-     << "summation and the combined schemes include the colour pass).\n\n| particles |";
-  const auto& first = report["results"][0]["seconds"];
+// A Markdown table with a row per particle count and a column per key of the first result's
+// `group` object, each cell value(that result's group, key) printed with format.
+template <class Value>
+void per_particle_count_table(std::ostringstream& md, const nlohmann::json& results,
+                              const char* group, const char* format, Value value) {
+  const auto& first = results[0][group];
+  md << "| particles |";
   for (auto it = first.begin(); it != first.end(); ++it)
     md << " " << it.key() << " |";
   md << "\n|---|";
@@ -79,14 +78,27 @@ std::string detection_markdown(const nlohmann::json& report) {
     md << "---|";
   md << "\n";
   char cell[64];
-  for (const auto& r : report["results"]) {
+  for (const auto& r : results) {
     md << "| " << r["particles"].get<int>() << " |";
     for (auto it = first.begin(); it != first.end(); ++it) {
-      std::snprintf(cell, sizeof(cell), " %.3e |", r["seconds"][it.key()].get<double>());
-      md << cell;
+      std::snprintf(cell, sizeof(cell), format, value(r[group], it.key()));
+      md << " " << cell << " |";
     }
     md << "\n";
   }
+}
+
+std::string detection_markdown(const nlohmann::json& report) {
+  std::ostringstream md;
+  md << "# tensio bench --detection: " << report["case"].get<std::string>() << "\n\n"
+     << "Device: " << report["device"].get<std::string>() << "; backend "
+     << report["backend"].get<std::string>() << ", " << report["threads"].get<int>()
+     << " threads. Seconds per evaluation of every particle (the paper's figure 2; kernel "
+     << "summation and the combined schemes include the colour pass).\n\n";
+  per_particle_count_table(md, report["results"], "seconds", "%.3e",
+                           [](const nlohmann::json& seconds, const std::string& name) {
+                             return seconds[name].get<double>();
+                           });
   return md.str();
 }
 
@@ -107,25 +119,13 @@ std::string markdown(const nlohmann::json& report) {
         1e3 * r["step_seconds"].get<double>());
     md << line;
   }
-  md << "\nPer stage (particles per second):\n\n| particles |";
-  const auto& first = report["results"][0]["stages"];
-  for (auto it = first.begin(); it != first.end(); ++it)
-    md << " " << it.key() << " |";
-  md << "\n|---|";
-  for (auto it = first.begin(); it != first.end(); ++it)
-    md << "---|";
-  md << "\n";
-  for (const auto& r : report["results"]) {
-    md << "| " << r["particles"].get<int>() << " |";
-    for (auto it = first.begin(); it != first.end(); ++it) {
-      std::snprintf(line, sizeof(line), " %.2e |",
-                    r["stages"].contains(it.key())
-                        ? r["stages"][it.key()]["particles_per_second"].get<double>()
-                        : 0.0);
-      md << line;
-    }
-    md << "\n";
-  }
+  md << "\nPer stage (particles per second):\n\n";
+  per_particle_count_table(md, report["results"], "stages", "%.2e",
+                           [](const nlohmann::json& stages, const std::string& name) {
+                             return stages.contains(name)
+                                        ? stages[name]["particles_per_second"].get<double>()
+                                        : 0.0;
+                           });
   return md.str();
 }
 

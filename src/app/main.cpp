@@ -53,6 +53,21 @@ void print_scene_errors(const tensio::SceneError& e) {
                e.messages().size(), e.messages().size() == 1 ? "" : "s");
 }
 
+// Runs a command and turns its errors into the documented exit statuses: 2 for bad input
+// (every scene error printed), 1 for anything else.
+template <class Command>
+int guarded(Command command) {
+  try {
+    return command();
+  } catch (const tensio::SceneError& e) {
+    print_scene_errors(e);
+    return tensio::exit_bad_input;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tensio: %s\n", e.what());
+    return tensio::exit_error;
+  }
+}
+
 struct Prepared {
   tensio::Scene scene;
   tensio::InitialState initial;
@@ -134,19 +149,13 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (*bench) {
-    try {
+    return guarded([&]() {
       std::stringstream list(particles);
       for (std::string item; std::getline(list, item, ',');)
         bench_options.particles.push_back(std::stod(item));
       KokkosSession kokkos(threads);
       return tensio::run_bench(bench_options);
-    } catch (const tensio::SceneError& e) {
-      print_scene_errors(e);
-      return tensio::exit_bad_input;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "tensio: %s\n", e.what());
-      return tensio::exit_error;
-    }
+    });
   }
   if (*info) {
     KokkosSession kokkos(threads);
@@ -154,7 +163,7 @@ int main(int argc, char** argv) {
     Kokkos::print_configuration(std::cout, true);
     return 0;
   }
-  try {
+  return guarded([&]() {
     Prepared p = prepare(file, overrides);
     if (*check || dry_run) {
       print_header(p);
@@ -169,11 +178,5 @@ int main(int argc, char** argv) {
       print_header(p);
     KokkosSession kokkos(threads);
     return tensio::dispatch_run(p.scene, p.plan, p.initial, p.c0, options);
-  } catch (const tensio::SceneError& e) {
-    print_scene_errors(e);
-    return tensio::exit_bad_input;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tensio: %s\n", e.what());
-    return tensio::exit_error;
-  }
+  });
 }

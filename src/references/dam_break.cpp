@@ -41,25 +41,6 @@ public:
         }
     return found;
   }
-  bool any_within(const std::array<double, 3>& p, double radius) const {
-    const long c[3] = {index(p[0]), index(p[1]), dimension_ == 3 ? index(p[2]) : 0};
-    const int reach = static_cast<int>(std::ceil(radius / cell_));
-    for (long a = -reach; a <= reach; ++a)
-      for (long b = -reach; b <= reach; ++b)
-        for (long e = (dimension_ == 3 ? -reach : 0); e <= (dimension_ == 3 ? reach : 0); ++e) {
-          const auto it = cells_.find(combine(c[0] + a, c[1] + b, c[2] + e));
-          if (it == cells_.end())
-            continue;
-          for (const auto& q : it->second) {
-            double r2 = 0.0;
-            for (int d = 0; d < dimension_; ++d)
-              r2 += (p[d] - q[d]) * (p[d] - q[d]);
-            if (r2 < radius * radius)
-              return true;
-          }
-        }
-    return false;
-  }
 
 private:
   long index(double v) const { return static_cast<long>(std::floor(v / cell_)); }
@@ -116,7 +97,7 @@ std::vector<bool> deep_particles(const HostField& x, const HostField* walls, dou
     std::array<double, 3> p{};
     for (int d = 0; d < dim; ++d)
       p[d] = x.real[static_cast<std::size_t>(i) * dim + d];
-    deep[i] = !empties.any_within(p, 2.0 * r_c);
+    deep[i] = empties.count_within(p, 2.0 * r_c, 1) == 0;
   }
   return deep;
 }
