@@ -25,7 +25,7 @@ find_package(tomlplusplus 3 REQUIRED)
 # The compute stages: header-only templates on dimension and smoothing kernel.
 add_library(tensio_kernels INTERFACE)
 target_include_directories(tensio_kernels INTERFACE ${PROJECT_SOURCE_DIR})
-target_link_libraries(tensio_kernels INTERFACE Kokkos::kokkos)
+target_link_libraries(tensio_kernels INTERFACE Kokkos::kokkos Kokkos::kokkoskernels)
 
 add_subdirectory(src)
 if(TENSIO_BUILD_TESTS)

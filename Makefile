@@ -11,6 +11,9 @@ BACKEND = $(firstword $(subst -, ,$(1)))
 ifdef Kokkos_ROOT
 export Kokkos_ROOT
 endif
+ifdef KokkosKernels_ROOT
+export KokkosKernels_ROOT
+endif
 
 .PHONY: build test run cuda hip clean
 

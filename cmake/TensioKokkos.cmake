@@ -12,6 +12,15 @@ if(NOT _tensio_backend IN_LIST Kokkos_DEVICES)
     "configured with Kokkos_ENABLE_${_tensio_backend}=ON.")
 endif()
 message(STATUS "Tensio: Kokkos ${Kokkos_VERSION} from ${Kokkos_DIR}, backends ${Kokkos_DEVICES}")
+# Kokkos Kernels (sparse matrix, spmv, BLAS 1) for the implicit viscous solve; the bootstrap
+# builds it beside its Kokkos, for the same backend.
+find_package(KokkosKernels QUIET)
+if(NOT KokkosKernels_FOUND)
+  message(FATAL_ERROR
+    "No Kokkos Kernels found beside the Kokkos at ${Kokkos_DIR}. Use `make` (which builds both "
+    "into the cache) or pass KokkosKernels_ROOT of a Kokkos Kernels built on that Kokkos.")
+endif()
+message(STATUS "Tensio: Kokkos Kernels ${KokkosKernels_VERSION} from ${KokkosKernels_DIR}")
 if(_tensio_backend STREQUAL "CUDA" AND TARGET CUDA::cudart)
   # The CUDA runtime linked statically, so that a binary built here runs on a machine with
   # another (or no) CUDA toolkit installed; only the driver library comes from the machine.

@@ -37,6 +37,7 @@ add_library(tensio_core STATIC
   references/free_fall.cpp
   references/laplace.cpp
   references/oscillation.cpp
+  references/rayleigh_plateau.cpp
   references/reference.cpp
   references/static_disk.cpp
   core/stage_times.cpp

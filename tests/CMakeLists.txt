@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(tensio_unit_tests
   unit/main.cpp
   unit/test_momentum.cpp
+  unit/test_implicit_viscosity.cpp
   unit/test_integration.cpp
   unit/test_interface.cpp
   unit/test_neighbors.cpp
@@ -47,6 +48,9 @@ tensio_bad_input(override_value ${_data}/base.toml "--set fluid.rho0=-5: fluid.r
   fluid.rho0=-5)
 tensio_bad_input(override_key ${_data}/base.toml "--set fluid.rho=5: unknown key 'fluid.rho'"
   fluid.rho=5)
+tensio_bad_input(implicit_viscosity_with_walls ${PROJECT_SOURCE_DIR}/cases/dam_break.toml
+  "--set viscosity.integration=implicit: viscosity.integration and walls.type: implicit viscosity is not implemented with walls .*dam_break.toml:18:1"
+  viscosity.integration=implicit)
 tensio_bad_input(missing_file ${_data}/no_such_scene.toml "no_such_scene.toml: cannot read")
 
 add_test(NAME cli.determinism_across_threads
@@ -56,6 +60,10 @@ add_test(NAME cli.determinism_across_threads
 add_test(NAME cli.determinism_across_threads_interface_shifting
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/interface_shifting.toml -DOUT=${_out}/determinism_interface
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+add_test(NAME cli.determinism_across_threads_implicit_viscosity
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/implicit_viscosity.toml -DOUT=${_out}/determinism_implicit
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
 add_test(NAME cli.restart_is_bitwise
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
@@ -132,3 +140,9 @@ tensio_validation(dam_break dam_break.toml
 tensio_validation(oscillating_water_shifting stiff/oscillating_water.toml
   CHECK "status == completed" "particles == 912" "metrics.period_error < 0.03"
         "metrics.periods_observed >= 4.5" "metrics.amplitude_decay < 1")
+# implicit viscosity: the glycerol-like square drop (mu = 1 Pa s) at 25 times the explicit
+# viscous step; measured Laplace error 1.6 % (the explicit run's: 1.4 %), circularity 0.005,
+# 12 834 steps (the explicit run takes 325 080), 26 CG iterations per component on average
+tensio_validation(square_glycerol_implicit stiff/square_glycerol.toml
+  CHECK "status == completed" "steps < 13000" "metrics.laplace_pressure_error < 0.03"
+        "metrics.circularity < 0.01" "metrics.implicit_viscosity_max_iterations < 100")

@@ -75,8 +75,9 @@ def report(run, plots):
              f"{s['threads']} threads, Kokkos {s['kokkos_version']})", ""]
     if "failure" in s:
         f = s["failure"]
-        lines += [f"Stopped at step {f['step']}, t = {f['time']:.6g} s: {f['reason']} "
-                  f"(particle {f['particle_id']}).", ""]
+        particle = f" (particle {f['particle_id']})" if f["particle_id"] >= 0 else ""
+        lines += [f"Stopped at step {f['step']}, t = {f['time']:.6g} s: {f['reason']}"
+                  f"{particle}.", ""]
     lines += ["## Metrics", "", "| metric | value |", "|---|---|"]
     lines += [f"| {k} | {v:.6g} |" for k, v in sorted(s["metrics"].items())
               if isinstance(v, (int, float))]

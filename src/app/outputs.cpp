@@ -1,6 +1,9 @@
 #include "app/outputs.hpp"
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
+#include <vector>
 
 namespace tensio {
 
@@ -10,7 +13,8 @@ void clear_outputs(const std::filesystem::path& dir) {
     const std::string name = entry.path().filename().string();
     const bool snapshot = name.rfind("particles_", 0) == 0 && entry.path().extension() == ".h5";
     if (snapshot || name == "particles.xdmf" || name == "checkpoint.h5" || name == "summary.json" ||
-        name == "diagnostics.csv" || name == "walls.h5" || name == "walls.xdmf")
+        name == "diagnostics.csv" || name == "walls.h5" || name == "walls.xdmf" ||
+        name == "implicit_viscosity.csv")
       fs::remove(entry.path());
   }
 }
@@ -29,6 +33,25 @@ std::string diagnostics_up_to(const std::filesystem::path& file, long step) {
     header = false;
   }
   return kept;
+}
+
+SolverTotals solver_totals(const std::string& csv_rows) {
+  SolverTotals t;
+  std::istringstream in(csv_rows);
+  std::string line;
+  std::getline(in, line); // header
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');)
+      cells.push_back(cell);
+    const int iterations = std::stoi(cells.at(3));
+    ++t.solves;
+    t.iterations += iterations;
+    t.max_iterations = std::max(t.max_iterations, iterations);
+    t.max_residual = std::max(t.max_residual, std::stod(cells.at(4)));
+  }
+  return t;
 }
 
 } // namespace tensio

@@ -96,6 +96,33 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
                                   scene.checkpoint_interval);
     wall_before = resumed.wall_seconds;
   }
+  // implicit viscosity: one row per step, and the totals for the summary
+  std::ofstream solver_csv;
+  SolverTotals solver;
+  if (plan.has_stage(StageId::implicit_viscosity)) {
+    const fs::path file = dir / "implicit_viscosity.csv";
+    const std::string kept = restarting ? diagnostics_up_to(file, resumed.step) : "";
+    solver = solver_totals(kept);
+    solver_csv.open(file.string());
+    solver_csv << (kept.empty() ? "step,t,dt,cg_iterations,relative_residual\n" : kept);
+  }
+  long logged_solves = 0;
+  const auto log_solve = [&]() { // only after a step whose solve ran
+    if (!solver_csv.is_open() || sim.viscous_solves() == logged_solves)
+      return;
+    logged_solves = sim.viscous_solves();
+    const auto& r = sim.viscous_solve();
+    ++solver.solves;
+    solver.iterations += r.iterations;
+    solver.max_iterations = std::max(solver.max_iterations, r.iterations);
+    solver.max_residual = std::max(solver.max_residual, r.residual);
+    char row[160];
+    std::snprintf(row, sizeof row, "%ld,%.10g,%.10g,%d,%.6g\n",
+                  sim.steps() + (sim.failure().failed ? 1 : 0),
+                  sim.failure().failed ? sim.failure().time : sim.time(), sim.last_dt(),
+                  r.iterations, r.residual);
+    solver_csv << row;
+  };
   long last_row_step = -1;
   const auto observe_now = [&]() {
     last_row_step = sim.steps();
@@ -170,6 +197,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   while (scene.integrate && sim.time() < scene.t_end &&
          (scene.max_steps == 0 || sim.steps() < scene.max_steps)) {
     sim.run_step();
+    log_solve();
     if (sim.failure().failed)
       break;
     if (due(next_diagnostics, scene.diagnostics_interval))
@@ -193,6 +221,15 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     write_checkpoint_now();
   }
   csv.close();
+  if (solver_csv.is_open()) {
+    solver_csv.close();
+    metrics.record("implicit_viscosity_solves", static_cast<double>(solver.solves));
+    metrics.record("implicit_viscosity_mean_iterations",
+                   solver.solves > 0 ? static_cast<double>(solver.iterations) / solver.solves
+                                     : 0.0);
+    metrics.record("implicit_viscosity_max_iterations", solver.max_iterations);
+    metrics.record("implicit_viscosity_max_residual", solver.max_residual);
+  }
   if (plan.has_stage(StageId::correction_matrix) || plan.has_stage(StageId::interface_analysis)) {
     metrics.record("correction_matrix_fallbacks", sim.correction_fallbacks());
     metrics.record("correction_matrix_fallbacks_max", sim.correction_fallbacks_max());
@@ -227,11 +264,13 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     std::ostringstream where;
     for (std::size_t d = 0; d < f.position.size(); ++d)
       where << (d ? ", " : "") << f.position[d];
+    const std::string particle = f.particle_id < 0 ? ""
+                                                   : " (particle " + std::to_string(f.particle_id) +
+                                                         " at (" + where.str() + ") m)";
     std::fprintf(stderr,
-                 "tensio: unstable at step %ld, t = %.6e s: %s (particle %d at (%s) m); the last "
-                 "good snapshot and checkpoint are kept in %s\n",
-                 f.step, f.time, f.reason.c_str(), f.particle_id, where.str().c_str(),
-                 dir.string().c_str());
+                 "tensio: unstable at step %ld, t = %.6e s: %s%s; the last good snapshot and "
+                 "checkpoint are kept in %s\n",
+                 f.step, f.time, f.reason.c_str(), particle.c_str(), dir.string().c_str());
     return exit_unstable;
   }
   if (!options.quiet)

@@ -15,6 +15,11 @@ ShapeMeasure shape_measure(const Scene& s) {
     return {4.0 * pi * (r * r + q * q), 4.0 / 3.0 * pi * (r * r * r - q * q * q)};
   if (s.shape == "rectangle")
     return {2.0 * (a + b), a * b};
+  if (s.shape == "cylinder") { // unperturbed (the perturbation changes the area at second order)
+    const double radius = 0.5 * b, side = a - b;
+    return {2.0 * pi * radius * side + 4.0 * pi * radius * radius,
+            pi * radius * radius * side + 4.0 / 3.0 * pi * radius * radius * radius};
+  }
   return {2.0 * (a * b + b * c + c * a), a * b * c};
 }
 

@@ -121,7 +121,7 @@ void add_interface_stages(const Scene& s, Plan& plan, std::vector<Stage>& stages
 Plan make_plan(const Scene& s) {
   Plan plan;
   std::string terms = "pressure";
-  if (s.mu > 0.0)
+  if (s.mu > 0.0 && !s.implicit_viscosity())
     terms += ", viscous";
   bool gravity = false;
   for (double g : s.gravity)
@@ -164,7 +164,9 @@ Plan make_plan(const Scene& s) {
   const Stage check{StageId::state_check, "state_check", "finite, inside the domain"};
   plan.step = {
       {StageId::time_step, "time_step",
-       s.dt > 0.0 ? "fixed" : "acoustic, viscous, capillary, body-force limits"},
+       s.dt > 0.0               ? "fixed"
+       : s.implicit_viscosity() ? "acoustic, capillary, body-force limits (viscosity implicit)"
+                                : "acoustic, viscous, capillary, body-force limits"},
       {StageId::kick, "kick", "v += dt/2 a"},
       {StageId::continuity_density, "continuity_density",
        s.density_diffusion > 0.0 ? "d rho/dt from the velocity divergence, density diffusion"
@@ -183,6 +185,9 @@ Plan make_plan(const Scene& s) {
   plan.step.push_back(binning);
   plan.step.insert(plan.step.end(), forces.begin(), forces.end());
   plan.step.push_back({StageId::kick, "kick", "v += dt/2 a"});
+  if (s.implicit_viscosity())
+    plan.step.push_back({StageId::implicit_viscosity, "implicit_viscosity",
+                         "backward Euler (M + dt K) v = M v*, Jacobi-CG per component"});
   plan.step.push_back(check);
   if (s.reference == "dam_break") {
     for (const auto& f : detection_analysis_fields())

@@ -32,6 +32,7 @@ enum class StageId {
   wall_momentum,
   detection_analysis,
   shifting,
+  implicit_viscosity,
 };
 
 struct Stage {

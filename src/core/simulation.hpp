@@ -10,6 +10,7 @@
 #include "kernels/continuity.hpp"
 #include "kernels/diagnostics.hpp"
 #include "kernels/equation_of_state.hpp"
+#include "kernels/implicit_viscosity.hpp"
 #include "kernels/integration.hpp"
 #include "kernels/momentum.hpp"
 #include "kernels/shifting.hpp"
@@ -73,6 +74,10 @@ public:
   int correction_fallbacks() const { return fallbacks_; }
   int correction_fallbacks_max() const { return fallbacks_max_; }
 
+  // The last step's implicit viscous solve (with viscosity.integration = "implicit").
+  const implicit_viscosity::Report& viscous_solve() const { return viscous_solve_; }
+  long viscous_solves() const { return viscous_solves_; }
+
   HostFields state_fields();
   HostFields output_fields();
   diagnostics::Totals<Dim> totals() const {
@@ -89,6 +94,7 @@ private:
   void run_stages(const std::vector<Stage>& stages);
   void run_stage(const Stage& stage);
   void check_state();
+  void solve_viscosity();
 
   const Scene& scene_;
   const Plan& plan_;
@@ -102,6 +108,9 @@ private:
   Particles<Dim> particles_;
   NeighborGrid<Dim> grid_;
   walls::WallSet<Dim> walls_;
+  implicit_viscosity::ViscousSystem<Dim, Shape> viscous_system_;
+  implicit_viscosity::Report viscous_solve_;
+  long viscous_solves_ = 0;
   StageTimes times_;
   Failure failure_;
   double kinetic_energy_limit_ = -1.0; // set at the first state check

@@ -6,6 +6,7 @@
 #include "core/simulation.hpp"
 
 #include <cmath>
+#include <string>
 
 namespace tensio {
 
@@ -44,13 +45,13 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
       domain_hi_(detail::to_vec<Dim>(scene.domain_max)),
       grid_(domain_lo_, domain_hi_, scene.support_radius) {
   interface_ = resolve_interface_model(scene);
-  terms_.eta = scene.mu;
+  terms_.eta = scene.implicit_viscosity() ? 0.0 : scene.mu;
   diffusion_ = scene.density_diffusion * scene.h * c0;
   terms_.gravity = detail::to_vec<Dim>(scene.gravity);
   limits_.h = scene.h;
   limits_.c0 = c0;
   limits_.rho0 = scene.rho0;
-  limits_.eta = scene.mu;
+  limits_.eta = terms_.eta; // implicit viscosity sets no limit
   limits_.sigma = scene.sigma;
   limits_.gravity = norm(terms_.gravity);
   limits_.cfl = scene.cfl;
@@ -222,6 +223,9 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   case StageId::state_check:
     check_state();
     break;
+  case StageId::implicit_viscosity:
+    solve_viscosity();
+    break;
   case StageId::equation_of_state:
     equation_of_state::pressure(eos_, p.m, p.rho, p.scalar("p"), p.scalar("volume"), n);
     break;
@@ -309,6 +313,29 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   default:
     throw std::logic_error("stage " + std::to_string(static_cast<int>(id)) + " has no kernel");
   }
+}
+
+// The viscous term by backward Euler on the velocities after the final kick.
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::solve_viscosity() {
+  auto& p = particles_;
+  viscous_system_.assemble(grid_.grid(), kernel_, scene_.mu, dt_, p.x, p.m, p.scalar("volume"),
+                           p.n);
+  const auto report = viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
+                                            static_cast<int>(scene_.viscosity_max_iterations));
+  viscous_solve_ = report;
+  ++viscous_solves_;
+  if (report.converged)
+    return;
+  failure_.failed = true;
+  failure_.step = steps_ + 1;
+  failure_.time = time_ + dt_;
+  failure_.reason = "implicit viscosity: conjugate gradients left a relative residual of " +
+                    std::to_string(report.residual) +
+                    " after viscosity.max_iterations = " + std::to_string(report.iterations) +
+                    " iterations";
+  failure_.particle_id = -1;
+  failure_.position.clear();
 }
 
 template <int Dim, class Shape>

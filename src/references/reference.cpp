@@ -4,6 +4,7 @@
 #include "references/free_fall.hpp"
 #include "references/laplace.hpp"
 #include "references/oscillation.hpp"
+#include "references/rayleigh_plateau.hpp"
 #include "references/static_disk.hpp"
 
 #include <algorithm>
@@ -22,6 +23,8 @@ std::unique_ptr<CaseReference> make_reference(const Scene& s) {
     return std::make_unique<Oscillation>(s);
   if (s.reference == "dam_break")
     return std::make_unique<DamBreak>(s);
+  if (s.reference == "rayleigh_plateau")
+    return std::make_unique<RayleighPlateau>(s);
   return std::make_unique<CaseReference>(s); // "none" and "rest": the generic metrics only
 }
 
@@ -29,6 +32,8 @@ double equivalent_radius(const Scene& s) {
   const double pi = 3.14159265358979323846;
   if (s.shape == "disk" || s.shape == "sphere")
     return s.radius;
+  if (s.shape == "cylinder")
+    return 0.5 * s.size[1];
   if (s.dimension == 2)
     return std::sqrt(s.size[0] * s.size[1] / pi);
   return std::cbrt(3.0 * s.size[0] * s.size[1] * s.size[2] / (4.0 * pi));

@@ -15,6 +15,19 @@ bool inside(const Scene& s, const Vec3& p) {
       r2 += (p[d] - s.center[d]) * (p[d] - s.center[d]);
     return r2 < s.radius * s.radius && r2 >= s.hole_radius * s.hole_radius;
   }
+  if (s.shape == "cylinder") {
+    const double x = p[0] - s.center[0], y = p[1] - s.center[1], z = p[2] - s.center[2];
+    const double radius =
+        0.5 * s.size[1] *
+        (1.0 + (s.perturbation > 0.0
+                    ? s.perturbation * std::cos(2.0 * 3.14159265358979323846 * x / s.wavelength)
+                    : 0.0));
+    // hemispherical ends of the unperturbed radius: a flat end's rim would be a corner
+    const double cap = std::fabs(x) - (0.5 * s.size[0] - 0.5 * s.size[1]);
+    if (cap > 0.0)
+      return cap * cap + y * y + z * z < 0.25 * s.size[1] * s.size[1];
+    return y * y + z * z < radius * radius;
+  }
   for (int d = 0; d < s.dimension; ++d)
     if (std::fabs(p[d] - s.center[d]) >= 0.5 * s.size[d] - 1e-9 * s.dx)
       return false;
@@ -78,7 +91,8 @@ InitialState make_initial_state(const Scene& s) {
   const bool round = s.shape == "disk" || s.shape == "sphere";
   int half_count[3] = {0, 0, 0};
   for (int d = 0; d < s.dimension; ++d) {
-    const double half = round ? s.radius : 0.5 * s.size[d];
+    const double bulge = s.shape == "cylinder" && d > 0 ? 1.0 + s.perturbation : 1.0;
+    const double half = round ? s.radius : 0.5 * s.size[d] * bulge;
     half_count[d] = static_cast<int>(std::ceil(half / s.dx)) + 1;
   }
   const int kz = s.dimension == 3 ? half_count[2] : 0;
@@ -113,9 +127,10 @@ double sound_speed(const Scene& s, double max_initial_speed) {
   if (!s.c0_from_rule)
     return s.c0;
   const bool round = s.shape == "disk" || s.shape == "sphere";
-  const double l_ref = s.l_ref > 0.0
-                           ? s.l_ref
-                           : (round ? s.radius : *std::max_element(s.size.begin(), s.size.end()));
+  const double l_ref = s.l_ref > 0.0           ? s.l_ref
+                       : round                 ? s.radius
+                       : s.shape == "cylinder" ? 0.5 * s.size[1]
+                                               : *std::max_element(s.size.begin(), s.size.end());
   const double u_ref = s.u_ref > 0.0 ? s.u_ref : max_initial_speed;
   double g = 0.0;
   for (double c : s.gravity)

@@ -318,6 +318,16 @@ void read_case_and_geometry(Reader& r, Scene& s) {
   s.radius = r.number_or("geometry.radius", 0.0);
   s.size = r.vector_or("geometry.size", Vec3{});
   s.hole_radius = r.number_or("geometry.hole_radius", 0.0);
+  s.perturbation = r.number_or("geometry.perturbation", 0.0);
+  s.wavelength = r.number_or("geometry.wavelength", 0.0);
+  if (s.shape == "cylinder" && r.has("geometry.size") && s.size[1] != s.size[2])
+    r.fail_pair("geometry.size", "geometry.shape",
+                "a cylinder's size is [length, diameter, diameter]");
+  for (const char* k : {"geometry.perturbation", "geometry.wavelength"})
+    if (r.has(k) && s.shape != "cylinder")
+      r.fail_pair(k, "geometry.shape", "a perturbation needs a cylinder");
+  if (s.shape == "cylinder" && s.perturbation > 0.0 && !r.has("geometry.wavelength"))
+    r.fail_pair("geometry.wavelength", "geometry.perturbation", "is required with a perturbation");
 
   const bool round = s.shape == "disk" || s.shape == "sphere";
   const bool flat_2d = s.shape == "disk" || s.shape == "rectangle";
@@ -346,7 +356,9 @@ void read_case_and_geometry(Reader& r, Scene& s) {
 
   Vec3 half{};
   for (int d = 0; d < s.dimension; ++d)
-    half[d] = round ? s.radius : 0.5 * s.size[d];
+    half[d] = round
+                  ? s.radius
+                  : 0.5 * s.size[d] * (s.shape == "cylinder" && d > 0 ? 1.0 + s.perturbation : 1.0);
   Vec3 lo{}, hi{};
   for (int d = 0; d < s.dimension; ++d) {
     lo[d] = s.center[d] - 10.0 * half[d];
@@ -509,6 +521,9 @@ void read_motion_and_run(Reader& r, Scene& s) {
 
   if (s.reference == "free_fall" && !r.has("body_force.gravity"))
     r.fail_pair("case.reference", "body_force.gravity", "free fall needs a gravity");
+  if (s.reference == "rayleigh_plateau" && (s.shape != "cylinder" || s.perturbation <= 0.0))
+    r.fail_pair("case.reference", "geometry.perturbation",
+                "the Rayleigh-Plateau reference needs a perturbed cylinder");
   if (s.reference == "static_disk") {
     if (s.integrate)
       r.fail_pair("case.reference", "run.integrate",
@@ -553,6 +568,27 @@ void read_shifting(Reader& r, Scene& s) {
     r.fail_pair("shifting.method", "surface_tension.method",
                 "shifting needs the surface flags and normals of a surface-tension method with "
                 "a detection");
+}
+
+void read_viscosity(Reader& r, Scene& s) {
+  s.viscosity_integration = r.string_or("viscosity.integration", "explicit");
+  s.viscosity_tolerance = r.number_or("viscosity.tolerance", 1e-8);
+  s.viscosity_max_iterations = r.integer_or("viscosity.max_iterations", 500);
+  if (!s.implicit_viscosity()) {
+    for (const char* k : {"viscosity.tolerance", "viscosity.max_iterations"})
+      if (r.has(k))
+        r.fail_pair(k, "viscosity.integration", "has no effect with explicit viscosity");
+    return;
+  }
+  if (!s.integrate)
+    r.fail_pair("viscosity.integration", "run.integrate",
+                "implicit viscosity needs time integration");
+  else if (s.mu <= 0.0)
+    r.fail_pair("viscosity.integration", "fluid.mu", "implicit viscosity needs mu > 0");
+  else if (s.has_walls())
+    r.fail_pair("viscosity.integration", "walls.type",
+                "implicit viscosity is not implemented with walls (their no-slip term is "
+                "explicit)");
 }
 
 void read_surface_tension(Reader& r, Scene& s) {
@@ -661,6 +697,7 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
   read_surface_tension(reader, s);
   read_walls(reader, s);
   read_shifting(reader, s);
+  read_viscosity(reader, s);
   reader.throw_if_failed();
   return s;
 }

@@ -55,6 +55,8 @@ struct Scene {
   double radius = 0.0;
   Vec3 size{};
   double hole_radius = 0.0;
+  double perturbation = 0.0; // a cylinder's radius R (1 + perturbation cos(2 pi x / wavelength))
+  double wavelength = 0.0;
 
   // [domain]
   Vec3 domain_min{}, domain_max{};
@@ -108,6 +110,12 @@ struct Scene {
   std::string shifting = "none"; // or "fickian"
   double shifting_max_over_dx = 0.1;
   double shifting_coefficient = 0.5; // A of D = A h |v| dt
+
+  // [viscosity]
+  std::string viscosity_integration = "explicit"; // or "implicit" (backward Euler, CG)
+  double viscosity_tolerance = 1e-8;              // CG's relative residual
+  long viscosity_max_iterations = 500;
+  bool implicit_viscosity() const { return viscosity_integration == "implicit"; }
 
   // [output]
   bool snapshots = true;

@@ -51,13 +51,17 @@ std::vector<KeySpec> make_keys() {
               "`oscillating_drop` (period of the y-extent against eq. 24, decay), "
               "`static_disk` (every interface model on a disk or sphere without time "
               "integration), `dam_break` (every detection method in each snapshot, and "
-              "their false positives deep inside the liquid)."),
-          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk", "dam_break"}),
+              "their false positives deep inside the liquid), `rayleigh_plateau` (a "
+              "perturbed cylinder: growth rate of the perturbation against Rayleigh's "
+              "dispersion relation, the neck radius, pinch-off and the pieces)."),
+          {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk", "dam_break",
+           "rayleigh_plateau"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
-                       "Initial liquid body: `disk` or `rectangle` in 2D, `sphere` or `box` in "
-                       "3D, filled on the cell-centred lattice about its centre."),
-                   {"disk", "rectangle", "sphere", "box"}),
+                       "Initial liquid body: `disk` or `rectangle` in 2D, `sphere`, `box` or "
+                       "`cylinder` (a liquid column along x with hemispherical ends, size = "
+                       "[length, diameter, diameter]) in 3D, filled on the cell-centred lattice about its centre."),
+                   {"disk", "rectangle", "sphere", "box", "cylinder"}),
       bounded(key("geometry.dx", T::number, "m", "required", "Initial particle spacing."),
               above(0.0)),
       key("geometry.center", T::vector, "m", "origin", "Centre of the shape."),
@@ -70,6 +74,13 @@ std::vector<KeySpec> make_keys() {
       bounded(key("geometry.hole_radius", T::number, "m", "0",
                   "Radius of an empty hole about the centre (an interior void)."),
               at_least(0.0)),
+      bounded(key("geometry.perturbation", T::number, "", "0",
+                  "A cylinder's radius is R (1 + perturbation cos(2 pi (x - x_c) / "
+                  "wavelength)): the seed of the Rayleigh-Plateau instability."),
+              at_least(0.0), at_most(0.5)),
+      bounded(key("geometry.wavelength", T::number, "m", "required with a perturbation",
+                  "Wavelength of a cylinder's radius perturbation."),
+              above(0.0)),
 
       key("domain.min", T::vector, "m", "centre - 5 x extent",
           "Lower corner of the computational box; a particle that leaves it stops the run."),
@@ -223,6 +234,17 @@ std::vector<KeySpec> make_keys() {
       bounded(
           key("shifting.max_over_dx", T::number, "", "0.1", "Cap on one step's shift, over dx."),
           above(0.0), at_most(0.5)),
+      with_choices(key("viscosity.integration", T::string, "", "\"explicit\"",
+                       "`implicit`: the viscous term by backward Euler, solved by conjugate "
+                       "gradients (Kokkos Kernels) after the other forces, so that the step is "
+                       "not bound by 0.125 h^2 rho0 / mu (very viscous liquids; not with walls)."),
+                   {"explicit", "implicit"}),
+      bounded(key("viscosity.tolerance", T::number, "", "1e-8",
+                  "Relative residual |M v* - A v| / |M v*| at which CG stops."),
+              above(0.0), at_most(1e-2)),
+      bounded(key("viscosity.max_iterations", T::integer, "", "500",
+                  "CG iterations per component before the run stops as unstable."),
+              at_least(1.0), at_most(100000.0)),
   };
 }
 

@@ -2,6 +2,8 @@
 // the file, line and key in the message.
 #include "core/energy_budget.hpp"
 #include "core/plan.hpp"
+#include "kernels/smoothing_kernels.hpp"
+#include "references/rayleigh_plateau.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/schema.hpp"
 #include "scene_fixture.hpp"
@@ -94,6 +96,57 @@ TEST(Scene, LatticeParticleCounts) {
   EXPECT_EQ(ball.count, expected);
 }
 
+// A cylinder along x with a perturbed radius and hemispherical ends: the lattice points
+// (i + 1/2) dx with y^2 + z^2 < (R (1 + eps cos(k x)))^2, R = 3 dx, eps = 0.2, 4 wavelengths of
+// 6 dx, and within R of the ends' centres beyond them.
+TEST(Scene, PerturbedCylinder) {
+  const std::string column =
+      "[case]\ndimension = 3\nreference = \"rayleigh_plateau\"\n"
+      "[geometry]\nshape = \"cylinder\"\nsize = [2.4e-3, 6e-4, 6e-4]\n"
+      "perturbation = 0.2\nwavelength = 6e-4\ndx = 1e-4\n"
+      "[fluid]\nsigma = 0.07\n[surface_tension]\nmethod = \"A\"\n[run]\nt_end = 1.0\n";
+  const auto state = make_initial_state(scene_from_text("column", column));
+  int expected = 0;
+  for (int i = -12; i < 12; ++i)
+    for (int j = -4; j < 4; ++j)
+      for (int k = -4; k < 4; ++k) {
+        const double r = 3.0 * (1.0 + 0.2 * std::cos(2.0 * smoothing::pi * (i + 0.5) / 6.0));
+        const double cap = std::fabs(i + 0.5) - 9.0,
+                     r2 = (j + 0.5) * (j + 0.5) + (k + 0.5) * (k + 0.5);
+        expected += cap > 0.0 ? cap * cap + r2 < 9.0 : r2 < r * r;
+      }
+  EXPECT_EQ(state.count, expected);
+  const std::string oval = errors_of("oval", "[case]\ndimension = 3\n[geometry]\nshape = "
+                                             "\"cylinder\"\nsize = [2e-3, 6e-4, 5e-4]\n"
+                                             "dx = 1e-4\n[run]\nt_end = 1.0\n");
+  EXPECT_NE(oval.find("oval.toml:5:1: geometry.size and geometry.shape: a cylinder's size is "
+                      "[length, diameter, diameter]"),
+            std::string::npos)
+      << oval;
+  const std::string bare = errors_of("bare", disk, {"geometry.wavelength=1e-3"});
+  EXPECT_NE(bare.find("geometry.wavelength and geometry.shape: a perturbation needs a cylinder"),
+            std::string::npos)
+      << bare;
+}
+
+// Rayleigh's dispersion relation: the fastest growth, omega sqrt(rho R^3 / sigma) = 0.3433 at
+// kR = 0.697 (Rayleigh 1878; Eggers & Villermaux 2008, fig. 6), and none for kR >= 1.
+TEST(Scene, RayleighPlateauGrowthRate) {
+  const auto scene_at = [](double wavelength) {
+    return scene_from_text("rp",
+                           "[case]\ndimension = 3\nreference = \"rayleigh_plateau\"\n"
+                           "[geometry]\nshape = \"cylinder\"\nsize = [2e-2, 1e-3, 1e-3]\n"
+                           "perturbation = 0.1\ndx = 1e-4\n[fluid]\nsigma = 0.072\n"
+                           "[surface_tension]\nmethod = \"A\"\n[run]\nt_end = 1.0\n",
+                           {"geometry.wavelength=" + std::to_string(wavelength)});
+  };
+  const double tau = std::sqrt(1000.0 * std::pow(5e-4, 3) / 0.072);
+  const Scene fastest = scene_at(2.0 * smoothing::pi * 5e-4 / 0.697);
+  EXPECT_NEAR(RayleighPlateau(fastest).growth_rate_theory() * tau, 0.3433, 5e-4);
+  const Scene stable = scene_at(2.0 * smoothing::pi * 5e-4 / 1.1);
+  EXPECT_EQ(RayleighPlateau(stable).growth_rate_theory(), 0.0);
+}
+
 TEST(Scene, OscillatingDropVelocityField) {
   const Scene s = scene_from_text(
       "oscillating",
@@ -163,6 +216,25 @@ TEST(Scene, IncompatibleChoicesNameBothKeys) {
       << shape;
 }
 
+TEST(Scene, ImplicitViscosityNeedsViscosityAndNoWalls) {
+  const std::string none = errors_of("inviscid", disk + "[fluid]\nmu = 0.0\n[viscosity]\n"
+                                                        "integration = \"implicit\"\n");
+  EXPECT_NE(none.find("inviscid.toml:10:1: viscosity.integration and fluid.mu: implicit viscosity "
+                      "needs mu > 0"),
+            std::string::npos)
+      << none;
+  const std::string unused = errors_of("unused", disk + "[viscosity]\ntolerance = 1e-9\n");
+  EXPECT_NE(unused.find("unused.toml:8:1: viscosity.tolerance and viscosity.integration: has no "
+                        "effect with explicit viscosity"),
+            std::string::npos)
+      << unused;
+  const std::string loose = errors_of("loose", disk + "[viscosity]\nintegration = "
+                                                      "\"implicit\"\ntolerance = 0.1\n");
+  EXPECT_NE(loose.find("loose.toml:9:1: viscosity.tolerance: must be > 0 and <= 0.01, got 0.1"),
+            std::string::npos)
+      << loose;
+}
+
 TEST(Scene, SyntaxErrorHasLineAndColumn) {
   const std::string m = errors_of("syntax", disk + "[fluid\nmu = 1\n");
   EXPECT_NE(m.find("syntax.toml:7:"), std::string::npos) << m;
@@ -203,6 +275,16 @@ TEST(Plan, OnlyTheStagesTheSceneNeeds) {
     if (s.id == StageId::momentum) {
       EXPECT_EQ(s.detail, "pressure");
     }
+  const Plan implicit =
+      make_plan(scene_from_text("implicit", disk + "[viscosity]\nintegration = \"implicit\"\n"));
+  EXPECT_TRUE(implicit.has_stage(StageId::implicit_viscosity));
+  EXPECT_FALSE(inviscid.has_stage(StageId::implicit_viscosity));
+  for (const auto& s : implicit.step)
+    if (s.id == StageId::momentum) {
+      EXPECT_EQ(s.detail, "pressure"); // the viscous term is the implicit stage's
+    }
+  EXPECT_EQ(implicit.step[implicit.step.size() - 2].id, StageId::implicit_viscosity)
+      << "after the final kick, before the state check";
   const Plan falling =
       make_plan(scene_from_text("falling", disk + "[body_force]\ngravity = [0.0, -9.81]\n"));
   for (const auto& s : falling.step)
