@@ -21,6 +21,7 @@
 #include <KokkosSparse_spmv.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 namespace tensio::implicit_viscosity {
 
@@ -102,30 +103,20 @@ template <int Dim, class Shape>
 class ViscousSystem {
 public:
   // Row i: the diagonal m_i + dt sum_j k_ij first, then -dt k_ij for each neighbour j, in the
-  // neighbour list's order.
+  // neighbour list's order (the grid must carry the list, as a binning leaves it).
   void assemble(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel, double eta,
                 double dt, const VectorField<Dim>& x, const ScalarField& m,
                 const ScalarField& volume, int n) {
+    // the rows are the neighbour list's, each with the diagonal in front
+    if (static_cast<int>(grid.list_start.extent(0)) != n + 1)
+      throw std::logic_error("implicit viscosity needs the neighbour list of the binning");
     if (static_cast<int>(row_map_.extent(0)) != n + 1)
       row_map_ = allocate<IndexField>("tensio::implicit_viscosity::row_map", n + 1);
     const auto row_map = row_map_;
+    const auto list_start = grid.list_start;
     Kokkos::parallel_for(
-        "tensio::implicit_viscosity::row_sizes", each_particle(n), KOKKOS_LAMBDA(const int i) {
-          int count = 1;
-          for_each_neighbor(grid, x, i, load<Dim>(x, i),
-                            [&](const int, const Vec<Dim>&, const double) { ++count; });
-          row_map(i + 1) = count;
-          if (i == 0)
-            row_map(0) = 0;
-        });
-    Kokkos::parallel_scan(
-        "tensio::implicit_viscosity::row_map", Kokkos::RangePolicy<ExecSpace>(1, n + 1),
-        KOKKOS_LAMBDA(const int i, int& sum, const bool final) {
-          const int size = row_map(i);
-          sum += size;
-          if (final)
-            row_map(i) = sum;
-        });
+        "tensio::implicit_viscosity::row_map", each_particle(n + 1),
+        KOKKOS_LAMBDA(const int i) { row_map(i) = list_start(i) + i; });
     int nnz = 0;
     Kokkos::deep_copy(nnz, Kokkos::subview(row_map_, n));
     if (static_cast<int>(entries_.extent(0)) < nnz) {

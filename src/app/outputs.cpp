@@ -45,13 +45,16 @@ SolverTotals solver_totals(const std::string& csv_rows) {
     std::istringstream row(line);
     for (std::string cell; std::getline(row, cell, ',');)
       cells.push_back(cell);
-    const int iterations = std::stoi(cells.at(3));
-    ++t.solves;
-    t.iterations += iterations;
-    t.max_iterations = std::max(t.max_iterations, iterations);
-    t.max_residual = std::max(t.max_residual, std::stod(cells.at(4)));
+    t.add(std::stoi(cells.at(3)), std::stod(cells.at(4)));
   }
   return t;
+}
+
+void SolverTotals::add(int solve_iterations, double residual) {
+  ++solves;
+  iterations += solve_iterations;
+  max_iterations = std::max(max_iterations, solve_iterations);
+  max_residual = std::max(max_residual, residual);
 }
 
 } // namespace tensio

@@ -18,6 +18,7 @@ struct SolverTotals {
   long iterations = 0;
   int max_iterations = 0;
   double max_residual = 0.0;
+  void add(int solve_iterations, double residual);
 };
 SolverTotals solver_totals(const std::string& csv_rows);
 

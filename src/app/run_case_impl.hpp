@@ -112,10 +112,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
       return;
     logged_solves = sim.viscous_solves();
     const auto& r = sim.viscous_solve();
-    ++solver.solves;
-    solver.iterations += r.iterations;
-    solver.max_iterations = std::max(solver.max_iterations, r.iterations);
-    solver.max_residual = std::max(solver.max_residual, r.residual);
+    solver.add(r.iterations, r.residual);
     char row[160];
     std::snprintf(row, sizeof row, "%ld,%.10g,%.10g,%d,%.6g\n",
                   sim.steps() + (sim.failure().failed ? 1 : 0),

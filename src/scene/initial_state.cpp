@@ -88,13 +88,9 @@ void add_walls(const Scene& s, InitialState& state) {
 InitialState make_initial_state(const Scene& s) {
   InitialState state;
   state.dimension = s.dimension;
-  const bool round = s.shape == "disk" || s.shape == "sphere";
   int half_count[3] = {0, 0, 0};
-  for (int d = 0; d < s.dimension; ++d) {
-    const double bulge = s.shape == "cylinder" && d > 0 ? 1.0 + s.perturbation : 1.0;
-    const double half = round ? s.radius : 0.5 * s.size[d] * bulge;
-    half_count[d] = static_cast<int>(std::ceil(half / s.dx)) + 1;
-  }
+  for (int d = 0; d < s.dimension; ++d)
+    half_count[d] = static_cast<int>(std::ceil(s.half_extent(d) / s.dx)) + 1;
   const int kz = s.dimension == 3 ? half_count[2] : 0;
   for (int k = -kz; k < std::max(kz, 1); ++k)
     for (int j = -half_count[1]; j < half_count[1]; ++j)

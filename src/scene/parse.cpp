@@ -356,9 +356,7 @@ void read_case_and_geometry(Reader& r, Scene& s) {
 
   Vec3 half{};
   for (int d = 0; d < s.dimension; ++d)
-    half[d] = round
-                  ? s.radius
-                  : 0.5 * s.size[d] * (s.shape == "cylinder" && d > 0 ? 1.0 + s.perturbation : 1.0);
+    half[d] = s.half_extent(d);
   Vec3 lo{}, hi{};
   for (int d = 0; d < s.dimension; ++d) {
     lo[d] = s.center[d] - 10.0 * half[d];
@@ -438,7 +436,7 @@ void read_walls(Reader& r, Scene& s) {
     return;
   const bool round = s.shape == "disk" || s.shape == "sphere";
   for (int d = 0; d < s.dimension; ++d) {
-    const double half = round ? s.radius : 0.5 * s.size[d];
+    const double half = s.half_extent(d);
     const double cells = (s.walls_max[d] - s.walls_min[d]) / s.dx;
     const double offset = (s.center[d] - half - s.walls_min[d]) / s.dx;
     if (s.walls_max[d] <= s.walls_min[d] || std::fabs(cells - std::round(cells)) > 1e-6) {

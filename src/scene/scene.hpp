@@ -93,6 +93,13 @@ struct Scene {
   Vec3 walls_min{}, walls_max{}; // the inner faces of the walls
   int wall_layers = 0;
   bool has_walls() const { return walls != "none"; }
+  // Half the initial body's extent along d, from its centre (a perturbed cylinder bulges out to
+  // R (1 + perturbation)).
+  double half_extent(int d) const {
+    if (shape == "disk" || shape == "sphere")
+      return radius;
+    return 0.5 * size[d] * (shape == "cylinder" && d > 0 ? 1.0 + perturbation : 1.0);
+  }
 
   // [run]
   bool integrate = true;

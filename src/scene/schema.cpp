@@ -60,7 +60,8 @@ std::vector<KeySpec> make_keys() {
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere`, `box` or "
                        "`cylinder` (a liquid column along x with hemispherical ends, size = "
-                       "[length, diameter, diameter]) in 3D, filled on the cell-centred lattice about its centre."),
+                       "[length, diameter, diameter]) in 3D, filled on the cell-centred lattice "
+                       "about its centre."),
                    {"disk", "rectangle", "sphere", "box", "cylinder"}),
       bounded(key("geometry.dx", T::number, "m", "required", "Initial particle spacing."),
               above(0.0)),
