@@ -4,7 +4,8 @@
 // (period about 2 R / c0) makes the inside pressure oscillate about its mean, so the metric is
 // the time mean over the last quarter of the run (pressure_inside_end is the last value).
 // Circularity: the standard deviation of the surface particles' distance to the centre of mass
-// over its mean, at the end.
+// over its mean, at the end. Reach: the largest particle distance to the centre of mass over R,
+// which stays near 1 for a drop that holds together and grows with every particle it throws out.
 #include "references/laplace.hpp"
 
 #include <algorithm>
@@ -16,7 +17,7 @@ namespace {
 struct Inside {
   double pressure = 0.0;
   double circularity = 0.0;
-  double max_speed = 0.0;
+  double reach = 0.0;
 };
 
 Inside measure(const Scene& s, const Observation& o, const HostFields& fields) {
@@ -32,6 +33,7 @@ Inside measure(const Scene& s, const Observation& o, const HostFields& fields) {
       ++count;
     }
   in.pressure = count ? sum / count : 0.0;
+  in.reach = r.empty() ? 0.0 : *std::max_element(r.begin(), r.end()) / R;
   if (const HostField* surface = find_field(fields, "surface")) {
     double s1 = 0.0, s2 = 0.0;
     long k = 0;
@@ -56,18 +58,19 @@ double Laplace::theory() const {
 std::vector<double> Laplace::values(const Observation& o, const std::vector<Observation>&,
                                     const HostFields* fields) const {
   const Inside in = measure(scene_, o, *fields);
-  return {in.pressure, in.circularity};
+  return {in.pressure, in.circularity, in.reach};
 }
 
 nlohmann::json Laplace::summary(const std::vector<Observation>& series, const HostFields*) const {
   const Observation& last = series.back();
   const double p_theory = theory();
-  double max_run = 0.0, max_late = 0.0, late_sum = 0.0;
+  double max_run = 0.0, max_late = 0.0, late_sum = 0.0, reach_run = 0.0;
   long late = 0;
   const double half = 0.5 * (series.front().time + last.time);
   const double quarter = series.front().time + 0.75 * (last.time - series.front().time);
   for (const auto& o : series) {
     max_run = std::max(max_run, o.max_speed);
+    reach_run = std::max(reach_run, o.case_values.at(2));
     if (o.time >= half)
       max_late = std::max(max_late, o.max_speed);
     if (o.time >= quarter) {
@@ -84,6 +87,8 @@ nlohmann::json Laplace::summary(const std::vector<Observation>& series, const Ho
           {"pressure_theory", p_theory},
           {"laplace_pressure_error", std::fabs(p_mean - p_theory) / p_theory},
           {"circularity", last.case_values.at(1)},
+          {"reach_end", last.case_values.at(2)},
+          {"reach_max", reach_run},
           {"equivalent_radius", R},
           {"max_velocity", last.max_speed},
           {"max_velocity_run", max_run},

@@ -8,7 +8,9 @@ namespace tensio {
 class Laplace : public CaseReference {
 public:
   using CaseReference::CaseReference;
-  std::vector<std::string> columns() const override { return {"pressure_inside", "circularity"}; }
+  std::vector<std::string> columns() const override {
+    return {"pressure_inside", "circularity", "reach"};
+  }
   bool needs_fields() const override { return true; }
   std::vector<double> values(const Observation& o, const std::vector<Observation>&,
                              const HostFields* fields) const override;

@@ -3,6 +3,7 @@
 #include "core/energy_budget.hpp"
 #include "core/plan.hpp"
 #include "kernels/smoothing_kernels.hpp"
+#include "references/laplace.hpp"
 #include "references/rayleigh_plateau.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/schema.hpp"
@@ -145,6 +146,31 @@ TEST(Scene, RayleighPlateauGrowthRate) {
   EXPECT_NEAR(RayleighPlateau(fastest).growth_rate_theory() * tau, 0.3433, 5e-4);
   const Scene stable = scene_at(2.0 * smoothing::pi * 5e-4 / 1.1);
   EXPECT_EQ(RayleighPlateau(stable).growth_rate_theory(), 0.0);
+}
+
+// The laplace reference's reach: the farthest particle from the centre over R, near 1 for the
+// lattice disk, and the distance of a particle thrown out once there is one.
+TEST(Scene, LaplaceReachFindsAThrownParticle) {
+  const Scene s = scene_from_text("reach", disk);
+  const auto state = make_initial_state(s);
+  HostFields fields(3);
+  fields[0].name = "x";
+  fields[0].components = 2;
+  fields[0].real = state.x;
+  fields[1].name = "p";
+  fields[1].real.assign(state.count, 0.0);
+  fields[2].name = "surface";
+  fields[2].integral = true;
+  fields[2].integer.assign(state.count, 0);
+  const Laplace laplace(s);
+  Observation o;
+  const double reach = laplace.values(o, {}, &fields).at(2);
+  EXPECT_LT(reach, 1.0);
+  EXPECT_GT(reach, 1.0 - s.dx / s.radius);
+  fields[0].real.insert(fields[0].real.end(), {0.0, -3.0 * s.radius});
+  fields[1].real.push_back(0.0);
+  fields[2].integer.push_back(0);
+  EXPECT_DOUBLE_EQ(laplace.values(o, {}, &fields).at(2), 3.0);
 }
 
 TEST(Scene, OscillatingDropVelocityField) {
