@@ -78,6 +78,12 @@ add_test(NAME cli.unstable_run_stops_and_keeps_outputs
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DSCENE=${_data}/leaves_domain.toml
     -DOUT=${_out}/unstable "-DREASON=particle left the domain"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_unstable.cmake)
+# conjugate gradients cut to 2 iterations miss the tolerance on the first step
+add_test(NAME cli.unstable_run_stops_when_implicit_viscosity_misses_tolerance
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DSCENE=${_data}/implicit_viscosity.toml
+    -DOUT=${_out}/unstable_cg -DSET=viscosity.max_iterations=2 -DSOLVER_STOP=ON
+    "-DREASON=conjugate gradients left a relative residual of [0-9.e+-]+ after"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_unstable.cmake)
 add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep

@@ -156,7 +156,9 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   const auto wall = [&]() {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
+  bool checkpoint_written = false; // by this run: a stop before the first one has none to keep
   const auto write_checkpoint_now = [&]() {
+    checkpoint_written = true;
     Checkpoint c;
     c.case_name = scene.name;
     c.kernel = Shape::name;
@@ -265,9 +267,10 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
                                                    : " (particle " + std::to_string(f.particle_id) +
                                                          " at (" + where.str() + ") m)";
     std::fprintf(stderr,
-                 "tensio: unstable at step %ld, t = %.6e s: %s%s; the last good snapshot and "
-                 "checkpoint are kept in %s\n",
-                 f.step, f.time, f.reason.c_str(), particle.c_str(), dir.string().c_str());
+                 "tensio: unstable at step %ld, t = %.6e s: %s%s; the last good %s kept in %s%s\n",
+                 f.step, f.time, f.reason.c_str(), particle.c_str(),
+                 checkpoint_written ? "snapshot and checkpoint are" : "snapshot is",
+                 dir.string().c_str(), checkpoint_written ? "" : " (no checkpoint was due yet)");
     return exit_unstable;
   }
   if (!options.quiet)

@@ -1,13 +1,24 @@
 # A run that goes wrong stops with exit status 3, status "unstable" in summary.json with the step,
 # time, reason and first bad particle, and keeps its last good snapshot and checkpoint.
 # -DTENSIO=<program> -DSCENE=<file> -DOUT=<dir> -DREASON=<regex>
+# [-DSET=<key=value>] [-DSOLVER_STOP=ON: a stop of the whole solve, which names no particle and
+# comes before the first checkpoint]
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${TENSIO}" run "${SCENE}" --out "${OUT}" --quiet
+set(extra)
+if(DEFINED SET)
+  set(extra --set "${SET}")
+endif()
+execute_process(COMMAND "${TENSIO}" run "${SCENE}" --out "${OUT}" --quiet ${extra}
                 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 3)
   message(FATAL_ERROR "exit status ${rc}, expected 3\n${err}")
 endif()
-if(NOT err MATCHES "unstable at step [0-9]+, t = .*${REASON}.*particle [0-9]+ at")
+if(SOLVER_STOP)
+  set(expected "unstable at step [0-9]+, t = .*${REASON}[^(]*; the last good snapshot is kept in .* \\(no checkpoint was due yet\\)")
+else()
+  set(expected "unstable at step [0-9]+, t = .*${REASON}.*particle [0-9]+ at")
+endif()
+if(NOT err MATCHES "${expected}")
   message(FATAL_ERROR "unexpected message:\n${err}")
 endif()
 file(READ "${OUT}/summary.json" summary)
@@ -18,9 +29,15 @@ string(JSON particle GET "${summary}" failure particle_id)
 if(NOT status STREQUAL "unstable" OR NOT reason MATCHES "${REASON}" OR step LESS 1)
   message(FATAL_ERROR "summary: status ${status}, reason ${reason}, step ${step}")
 endif()
+if(SOLVER_STOP AND NOT particle EQUAL -1)
+  message(FATAL_ERROR "a solver stop names particle ${particle}")
+endif()
 file(GLOB snapshots "${OUT}/particles_*.h5")
 list(LENGTH snapshots count)
-if(count LESS 1 OR NOT EXISTS "${OUT}/particles.xdmf" OR NOT EXISTS "${OUT}/checkpoint.h5")
+if(count LESS 1 OR NOT EXISTS "${OUT}/particles.xdmf")
   message(FATAL_ERROR "the last good outputs are missing (${count} snapshots)")
+endif()
+if(NOT SOLVER_STOP AND NOT EXISTS "${OUT}/checkpoint.h5")
+  message(FATAL_ERROR "the last good checkpoint is missing")
 endif()
 message(STATUS "stopped as expected at step ${step} (particle ${particle}): ${reason}")
