@@ -21,6 +21,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 # The compute stages: header-only templates on dimension and smoothing kernel.
 add_library(tensio_kernels INTERFACE)

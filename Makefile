@@ -1,7 +1,9 @@
 # Tensio's front door: `make run` runs the main case with its plots and report, `make test`
 # builds and runs every test. Both do their own set-up (cmake/bootstrap.sh: Debian packages and
 # a Kokkos 3.4.01 built into ~/.cache/tensio, or the user's Kokkos_ROOT) and are idempotent.
-# `make cuda` and `make hip` build every target for a GPU backend.
+# `make sanitize` builds and runs the tests (not the validation runs) and the scene fuzzer with
+# AddressSanitizer and UndefinedBehaviorSanitizer. `make cuda` and `make hip` build every target
+# for a GPU backend.
 SHELL := /bin/bash
 PRESET ?= openmp
 JOBS ?= $(shell nproc)
@@ -15,7 +17,9 @@ ifdef KokkosKernels_ROOT
 export KokkosKernels_ROOT
 endif
 
-.PHONY: build test run cuda hip clean
+.PHONY: build test run sanitize cuda hip clean
+FUZZ_SECONDS ?= 120
+FUZZ_SEED ?= 1
 
 build:
 	@prefix="$$(cmake/bootstrap.sh $(call BACKEND,$(PRESET)))" && \
@@ -26,11 +30,20 @@ test: build
 	ctest --preset $(PRESET) -j $(JOBS)
 
 run: build
-	build/$(PRESET)/src/tensio run $(MAIN_CASE) --out $(OUT)/main
+	build/$(PRESET)/src/tensio run $(MAIN_CASE) --out $(OUT)/main --overwrite
 	/usr/bin/python3 tools/plot_run.py $(OUT)/main
 	@echo "make run: summary, report and plots of $(MAIN_CASE) are in $(OUT)/main:"
 	@echo "  $(OUT)/main/summary.json  $(OUT)/main/report.md  $(OUT)/main/plots/"
 	@echo "  $(OUT)/main/particles.xdmf (open in ParaView)"
+
+sanitize:
+	@prefix="$$(cmake/bootstrap.sh openmp)" && \
+	  cmake --preset sanitize -DCMAKE_PREFIX_PATH="$$prefix" >/dev/null && \
+	  cmake --build --preset sanitize -j $(JOBS)
+	ctest --preset sanitize -j $(JOBS)
+	ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  build/sanitize/tests/fuzz_scene --seeds cases --seeds cases/stiff --seeds tests/data \
+	  --corpus tests/fuzz/corpus --work build/sanitize/fuzz --seconds $(FUZZ_SECONDS) --seed $(FUZZ_SEED)
 
 cuda:
 	@prefix="$$(cmake/bootstrap.sh cuda)" && \

@@ -3,6 +3,7 @@
 // - Mathematical functions live in Kokkos::Experimental in 3.4 and in Kokkos from 4.0.
 // - ScopedRegion arrived in 4.1: ProfilingRegion is our RAII type over push/popRegion.
 // - The thread-count argument is `--kokkos-threads` in 3.4 and `--kokkos-num-threads` in 4.x.
+// - Kokkos has no query of the device's memory: device_memory_bytes() asks CUDA or HIP.
 // No code outside this header names a backend type (Cuda, HIP, OpenMP): code uses the default
 // execution space, and info_backend() gives its name.
 #include <Kokkos_Core.hpp>
@@ -61,6 +62,21 @@ inline std::string device_description() {
     if (line.rfind("model name", 0) == 0)
       return line.substr(line.find(':') + 2);
   return "unknown";
+}
+
+// The total memory of the GPU that the default execution space allocates in, in bytes; 0 for
+// the host backends (whose fields live in the host's memory) or where no GPU answers.
+inline double device_memory_bytes() {
+  std::size_t free_bytes = 0, total_bytes = 0;
+#if defined(KOKKOS_ENABLE_CUDA)
+  const bool answered = cudaMemGetInfo(&free_bytes, &total_bytes) == cudaSuccess;
+#elif defined(KOKKOS_ENABLE_HIP)
+  const bool answered = hipMemGetInfo(&free_bytes, &total_bytes) == hipSuccess;
+#else
+  const bool answered = false;
+  (void)free_bytes;
+#endif
+  return answered ? static_cast<double>(total_bytes) : 0.0;
 }
 
 inline int concurrency() {

@@ -3,7 +3,10 @@ add_library(tensio_scene STATIC
   scene/schema.cpp
   scene/parse.cpp
   scene/initial_state.cpp
-  core/plan.cpp)
+  scene/resolved.cpp
+  core/plan.cpp
+  core/budget.cpp
+  app/prepare.cpp)
 target_include_directories(tensio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tensio_scene PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 tensio_warnings(tensio_scene)
@@ -11,6 +14,15 @@ if(TENSIO_BACKEND STREQUAL "CUDA")
   # No device code in the scene library, and nvcc 11.8 cannot parse toml++'s generic lambdas:
   # Kokkos's nvcc_wrapper hands these files to the host compiler alone.
   target_compile_options(tensio_scene PRIVATE --host-only)
+endif()
+
+# Host-side maths of the references: least-squares fits with Eigen.
+add_library(tensio_fits STATIC fits/fits.cpp)
+target_include_directories(tensio_fits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tensio_fits PRIVATE Eigen3::Eigen)
+tensio_warnings(tensio_fits)
+if(TENSIO_BACKEND STREQUAL "CUDA")
+  target_compile_options(tensio_fits PRIVATE --host-only)
 endif()
 
 # One file per (dimension, kernel) instance, so that they compile in parallel.
@@ -45,7 +57,7 @@ add_library(tensio_core STATIC
   io/hdf5_file.cpp
   io/snapshots.cpp)
 target_include_directories(tensio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(tensio_core PUBLIC tensio_kernels tensio_scene ${HDF5_C_LIBRARIES})
+target_link_libraries(tensio_core PUBLIC tensio_kernels tensio_scene tensio_fits ${HDF5_C_LIBRARIES})
 tensio_warnings(tensio_core)
 
 add_executable(tensio app/main.cpp)

@@ -3,10 +3,12 @@ find_package(GTest REQUIRED)
 add_executable(tensio_unit_tests
   unit/main.cpp
   unit/test_momentum.cpp
+  unit/test_fits.cpp
   unit/test_implicit_viscosity.cpp
   unit/test_integration.cpp
   unit/test_interface.cpp
   unit/test_neighbors.cpp
+  unit/test_reliability.cpp
   unit/test_scene.cpp
   unit/test_smoothing_kernels.cpp)
 target_link_libraries(tensio_unit_tests PRIVATE tensio_core GTest::gtest)
@@ -70,7 +72,7 @@ add_test(NAME cli.restart_is_bitwise
     -DSCENE=${_data}/base.toml -DOUT=${_out}/restart -DT=0.002 -DT2=0.004
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.cmake)
 add_test(NAME cli.run_writes_outputs
-  COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet)
+  COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_xdmf.py ${_out}/outputs)
 set_tests_properties(cli.xdmf_opens_every_dataset PROPERTIES DEPENDS cli.run_writes_outputs)
@@ -84,6 +86,13 @@ add_test(NAME cli.unstable_run_stops_when_implicit_viscosity_misses_tolerance
     -DOUT=${_out}/unstable_cg -DSET=viscosity.max_iterations=2 -DSOLVER_STOP=ON
     "-DREASON=conjugate gradients left a relative residual of [0-9.e+-]+ after"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect_unstable.cmake)
+foreach(scenario outputs restart kill intervals)
+  add_test(NAME cli.reliability.${scenario}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_reliability.py
+      $<TARGET_FILE:tensio> $<TARGET_FILE:h5compare> ${_out}/reliability ${scenario})
+  set_tests_properties(cli.reliability.${scenario} PROPERTIES TIMEOUT 600
+    ENVIRONMENT "OMP_PROC_BIND=false")
+endforeach()
 add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep
@@ -108,7 +117,7 @@ function(tensio_validation name scene)
     list(APPEND sets --set ${s})
   endforeach()
   add_test(NAME validation.${name}.run
-    COMMAND $<TARGET_FILE:tensio> run ${PROJECT_SOURCE_DIR}/cases/${scene} --quiet
+    COMMAND $<TARGET_FILE:tensio> run ${PROJECT_SOURCE_DIR}/cases/${scene} --quiet --overwrite
       --out ${_out}/validation_${name} ${sets})
   add_test(NAME validation.${name}.check
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_summary.py
@@ -120,10 +129,18 @@ function(tensio_validation name scene)
     LABELS validation)
 endfunction()
 
-# the paper: 21.6 ms against 21.2 ms (1.9 %); measured here 20.88 ms (1.5 %)
+# the paper: 21.6 ms against 21.2 ms (1.9 %); measured here by the damped-cosine fit 20.82 ms
+# (1.7 %; the zero crossings gave 20.88 ms), the decay rate 3.90 /s against 4.15 /s (-6 %)
 tensio_validation(oscillating_droplet_A oscillating_droplet.toml
   CHECK "status == completed" "particles == 912" "metrics.period_error < 0.03"
-        "metrics.periods_observed >= 3" "metrics.amplitude_decay < 1")
+        "metrics.periods_fitted > 3.5" "metrics.decay_rate_error > -0.12"
+        "metrics.decay_rate_error < 0.12" "metrics.amplitude_decay < 1")
+# the same drop at a deformation of 2.7 % of R: measured period error -4.0 % (the small amplitude
+# does not bring the error down at R/dx = 17), decay rate error -7.5 %
+tensio_validation(oscillating_small_A oscillating_small.toml
+  CHECK "status == completed" "metrics.period_error < 0.05" "metrics.periods_fitted > 3.5"
+        "metrics.decay_rate_error > -0.15" "metrics.decay_rate_error < 0.15"
+        "metrics.fit_rms_over_amplitude < 0.1")
 # measured: Laplace error 0.2 %, circularity 0.0039 (the bounds leave room for the scatter of a
 # time mean over 13 breathing periods, and for lattice-scale roughness: dx / R = 0.035)
 tensio_validation(square_droplet_A square_droplet.toml
@@ -134,6 +151,14 @@ tensio_validation(square_droplet_A square_droplet.toml
 tensio_validation(static_drop_A static_drop.toml SET run.t_end=0.0825
   CHECK "status == completed" "metrics.capillary_times_run > 9.9"
         "metrics.max_spurious_velocity < 0.12" "metrics.laplace_pressure_error < 0.1")
+# the same drop on the concentric lattice (geometry.lattice): no stepped surface; measured Laplace
+# error 6.4 %, circularity 0.00085, spurious currents 0.0042 m/s (the Cartesian start: 8.9 %,
+# 0.016 m/s)
+tensio_validation(static_drop_concentric_A static_drop.toml
+  SET run.t_end=0.0825 geometry.lattice=concentric
+  CHECK "status == completed" "metrics.capillary_times_run > 9.9"
+        "metrics.max_spurious_velocity < 0.008" "metrics.laplace_pressure_error < 0.075"
+        "metrics.circularity < 0.002")
 # cover vector and disk sectors flag no particle deep inside the liquid; kernel summation's
 # count is printed by the check (not bounded)
 tensio_validation(dam_break dam_break.toml
@@ -160,3 +185,13 @@ tensio_validation(square_water_wendland stiff/square_water.toml
 tensio_validation(square_glycerol_implicit stiff/square_glycerol.toml
   CHECK "status == completed" "steps < 13000" "metrics.laplace_pressure_error < 0.03"
         "metrics.circularity < 0.01" "metrics.implicit_viscosity_max_iterations < 100")
+
+# The scene reader under a seeded mutation fuzzer (tests/fuzz): the kept corpus, then mutations of
+# every shipped scene; CI runs it again for a bounded time in the sanitizer build.
+add_executable(fuzz_scene fuzz/fuzz_scene.cpp)
+target_link_libraries(fuzz_scene PRIVATE tensio_scene)
+tensio_warnings(fuzz_scene)
+add_test(NAME fuzz.scene_reader
+  COMMAND fuzz_scene --seeds ${PROJECT_SOURCE_DIR}/cases --seeds ${PROJECT_SOURCE_DIR}/cases/stiff
+    --seeds ${_data} --corpus ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus --work ${_out}/fuzz
+    --iterations 3000 --seed 20261216)

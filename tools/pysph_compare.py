@@ -87,7 +87,8 @@ def run_tensio(tensio, out, threads, t_end):
     with open(scene, "w") as f:
         f.write(SCENE.format(t_end=t_end))
     directory = os.path.join(out, "tensio")
-    command = [tensio, "run", scene, "--out", directory, "--quiet", "--threads", str(threads)]
+    command = [tensio, "run", scene, "--out", directory, "--quiet", "--overwrite", "--threads",
+               str(threads)]
     print(" ".join(command), flush=True)
     subprocess.run(command, check=True)
     with open(os.path.join(directory, "summary.json")) as f:

@@ -172,7 +172,8 @@ def run_sweep(spec_path, out, tensio, threads):
         directory = os.path.join(out, "runs", run_id)
         summary_path = os.path.join(directory, "summary.json")
         if not os.path.exists(summary_path):
-            command = [tensio, "run", sweep["case"], "--out", directory, "--quiet",
+            # a directory without a summary holds a run that was cut short: it runs again
+            command = [tensio, "run", sweep["case"], "--out", directory, "--quiet", "--overwrite",
                        "--threads", str(threads)]
             for o in sweep.get("set", []) + methods[method] + \
                     [f"{key}={value_text(v)}" for key, v in point.items()]:

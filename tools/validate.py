@@ -65,8 +65,9 @@ def run_all(tensio, work):
         directory = os.path.join(work, slug(case, label))
         summary = os.path.join(directory, "summary.json")
         if not os.path.exists(summary):
+            # a directory without a summary holds a run that was cut short: it runs again
             command = [tensio, "run", os.path.join("cases", case + ".toml"), "--out", directory,
-                       "--quiet"]
+                       "--quiet", "--overwrite"]
             for o in overrides:
                 command += ["--set", o]
             started = time.time()

@@ -29,7 +29,7 @@ say "unit tests: exit $tests_rc in $((SECONDS - start)) s"
 
 say "== oscillating drop, method A"
 start=$SECONDS
-"$build/src/tensio" run cases/oscillating_droplet.toml --out "$out/oscillating_droplet" --quiet \
+"$build/src/tensio" run cases/oscillating_droplet.toml --out "$out/oscillating_droplet" --quiet --overwrite \
   2>&1 | tee -a "$log"
 drop_rc=${PIPESTATUS[0]}
 say "oscillating drop: exit $drop_rc in $((SECONDS - start)) s"

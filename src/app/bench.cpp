@@ -1,6 +1,8 @@
 #include "app/bench.hpp"
 
+#include "app/run_memory.hpp"
 #include "app/summary.hpp"
+#include "core/budget.hpp"
 #include "kernels/smoothing_kernels.hpp"
 #include "scene/parse.hpp"
 
@@ -143,6 +145,8 @@ int run_bench(const BenchOptions& o) {
     for (const auto& s : scaled(base, count))
       overrides.push_back(s);
     const Scene scene = load_scene(o.scene, overrides);
+    const Plan plan = make_plan(scene);
+    check_budget(scene, estimate_budget(scene, plan, run_memory()));
     const InitialState initial = make_initial_state(scene);
     std::fprintf(stderr, "tensio bench: %s, %dD, %d particles, %d steps\n", o.scene.c_str(),
                  scene.dimension, initial.count, o.steps);
@@ -153,7 +157,6 @@ int run_bench(const BenchOptions& o) {
       continue;
     }
     const double c0 = sound_speed(scene, initial.max_speed);
-    const Plan plan = make_plan(scene);
     nlohmann::json r = scene.dimension == 2 ? by_kernel<2>(scene, plan, initial, c0, o.steps)
                                             : by_kernel<3>(scene, plan, initial, c0, o.steps);
     std::fprintf(stderr, "  %.3e particle-steps/s, %.3e pair interactions/s\n",

@@ -1,6 +1,8 @@
 // The tensio command line: run, check, info, keys.
 #include "app/bench.hpp"
+#include "app/prepare.hpp"
 #include "app/run_case.hpp"
+#include "app/run_memory.hpp"
 #include "app/summary.hpp"
 #include "core/plan.hpp"
 #include "kernels/compat.hpp"
@@ -62,39 +64,24 @@ int guarded(Command command) {
   } catch (const tensio::SceneError& e) {
     print_scene_errors(e);
     return tensio::exit_bad_input;
+  } catch (const tensio::RefusedRun& e) {
+    std::fprintf(stderr, "error: %s\ntensio: the run is refused; nothing was run or written\n",
+                 e.what());
+    return tensio::exit_bad_input;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tensio: %s\n", e.what());
     return tensio::exit_error;
   }
 }
 
-struct Prepared {
-  tensio::Scene scene;
-  tensio::InitialState initial;
-  tensio::Plan plan;
-  double c0 = 0.0;
-};
-
-Prepared prepare(const std::string& file, const std::vector<std::string>& overrides) {
-  Prepared p;
-  p.scene = tensio::load_scene(file, overrides);
-  p.initial = tensio::make_initial_state(p.scene);
-  if (p.initial.count == 0)
-    throw tensio::SceneError({file + ": geometry.dx: the shape holds no particle at this spacing"});
-  if (p.scene.integrate)
-    p.c0 = tensio::sound_speed(p.scene, p.initial.max_speed);
-  p.plan = tensio::make_plan(p.scene);
-  return p;
-}
-
-void print_header(const Prepared& p) {
+void print_header(const tensio::Prepared& p) {
   const auto& s = p.scene;
   std::fprintf(stderr,
-               "tensio: case %s: %dD, %d particles (and %d wall particles), dx = %g m, kernel "
+               "tensio: case %s: %dD, %ld particles (and %.0f wall particles), dx = %g m, kernel "
                "%s, h = %g m, r_c = %g m (%g dx), c0 = %g m/s\n",
-               s.name.c_str(), s.dimension, p.initial.count, p.initial.wall_count, s.dx,
+               s.name.c_str(), s.dimension, p.particles, p.budget.wall_particles, s.dx,
                s.kernel.c_str(), s.h, s.support_radius, s.support_over_dx, p.c0);
-  std::fprintf(stderr, "%s", p.plan.describe().c_str());
+  std::fprintf(stderr, "%s%s", p.plan.describe().c_str(), tensio::describe(p.budget).c_str());
 }
 
 } // namespace
@@ -106,7 +93,7 @@ int main(int argc, char** argv) {
 
   std::string file, out_dir, restart;
   std::vector<std::string> overrides;
-  bool dry_run = false, quiet = false;
+  bool dry_run = false, quiet = false, overwrite = false;
   int threads = 0;
 
   auto* run = app.add_subcommand("run", "Run a scene");
@@ -114,6 +101,8 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Output directory (default: results/<case name>)");
   run->add_option("--set", overrides, "Override a key: section.key=value (repeatable)");
   run->add_option("--restart", restart, "Continue from a checkpoint.h5");
+  run->add_flag("--overwrite", overwrite,
+                "Replace the results already in the output directory (it is cleared first)");
   run->add_flag("--dry-run", dry_run, "Validate, print the plan and exit");
   run->add_flag("--quiet,-q", quiet, "No progress output");
   run->add_option("--threads", threads,
@@ -163,9 +152,17 @@ int main(int argc, char** argv) {
     Kokkos::print_configuration(std::cout, true);
     return 0;
   }
+  if (overwrite && !restart.empty()) {
+    std::fprintf(stderr, "error: --overwrite and --restart: a restart continues the results of "
+                         "its output directory\ntensio: nothing was run or written\n");
+    return tensio::exit_bad_input;
+  }
   return guarded([&]() {
-    Prepared p = prepare(file, overrides);
-    if (*check || dry_run) {
+    const bool only_check = *check || dry_run;
+    const tensio::Prepared p =
+        tensio::prepare(file, overrides, tensio::run_memory(),
+                        only_check ? tensio::Lattice::count : tensio::Lattice::make);
+    if (only_check) {
       print_header(p);
       std::fprintf(stderr, "tensio: %s is valid\n", file.c_str());
       return 0;
@@ -174,6 +171,7 @@ int main(int argc, char** argv) {
     options.out_dir = out_dir.empty() ? "results/" + p.scene.name : out_dir;
     options.restart = restart;
     options.quiet = quiet;
+    options.overwrite = overwrite;
     if (!quiet)
       print_header(p);
     KokkosSession kokkos(threads);

@@ -5,6 +5,7 @@
 #include "scene/initial_state.hpp"
 #include "scene/scene.hpp"
 
+#include <stdexcept>
 #include <string>
 
 namespace tensio {
@@ -13,6 +14,14 @@ struct RunOptions {
   std::string out_dir;
   std::string restart; // a checkpoint to continue from, or empty
   bool quiet = false;
+  bool overwrite = false; // replace the results already in out_dir
+};
+
+// A run refused before anything is written: an output directory that holds other results, a
+// checkpoint of another scene. Exit status 2, as for a scene error.
+class RefusedRun : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
 };
 
 enum ExitStatus : int { exit_completed = 0, exit_error = 1, exit_bad_input = 2, exit_unstable = 3 };

@@ -1,5 +1,6 @@
 #pragma once
 // Definition of run_case; included only by the generated instantiation files.
+#include "app/output_schedule.hpp"
 #include "app/outputs.hpp"
 #include "app/progress.hpp"
 #include "app/run_case.hpp"
@@ -8,6 +9,8 @@
 #include "core/simulation_impl.hpp"
 #include "io/checkpoint.hpp"
 #include "io/snapshots.hpp"
+#include "scene/parse.hpp"
+#include "scene/resolved.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -56,44 +59,53 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     resumed = read_checkpoint(options.restart, names);
     if (resumed.case_name != scene.name || resumed.dimension != Dim ||
         resumed.kernel != Shape::name)
-      throw std::runtime_error(options.restart + ": the checkpoint is of case '" +
-                               resumed.case_name + "' (" + std::to_string(resumed.dimension) +
-                               "D, " + resumed.kernel + "), not of this scene");
+      throw RefusedRun(options.restart + ": the checkpoint is of case '" + resumed.case_name +
+                       "' (" + std::to_string(resumed.dimension) + "D, " + resumed.kernel +
+                       "), not of this scene");
+    const auto mismatches = restart_mismatches(scene, resumed.scene, options.restart);
+    if (!mismatches.empty())
+      throw SceneError(mismatches);
     if (resumed.time >= scene.t_end)
-      throw std::runtime_error(options.restart + ": the checkpoint is at t = " +
-                               std::to_string(resumed.time) + " s, not before run.t_end");
+      throw RefusedRun(scene.where("run.t_end") + ": run.t_end: the checkpoint " + options.restart +
+                       " is at t = " + std::to_string(resumed.time) + " s, not before run.t_end");
   }
-  fs::create_directories(dir);
-  const std::string earlier_rows =
-      restarting ? diagnostics_up_to(dir / "diagnostics.csv", resumed.step) : "";
-  if (!restarting)
-    clear_outputs(dir);
+  claim_output_dir(dir, scene.name, restarting, options.overwrite);
 
-  if (restarting)
+  if (restarting) {
     sim.load(resumed.state, initial, resumed.time, resumed.step);
-  else
+    sim.resume_history(resumed.kinetic_energy_limit,
+                       static_cast<int>(resumed.correction_fallbacks_max));
+  } else {
     sim.load(initial);
+  }
   sim.run_setup(restarting);
 
   Metrics metrics(scene);
+  if (restarting && scene.integrate)
+    metrics.resume(resumed.history, resumed.history_labels);
   SnapshotWriter snapshots(dir.string(), Dim);
+  // diagnostics.csv: the rows of the series so far (a restart writes the checkpoint's again),
+  // then one a row as they come; flushed at every checkpoint
   std::ofstream csv((dir / "diagnostics.csv").string());
-  csv << (earlier_rows.empty() ? metrics.csv_header() + "\n" : earlier_rows);
-  double next_output = 0.0, next_diagnostics = 0.0, next_checkpoint = scene.checkpoint_interval;
+  csv << metrics.csv_rows();
+  OutputSchedule outputs(0.0, scene.output_interval);
+  OutputSchedule diagnostic_rows(0.0, scene.diagnostics_interval);
+  OutputSchedule checkpoints(scene.checkpoint_interval, scene.checkpoint_interval);
   double wall_before = 0.0;
   if (restarting) {
     snapshots.resume(resumed.snapshots);
     // the schedule continues where it was, unless the restart changes an interval: then it
     // starts again at the first multiple of the new interval after the restart time
     const auto continue_at = [&](double next, double old_interval, double interval) {
-      return old_interval == interval ? next
-                                      : (std::floor(resumed.time / interval) + 1.0) * interval;
+      return OutputSchedule(
+          old_interval == interval ? next : OutputSchedule::first_after(resumed.time, interval),
+          interval);
     };
-    next_output = continue_at(resumed.next_output, resumed.output_interval, scene.output_interval);
-    next_diagnostics = continue_at(resumed.next_diagnostics, resumed.diagnostics_interval,
-                                   scene.diagnostics_interval);
-    next_checkpoint = continue_at(resumed.next_checkpoint, resumed.checkpoint_interval,
-                                  scene.checkpoint_interval);
+    outputs = continue_at(resumed.next_output, resumed.output_interval, scene.output_interval);
+    diagnostic_rows = continue_at(resumed.next_diagnostics, resumed.diagnostics_interval,
+                                  scene.diagnostics_interval);
+    checkpoints = continue_at(resumed.next_checkpoint, resumed.checkpoint_interval,
+                              scene.checkpoint_interval);
     wall_before = resumed.wall_seconds;
   }
   // implicit viscosity: one row per step, and the totals for the summary
@@ -101,8 +113,13 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   SolverTotals solver;
   if (plan.has_stage(StageId::implicit_viscosity)) {
     const fs::path file = dir / "implicit_viscosity.csv";
-    const std::string kept = restarting ? diagnostics_up_to(file, resumed.step) : "";
-    solver = solver_totals(kept);
+    const std::string kept = restarting ? rows_up_to(file, resumed.step) : "";
+    if (restarting) {
+      solver.solves = static_cast<long>(resumed.solves);
+      solver.iterations = static_cast<long>(resumed.solver_iterations);
+      solver.max_iterations = static_cast<int>(resumed.solver_max_iterations);
+      solver.max_residual = resumed.solver_max_residual;
+    }
     solver_csv.open(file.string());
     solver_csv << (kept.empty() ? "step,t,dt,cg_iterations,relative_residual\n" : kept);
   }
@@ -130,13 +147,6 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     const HostFields fields = sim.output_fields();
     return metrics.observe(o, &fields);
   };
-  const auto due = [&](double& next, double interval) {
-    if (sim.time() < next)
-      return false;
-    while (next <= sim.time())
-      next += interval;
-    return true;
-  };
   const auto write_snapshot = [&]() {
     if (!scene.snapshots)
       return;
@@ -159,15 +169,27 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   bool checkpoint_written = false; // by this run: a stop before the first one has none to keep
   const auto write_checkpoint_now = [&]() {
     checkpoint_written = true;
+    // the rows up to the checkpoint are on disk before it: a kill after it loses none
+    csv.flush();
+    if (solver_csv.is_open())
+      solver_csv.flush();
     Checkpoint c;
     c.case_name = scene.name;
     c.kernel = Shape::name;
+    c.scene = to_text(state_keys(scene));
+    c.kinetic_energy_limit = sim.energy_budget();
+    c.correction_fallbacks_max = sim.correction_fallbacks_max();
+    c.solves = static_cast<double>(solver.solves);
+    c.solver_iterations = static_cast<double>(solver.iterations);
+    c.solver_max_iterations = solver.max_iterations;
+    c.solver_max_residual = solver.max_residual;
+    c.history = metrics.history(c.history_labels);
     c.dimension = Dim;
     c.step = sim.steps();
     c.time = sim.time();
-    c.next_output = next_output;
-    c.next_diagnostics = next_diagnostics;
-    c.next_checkpoint = next_checkpoint;
+    c.next_output = outputs.next();
+    c.next_diagnostics = diagnostic_rows.next();
+    c.next_checkpoint = checkpoints.next();
     c.output_interval = scene.output_interval;
     c.diagnostics_interval = scene.diagnostics_interval;
     c.checkpoint_interval = scene.checkpoint_interval;
@@ -181,12 +203,10 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     csv << observe_now() << "\n";
     write_snapshot();
   } else if (!restarting) {
-    if (due(next_diagnostics, scene.diagnostics_interval))
+    if (diagnostic_rows.due(sim.time()))
       csv << observe_now() << "\n";
-    if (due(next_output, scene.output_interval))
+    if (outputs.due(sim.time()))
       write_snapshot();
-  } else {
-    metrics.resume(earlier_rows);
   }
 
   const long first_step = sim.steps();
@@ -199,13 +219,13 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
     log_solve();
     if (sim.failure().failed)
       break;
-    if (due(next_diagnostics, scene.diagnostics_interval))
+    if (diagnostic_rows.due(sim.time()))
       csv << observe_now() << "\n";
-    if (due(next_output, scene.output_interval)) {
+    if (outputs.due(sim.time())) {
       write_snapshot();
       last_snapshot_step = sim.steps();
     }
-    if (due(next_checkpoint, scene.checkpoint_interval))
+    if (checkpoints.due(sim.time()))
       write_checkpoint_now();
     progress.update(sim.steps(), sim.time(), sim.last_dt());
   }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 namespace tensio {
 namespace {
@@ -30,8 +31,7 @@ std::string Metrics::csv_header() const {
   return h;
 }
 
-std::string Metrics::observe(Observation o, const HostFields* fields) {
-  o.case_values = reference_->values(o, series_, fields);
+std::string Metrics::row(const Observation& o) const {
   std::string r = std::to_string(o.step) + "," + number(o.time) + "," + number(o.dt) + "," +
                   o.dt_limit + "," + number(o.kinetic_energy) + "," + number(o.max_speed);
   for (int d = 0; d < scene_.dimension; ++d)
@@ -40,36 +40,87 @@ std::string Metrics::observe(Observation o, const HostFields* fields) {
     r += "," + number(o.lower[d]) + "," + number(o.upper[d]);
   for (double v : o.case_values)
     r += "," + number(v);
+  return r;
+}
+
+std::string Metrics::observe(Observation o, const HostFields* fields) {
+  o.case_values = reference_->values(o, series_, fields);
+  std::string r = row(o);
   series_.push_back(std::move(o));
   return r;
 }
 
-void Metrics::resume(const std::string& csv_rows) {
-  std::istringstream in(csv_rows);
-  std::string line;
-  std::getline(in, line); // header
-  const int d = scene_.dimension;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::istringstream row(line);
-    for (std::string cell; std::getline(row, cell, ',');)
-      cells.push_back(cell);
+std::string Metrics::csv_rows() const {
+  std::string rows = csv_header() + "\n";
+  for (const auto& o : series_)
+    rows += row(o) + "\n";
+  return rows;
+}
+
+namespace {
+
+// The columns of history_values before the reference's own: step, t, dt, mass, kinetic energy,
+// max speed, then the centre of mass, lower and upper corners per dimension.
+int fixed_columns(int dim) {
+  return 6 + 3 * dim;
+}
+
+} // namespace
+
+HostFields Metrics::history(std::vector<std::string>& labels) const {
+  const int dim = scene_.dimension;
+  const int width = fixed_columns(dim) + static_cast<int>(reference_->columns().size());
+  HostField values{"history_values", width, false, {}, {}};
+  HostField limits{"history_dt_limit", 1, true, {}, {}};
+  labels.clear();
+  for (const auto& o : series_) {
+    if (static_cast<int>(o.case_values.size()) + fixed_columns(dim) != width)
+      throw std::logic_error("an observation without every column of its reference");
+    values.real.insert(values.real.end(), {static_cast<double>(o.step), o.time, o.dt, o.mass,
+                                           o.kinetic_energy, o.max_speed});
+    for (int d = 0; d < dim; ++d)
+      values.real.push_back(o.center_of_mass[d]);
+    for (int d = 0; d < dim; ++d)
+      values.real.insert(values.real.end(), {o.lower[d], o.upper[d]});
+    values.real.insert(values.real.end(), o.case_values.begin(), o.case_values.end());
+    auto at = std::find(labels.begin(), labels.end(), o.dt_limit);
+    if (at == labels.end())
+      at = labels.insert(labels.end(), o.dt_limit);
+    limits.integer.push_back(static_cast<int>(at - labels.begin()));
+  }
+  return {values, limits};
+}
+
+void Metrics::resume(const HostFields& history, const std::vector<std::string>& labels) {
+  const int dim = scene_.dimension;
+  const int width = fixed_columns(dim) + static_cast<int>(reference_->columns().size());
+  const HostField* values = find_field(history, "history_values");
+  const HostField* limits = find_field(history, "history_dt_limit");
+  if (!values || !limits || values->components != width || values->count() != limits->count())
+    throw std::runtime_error("the checkpoint's diagnostics series does not fit this case's "
+                             "reference");
+  series_.clear();
+  for (int k = 0; k < values->count(); ++k) {
+    const double* v = values->real.data() + static_cast<std::size_t>(k) * width;
+    const int label = limits->integer[static_cast<std::size_t>(k)];
+    if (label < 0 || label >= static_cast<int>(labels.size()))
+      throw std::runtime_error("the checkpoint's diagnostics series names no time-step limit");
     Observation o;
-    o.step = std::stol(cells[0]);
-    o.time = std::stod(cells[1]);
-    o.dt = std::stod(cells[2]);
-    o.dt_limit = cells[3];
-    o.kinetic_energy = std::stod(cells[4]);
-    o.max_speed = std::stod(cells[5]);
-    std::size_t k = 6;
-    for (int c = 0; c < d; ++c)
-      o.center_of_mass[c] = std::stod(cells[k++]);
-    for (int c = 0; c < d; ++c) {
-      o.lower[c] = std::stod(cells[k++]);
-      o.upper[c] = std::stod(cells[k++]);
+    o.step = static_cast<long>(v[0]);
+    o.time = v[1];
+    o.dt = v[2];
+    o.mass = v[3];
+    o.kinetic_energy = v[4];
+    o.max_speed = v[5];
+    o.dt_limit = labels[static_cast<std::size_t>(label)];
+    int c = 6;
+    for (int d = 0; d < dim; ++d)
+      o.center_of_mass[d] = v[c++];
+    for (int d = 0; d < dim; ++d) {
+      o.lower[d] = v[c++];
+      o.upper[d] = v[c++];
     }
-    for (; k < cells.size(); ++k)
-      o.case_values.push_back(std::stod(cells[k]));
+    o.case_values.assign(v + c, v + width);
     series_.push_back(std::move(o));
   }
 }

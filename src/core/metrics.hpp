@@ -20,8 +20,13 @@ public:
   std::string csv_header() const;
   // Records an observation (with the reference's values) and returns its CSV row.
   std::string observe(Observation o, const HostFields* fields);
-  // Continues the series of an earlier run from its diagnostics.csv rows (header included).
-  void resume(const std::string& csv_rows);
+  // The series so far at full precision, for a checkpoint: the dataset history_values (one row
+  // an observation), history_dt_limit (an index into labels) and the labels.
+  HostFields history(std::vector<std::string>& labels) const;
+  // Continues the series of an earlier run from its checkpoint's history.
+  void resume(const HostFields& history, const std::vector<std::string>& labels);
+  // diagnostics.csv as it stands: the header and a row for each observation so far.
+  std::string csv_rows() const;
   // Adds the reference's own fields to a snapshot's.
   void annotate_snapshot(HostFields& fields) const { reference_->annotate_snapshot(fields); }
   // metrics.* of summary.json, with the final fields when the reference needs them.
@@ -30,6 +35,8 @@ public:
   void record(const std::string& name, double value) { recorded_[name] = value; }
 
 private:
+  std::string row(const Observation& o) const;
+
   const Scene& scene_;
   std::unique_ptr<CaseReference> reference_;
   std::vector<Observation> series_;

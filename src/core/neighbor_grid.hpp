@@ -2,6 +2,7 @@
 // The binning stage on the host side: owns the cell grid over the domain and the index buffers,
 // sorts the particles by cell (permuting every state field), and hands the grid to the
 // neighbour loops.
+#include "core/grid_size.hpp"
 #include "core/particles.hpp"
 #include "kernels/binning.hpp"
 
@@ -21,8 +22,7 @@ public:
     double total = 1.0;
     for (int d = 0; d < Dim; ++d) {
       const double extent = hi[d] - lo[d];
-      // a relative margin keeps rounding from making a cell smaller than the cutoff
-      const double cells = std::max(1.0, std::floor(extent / (cutoff * (1.0 + 1e-12))));
+      const double cells = grid_cells_along(extent, cutoff);
       total *= cells;
       grid_.cells[d] = static_cast<int>(std::min(cells, 2.0e9));
       grid_.inv_cell[d] = grid_.cells[d] / extent;
@@ -36,7 +36,7 @@ public:
     count_ = allocate<IndexField>("tensio::binning::count", grid_.total + 1);
   }
 
-  static constexpr double max_cells = 2.0e8;
+  static constexpr double max_cells = max_grid_cells;
 
   // Sorts the particles by cell, stably, sets the cell offsets and builds the neighbour list.
   void bin(Particles<Dim>& particles) {

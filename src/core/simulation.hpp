@@ -73,6 +73,13 @@ public:
   // most at any one evaluation.
   int correction_fallbacks() const { return fallbacks_; }
   int correction_fallbacks_max() const { return fallbacks_max_; }
+  // What the run accumulates beyond its state fields, which a checkpoint keeps: the kinetic
+  // energy budget (set at the first state check; -1 before) and the most fallbacks so far.
+  double energy_budget() const { return kinetic_energy_limit_; }
+  void resume_history(double kinetic_energy_limit, int correction_fallbacks_max) {
+    kinetic_energy_limit_ = kinetic_energy_limit;
+    fallbacks_max_ = correction_fallbacks_max;
+  }
 
   // The last step's implicit viscous solve (with viscosity.integration = "implicit").
   const implicit_viscosity::Report& viscous_solve() const { return viscous_solve_; }

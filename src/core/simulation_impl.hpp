@@ -65,7 +65,8 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
   HostField v{"v", Dim, false, initial.v, {}};
   from_host(x, p.x);
   from_host(v, p.v);
-  const double mass = scene_.rho0 * std::pow(scene_.dx, Dim);
+  // m = rho0 V: a particle's mass gives rho0 over its volume
+  from_host(HostField{"m", 1, false, initial.volume, {}}, p.m);
   const double rho0 = scene_.rho0;
   const auto id = p.id;
   const auto m = p.m;
@@ -74,7 +75,7 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
   Kokkos::parallel_for(
       "tensio::setup::initial_state", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
         id(i) = i;
-        m(i) = mass;
+        m(i) *= rho0;
         rho(i) = rho0;
         for (int d = 0; d < Dim; ++d)
           a(i, d) = 0.0;

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace tensio {
@@ -41,7 +42,7 @@ Hdf5File::~Hdf5File() {
     H5Fclose(id_);
 }
 
-void Hdf5File::write(const HostField& field, int components_out) {
+void Hdf5File::write(const HostField& field, int components_out, Checksum checksum) {
   const int n = field.count();
   const int out = std::max(components_out, field.components);
   hsize_t dims[2] = {static_cast<hsize_t>(n), static_cast<hsize_t>(out)};
@@ -49,8 +50,16 @@ void Hdf5File::write(const HostField& field, int components_out) {
   const hid_t space = H5Screate_simple(rank, dims, nullptr);
   const hid_t type = field.integral ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
   const hid_t file_type = field.integral ? H5T_STD_I32LE : H5T_IEEE_F64LE;
+  const hid_t create = H5Pcreate(H5P_DATASET_CREATE);
+  if (checksum == Checksum::fletcher32 && n > 0) {
+    // chunks of at most 2^16 rows: HDF5's chunks must stay below 4 GB
+    hsize_t chunk[2] = {std::min<hsize_t>(dims[0], 65536), dims[1]};
+    H5Pset_chunk(create, rank, chunk);
+    H5Pset_fletcher32(create);
+  }
   const hid_t set =
-      H5Dcreate2(id_, field.name.c_str(), file_type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+      H5Dcreate2(id_, field.name.c_str(), file_type, space, H5P_DEFAULT, create, H5P_DEFAULT);
+  H5Pclose(create);
   check(set, "create dataset " + field.name, path_);
   herr_t status;
   if (out == field.components) {
@@ -108,9 +117,15 @@ HostField Hdf5File::read(const std::string& name) const {
     f.real.resize(count);
     status = H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, f.real.data());
   }
+  const hid_t create = H5Dget_create_plist(set);
+  const bool checksummed = H5Pget_nfilters(create) > 0;
+  H5Pclose(create);
   H5Tclose(type);
   H5Sclose(space);
   H5Dclose(set);
+  if (status < 0 && checksummed)
+    throw std::runtime_error(path_ + ": dataset " + name +
+                             " fails its Fletcher32 checksum: the file is corrupted");
   check(status, "read dataset " + name, path_);
   return f;
 }
@@ -189,8 +204,17 @@ std::string Hdf5File::text(const std::string& name) const {
   const hid_t attr = H5Aopen(id_, name.c_str(), H5P_DEFAULT);
   check(attr, "open attribute " + name, path_);
   const hid_t type = H5Aget_type(attr);
-  std::string value(H5Tget_size(type), '\0');
-  const herr_t status = H5Aread(attr, type, value.data());
+  std::string value;
+  herr_t status;
+  if (H5Tis_variable_str(type) > 0) { // as h5py writes a str: HDF5 allocates the text
+    char* text = nullptr;
+    status = H5Aread(attr, type, &text);
+    value = status >= 0 && text ? text : "";
+    H5free_memory(text);
+  } else {
+    value.assign(H5Tget_size(type), '\0');
+    status = H5Aread(attr, type, value.data());
+  }
   H5Tclose(type);
   H5Aclose(attr);
   check(status, "read attribute " + name, path_);

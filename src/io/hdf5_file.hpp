@@ -19,8 +19,10 @@ public:
   Hdf5File& operator=(Hdf5File&&) = delete;
 
   // Writes /name with shape (count) or (count, components); components_out > components pads
-  // each row with zeros (2D vectors stored with 3 components for ParaView).
-  void write(const HostField& field, int components_out = 0);
+  // each row with zeros (2D vectors stored with 3 components for ParaView). A checksummed
+  // dataset is chunked with HDF5's Fletcher32 filter: reading it back verifies every chunk.
+  enum class Checksum { none, fletcher32 };
+  void write(const HostField& field, int components_out = 0, Checksum checksum = Checksum::none);
   HostField read(const std::string& name) const;
   bool has(const std::string& name) const;
   // The names of the datasets in the root group, in name order.

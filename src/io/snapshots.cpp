@@ -95,20 +95,25 @@ void SnapshotWriter::write_index() const {
 void write_static_particles(const std::string& directory, const std::string& name,
                             const HostField& x, int dimension) {
   const auto dir = std::filesystem::path(directory);
+  const auto h5 = dir / (name + ".h5"), xdmf = dir / (name + ".xdmf");
   {
-    Hdf5File file = Hdf5File::create((dir / (name + ".h5")).string());
+    Hdf5File file = Hdf5File::create(h5.string() + ".part");
     file.set_attribute("dimension", static_cast<long>(dimension));
     file.write(x, 3);
   }
+  std::filesystem::rename(h5.string() + ".part", h5);
   const int n = x.count();
-  std::ofstream out((dir / (name + ".xdmf")).string());
-  out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
-      << "<Xdmf Version=\"2.0\">\n <Domain>\n  <Grid Name=\"" << name
-      << "\" GridType=\"Uniform\">\n   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\""
-      << n << "\" NodesPerElement=\"1\"/>\n   <Geometry GeometryType=\"XYZ\">\n"
-      << "    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
-      << "Format=\"HDF\">" << name << ".h5:/" << x.name << "</DataItem>\n   </Geometry>\n"
-      << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  {
+    std::ofstream out(xdmf.string() + ".part");
+    out << "<?xml version=\"1.0\" ?>\n<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+        << "<Xdmf Version=\"2.0\">\n <Domain>\n  <Grid Name=\"" << name
+        << "\" GridType=\"Uniform\">\n   <Topology TopologyType=\"Polyvertex\" NumberOfElements=\""
+        << n << "\" NodesPerElement=\"1\"/>\n   <Geometry GeometryType=\"XYZ\">\n"
+        << "    <DataItem Dimensions=\"" << n << " 3\" NumberType=\"Float\" Precision=\"8\" "
+        << "Format=\"HDF\">" << name << ".h5:/" << x.name << "</DataItem>\n   </Geometry>\n"
+        << "  </Grid>\n </Domain>\n</Xdmf>\n";
+  }
+  std::filesystem::rename(xdmf.string() + ".part", xdmf);
 }
 
 } // namespace tensio

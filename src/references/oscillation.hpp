@@ -3,17 +3,25 @@
 
 namespace tensio {
 
-// oscillating_drop: the period and decay of the drop's y-extent (methods.md, eq. 24).
+// oscillating_drop: the period and the decay of the drop's mode-2 oscillation against linear
+// theory (methods.md, eq. 24; Lamb 1932, section 355, for the decay), measured by a damped
+// cosine fitted to the deformation signal.
 class Oscillation : public CaseReference {
 public:
   using CaseReference::CaseReference;
-  std::vector<std::string> columns() const override { return {"y_extent"}; }
+  std::vector<std::string> columns() const override { return {"y_extent", "deformation"}; }
+  bool needs_fields() const override { return true; }
   std::vector<double> values(const Observation& o, const std::vector<Observation>&,
-                             const HostFields*) const override;
+                             const HostFields* fields) const override;
   nlohmann::json summary(const std::vector<Observation>& series, const HostFields*) const override;
 
-  // eq. 24 (2D, mode s = 2), or Rayleigh's l = 2 in 3D
+  // omega0^2 = n (n^2 - 1) sigma / (rho R^3) in 2D (eq. 24 for n = 2), n (n - 1) (n + 2) sigma /
+  // (rho R^3) in 3D (Rayleigh); n = 2
+  double angular_frequency_theory() const;
   double period_theory() const;
+  // the amplitude's decay rate of linear theory for a small viscosity: 2 n (n - 1) nu / R^2 in
+  // 2D, (n - 1) (2 n + 1) nu / R^2 in 3D (Lamb)
+  double decay_rate_theory() const;
 };
 
 } // namespace tensio

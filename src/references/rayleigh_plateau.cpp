@@ -12,6 +12,8 @@
 // first with A >= 3 A0 (about 0.33 R for the 10 % seed, before the nonlinear necking).
 #include "references/rayleigh_plateau.hpp"
 
+#include "fits/fits.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -99,17 +101,14 @@ nlohmann::json RayleighPlateau::summary(const std::vector<Observation>& series,
       first = i + 1;
   }
   // least squares of ln A = c + omega t over [first, last)
-  double st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0;
-  const long fitted = last > first ? static_cast<long>(last - first) : 0;
+  std::vector<double> t, log_a;
   for (std::size_t i = first; i < last; ++i) {
-    const double t = series[i].time, y = std::log(series[i].case_values.at(0));
-    st += t;
-    sy += y;
-    stt += t * t;
-    sty += t * y;
+    t.push_back(series[i].time);
+    log_a.push_back(std::log(series[i].case_values.at(0)));
   }
-  const double spread = fitted * stt - st * st;
-  const double measured = fitted >= 3 && spread > 0.0 ? (fitted * sty - st * sy) / spread : 0.0;
+  const LineFit line = fit_line(t, log_a);
+  const long fitted = line.valid ? static_cast<long>(t.size()) : 0;
+  const double measured = line.valid ? line.slope : 0.0;
   const double theory = growth_rate_theory();
   double pinch_off_time = -1.0;
   for (const auto& o : series)

@@ -83,40 +83,115 @@ void add_walls(const Scene& s, InitialState& state) {
       }
 }
 
+Vec3 initial_velocity(const Scene& s, const Vec3& p) {
+  if (s.velocity == "uniform")
+    return s.velocity_value;
+  if (s.velocity == "oscillating_drop")
+    return oscillating_drop_velocity(s, p);
+  return Vec3{};
+}
+
+// The cell-centred lattice: f(p, volume) for every point p = c + (i + 1/2) dx inside the shape.
+template <class F>
+void for_each_cartesian_point(const Scene& s, F&& f) {
+  long half_count[3] = {0, 0, 0};
+  for (int d = 0; d < s.dimension; ++d)
+    half_count[d] = static_cast<long>(std::ceil(s.half_extent(d) / s.dx)) + 1;
+  const long kz = s.dimension == 3 ? half_count[2] : 0;
+  const double volume = std::pow(s.dx, s.dimension);
+  for (long k = -kz; k < std::max(kz, 1L); ++k)
+    for (long j = -half_count[1]; j < half_count[1]; ++j)
+      for (long i = -half_count[0]; i < half_count[0]; ++i) {
+        Vec3 p{s.center[0] + (i + 0.5) * s.dx, s.center[1] + (j + 0.5) * s.dx, 0.0};
+        if (s.dimension == 3)
+          p[2] = s.center[2] + (k + 0.5) * s.dx;
+        if (inside(s, p))
+          f(p, volume);
+      }
+}
+
+// The concentric lattice of a disk or sphere: K = round((R - R_hole) / dx) rings (shells) of
+// width dr = (R - R_hole) / K at r_k = R_hole + (k + 1/2) dr, with n_k = round(2 pi r_k / dx)
+// particles evenly spaced on a ring (every other ring turned by half a spacing), or
+// n_k = round(4 pi r_k^2 / dx^2) on a golden spiral over a shell (each shell turned by the golden
+// angle). A particle's volume is its ring's (shell's) exact share, so the masses sum to rho0
+// times the body's volume.
+template <class F>
+void for_each_concentric_point(const Scene& s, F&& f) {
+  const double pi = 3.14159265358979323846;
+  const double golden = pi * (3.0 - std::sqrt(5.0));
+  const long rings = std::max(1L, std::lround((s.radius - s.hole_radius) / s.dx));
+  const double dr = (s.radius - s.hole_radius) / rings;
+  for (long k = 0; k < rings; ++k) {
+    const double inner = s.hole_radius + k * dr, outer = inner + dr, r = inner + 0.5 * dr;
+    if (s.dimension == 2) {
+      const long n = std::max(1L, std::lround(2.0 * pi * r / s.dx));
+      const double volume = pi * (outer * outer - inner * inner) / n;
+      const double turn = k % 2 ? 0.5 : 0.0;
+      for (long j = 0; j < n; ++j) {
+        const double angle = 2.0 * pi * (j + turn) / n;
+        f(Vec3{s.center[0] + r * std::cos(angle), s.center[1] + r * std::sin(angle), 0.0}, volume);
+      }
+    } else {
+      const long n = std::max(1L, std::lround(4.0 * pi * r * r / (s.dx * s.dx)));
+      const double volume = 4.0 / 3.0 * pi * (outer * outer * outer - inner * inner * inner) / n;
+      for (long j = 0; j < n; ++j) {
+        const double z = 1.0 - 2.0 * (j + 0.5) / n, rho = std::sqrt(std::max(0.0, 1.0 - z * z));
+        const double angle = golden * (j + k);
+        f(Vec3{s.center[0] + r * rho * std::cos(angle), s.center[1] + r * rho * std::sin(angle),
+               s.center[2] + r * z},
+          volume);
+      }
+    }
+  }
+}
+
+// Calls f(p, u, volume) for every particle of the body: position, initial velocity, volume, in
+// the lattice's order.
+template <class F>
+void for_each_lattice_point(const Scene& s, F&& f) {
+  const auto with_velocity = [&](const Vec3& p, double volume) {
+    f(p, initial_velocity(s, p), volume);
+  };
+  if (s.lattice == "concentric")
+    for_each_concentric_point(s, with_velocity);
+  else
+    for_each_cartesian_point(s, with_velocity);
+}
+
+double speed(const Vec3& u, int dimension) {
+  double speed2 = 0.0;
+  for (int d = 0; d < dimension; ++d)
+    speed2 += u[d] * u[d];
+  return std::sqrt(speed2);
+}
+
 } // namespace
 
 InitialState make_initial_state(const Scene& s) {
   InitialState state;
   state.dimension = s.dimension;
-  int half_count[3] = {0, 0, 0};
-  for (int d = 0; d < s.dimension; ++d)
-    half_count[d] = static_cast<int>(std::ceil(s.half_extent(d) / s.dx)) + 1;
-  const int kz = s.dimension == 3 ? half_count[2] : 0;
-  for (int k = -kz; k < std::max(kz, 1); ++k)
-    for (int j = -half_count[1]; j < half_count[1]; ++j)
-      for (int i = -half_count[0]; i < half_count[0]; ++i) {
-        Vec3 p{s.center[0] + (i + 0.5) * s.dx, s.center[1] + (j + 0.5) * s.dx, 0.0};
-        if (s.dimension == 3)
-          p[2] = s.center[2] + (k + 0.5) * s.dx;
-        if (!inside(s, p))
-          continue;
-        Vec3 u{};
-        if (s.velocity == "uniform")
-          u = s.velocity_value;
-        else if (s.velocity == "oscillating_drop")
-          u = oscillating_drop_velocity(s, p);
-        double speed2 = 0.0;
-        for (int d = 0; d < s.dimension; ++d) {
-          state.x.push_back(p[d]);
-          state.v.push_back(u[d]);
-          speed2 += u[d] * u[d];
-        }
-        state.max_speed = std::max(state.max_speed, std::sqrt(speed2));
-        ++state.count;
-      }
+  for_each_lattice_point(s, [&](const Vec3& p, const Vec3& u, double volume) {
+    for (int d = 0; d < s.dimension; ++d) {
+      state.x.push_back(p[d]);
+      state.v.push_back(u[d]);
+    }
+    state.volume.push_back(volume);
+    state.max_speed = std::max(state.max_speed, speed(u, s.dimension));
+    ++state.count;
+  });
   if (s.has_walls())
     add_walls(s, state);
   return state;
+}
+
+LatticeCount count_lattice(const Scene& s) {
+  LatticeCount c;
+  for_each_lattice_point(s, [&](const Vec3&, const Vec3& u, double) {
+    c.max_speed = std::max(c.max_speed, speed(u, s.dimension));
+    ++c.count;
+  });
+  return c;
 }
 
 double sound_speed(const Scene& s, double max_initial_speed) {

@@ -10,11 +10,13 @@
 #pragma pop_macro("__noinline__")
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace tensio {
@@ -35,6 +37,44 @@ std::string format_number(double v) {
   return s.str();
 }
 
+// A number node's value: a float as it is, an integer only where a double holds it exactly
+// (toml++ gives no value for one that it cannot convert exactly; empty then).
+std::optional<double> exact_number(const toml::node& n) {
+  if (const auto* f = n.as_floating_point())
+    return f->get();
+  if (const auto* i = n.as_integer()) {
+    const int64_t v = i->get();
+    const double d = static_cast<double>(v);
+    if (d >= 0x1p63 || static_cast<int64_t>(d) != v)
+      return std::nullopt;
+    return d;
+  }
+  return std::nullopt;
+}
+
+// The value of a node that check_values has accepted; a node it did not accept is a bug here.
+template <class T>
+T checked(std::optional<T> value, const std::string& path) {
+  if (!value)
+    throw std::logic_error("scene key " + path + " was read before it was checked");
+  return *value;
+}
+
+std::string choices_text(const KeySpec& k) {
+  std::string s;
+  for (const auto& c : k.choices)
+    s += (s.empty() ? "" : ", ") + c;
+  return s;
+}
+
+// The error for an integer that no double holds exactly (where: "" or " in the array").
+std::string inexact_integer(const toml::node& n, const std::string& where = "") {
+  const int64_t v = n.as_integer()->get();
+  return "the integer " + std::to_string(v) + where +
+         " has no exact double value (beyond 2^53): write it as a decimal number, such as " +
+         format_number(static_cast<double>(v));
+}
+
 // One key's value as written, and where it was written.
 struct Entry {
   const KeySpec* spec = nullptr;
@@ -48,6 +88,9 @@ public:
       : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
   void parse() {
+    std::error_code ignored;
+    if (std::filesystem::is_directory(file_, ignored))
+      throw SceneError({file_ + ": is a folder, not a scene file (give the path of a .toml file)"});
     std::ifstream in(file_);
     if (!in)
       throw SceneError({file_ + ": cannot read the scene file"});
@@ -74,24 +117,31 @@ public:
   int dimension() const { return dimension_; }
   bool has(const std::string& path) const { return entries_.count(path) != 0; }
   const std::string& where(const std::string& path) const { return entries_.at(path).where; }
+  // Where each key of the scene was written (file:line:column or --set key=value).
+  std::map<std::string, std::string> locations() const {
+    std::map<std::string, std::string> at;
+    for (const auto& [path, e] : entries_)
+      at[path] = e.where;
+    return at;
+  }
 
   double number_or(const std::string& path, double fallback) const {
     const auto* e = find(path);
-    return e ? *e->node->value<double>() : fallback;
+    return e ? checked(exact_number(*e->node), path) : fallback;
   }
   long integer_or(const std::string& path, long fallback) const {
     const auto* e = find(path);
     if (!e || !e->node->is_integer())
       return fallback;
-    return static_cast<long>(*e->node->value<int64_t>());
+    return static_cast<long>(checked(e->node->value<int64_t>(), path));
   }
   bool boolean_or(const std::string& path, bool fallback) const {
     const auto* e = find(path);
-    return e ? *e->node->value<bool>() : fallback;
+    return e ? checked(e->node->value<bool>(), path) : fallback;
   }
   std::string string_or(const std::string& path, const std::string& fallback) const {
     const auto* e = find(path);
-    return e ? *e->node->value<std::string>() : fallback;
+    return e ? checked(e->node->value<std::string>(), path) : fallback;
   }
   Vec3 vector_or(const std::string& path, const Vec3& fallback) const {
     const auto* e = find(path);
@@ -100,7 +150,7 @@ public:
     Vec3 v{};
     const auto& array = *e->node->as_array();
     for (std::size_t d = 0; d < array.size() && d < 3; ++d)
-      v[d] = *array[d].value<double>();
+      v[d] = checked(exact_number(array[d]), path);
     return v;
   }
 
@@ -225,13 +275,15 @@ private:
       case ValueType::number:
         if (!n.is_number())
           fail(path, expected);
-        else if (const double v = *n.value<double>(); !std::isfinite(v) || !within(k, v))
+        else if (!exact_number(n))
+          fail(path, inexact_integer(n));
+        else if (const double v = *exact_number(n); !std::isfinite(v) || !within(k, v))
           fail(path, "must be " + range_text(k) + unit + ", got " + format_number(v));
         break;
       case ValueType::integer:
         if (!n.is_integer())
           fail(path, expected);
-        else if (const double v = static_cast<double>(*n.value<int64_t>()); !within(k, v))
+        else if (const double v = static_cast<double>(n.as_integer()->get()); !within(k, v))
           fail(path, "must be " + range_text(k) + ", got " + format_number(v));
         else if (!k.choices.empty() &&
                  std::find(k.choices.begin(), k.choices.end(), format_number(v)) == k.choices.end())
@@ -244,7 +296,7 @@ private:
       case ValueType::string:
         if (!n.is_string())
           fail(path, expected);
-        else if (const auto s = *n.value<std::string>();
+        else if (const auto& s = n.as_string()->get();
                  !k.choices.empty() &&
                  std::find(k.choices.begin(), k.choices.end(), s) == k.choices.end())
           fail(path, "must be one of " + choices_text(k) + ", got \"" + s + "\"");
@@ -274,18 +326,15 @@ private:
         fail(path, "expected numbers" + unit + ", got " + kind_of(c) + " in the array");
         return;
       }
-      if (const double v = *c.value<double>(); !std::isfinite(v) || !within(k, v)) {
+      if (!exact_number(c)) {
+        fail(path, inexact_integer(c, " in the array"));
+        return;
+      }
+      if (const double v = *exact_number(c); !std::isfinite(v) || !within(k, v)) {
         fail(path, "every component must be " + range_text(k) + unit + ", got " + format_number(v));
         return;
       }
     }
-  }
-
-  static std::string choices_text(const KeySpec& k) {
-    std::string s;
-    for (const auto& c : k.choices)
-      s += (s.empty() ? "" : ", ") + c;
-    return s;
   }
 
   std::string file_;
@@ -302,18 +351,42 @@ double kernel_support(const std::string& kernel) {
   return (kernel == "cubic_spline" || kernel == "wendland_c2") ? 2.0 : 3.0;
 }
 
+// A case name names its results folder (results/<name>): one path component of letters,
+// digits, '.', '_' and '-', not "." or "..".
+bool safe_name(const std::string& name) {
+  const auto allowed = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+  };
+  return !name.empty() && name.size() <= 128 && name != "." && name != ".." &&
+         std::all_of(name.begin(), name.end(), allowed);
+}
+
+// The file's stem as a case name: every other character becomes '_'.
+std::string name_from_file(const std::string& file) {
+  std::string name = std::filesystem::path(file).stem().string();
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '.' && c != '-')
+      c = '_';
+  return safe_name(name) ? name : "case";
+}
+
 void read_case_and_geometry(Reader& r, Scene& s) {
   s.dimension = r.dimension();
-  s.name = r.string_or("case.name", std::filesystem::path(s.file).stem().string());
+  s.name = r.string_or("case.name", name_from_file(s.file));
+  if (!safe_name(s.name))
+    r.fail("case.name", "must be one path component of letters, digits, '.', '_' and '-' (at "
+                        "most 128; it names the results folder), got \"" +
+                            s.name + "\"");
   s.description = r.string_or("case.description", "");
   s.reference = r.string_or("case.reference", "none");
 
   if (!r.has("geometry.shape"))
-    r.fail("geometry.shape", "is required (disk, rectangle, sphere or box)");
+    r.fail("geometry.shape", "is required (" + choices_text(*find_key("geometry.shape")) + ")");
   if (!r.has("geometry.dx"))
     r.fail("geometry.dx", "is required (the initial particle spacing, in m)");
   s.shape = r.string_or("geometry.shape", "");
   s.dx = r.number_or("geometry.dx", 0.0);
+  s.lattice = r.string_or("geometry.lattice", "cartesian");
   s.center = r.vector_or("geometry.center", Vec3{});
   s.radius = r.number_or("geometry.radius", 0.0);
   s.size = r.vector_or("geometry.size", Vec3{});
@@ -331,6 +404,9 @@ void read_case_and_geometry(Reader& r, Scene& s) {
 
   const bool round = s.shape == "disk" || s.shape == "sphere";
   const bool flat_2d = s.shape == "disk" || s.shape == "rectangle";
+  if (s.lattice == "concentric" && !round && !s.shape.empty())
+    r.fail_pair("geometry.lattice", "geometry.shape",
+                "the concentric lattice fills a disk or a sphere, not a " + s.shape);
   if (!s.shape.empty() && flat_2d != (s.dimension == 2))
     r.fail_pair("geometry.shape", "case.dimension",
                 "a " + s.shape + " needs case.dimension = " + (flat_2d ? "2" : "3"));
@@ -403,6 +479,10 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
     s.h = s.support_over_dx * s.dx / support;
   }
   s.support_radius = s.support_over_dx * s.dx;
+  if (r.has("kernel.h_over_dx") && s.support_over_dx > max_support_over_dx)
+    r.fail("kernel.h_over_dx", "gives r_c = " + format_number(s.support_over_dx) + " dx for " +
+                                   s.kernel + ": at most " + format_number(max_support_over_dx) +
+                                   " dx");
   if (s.dx > 0.0 && s.h < s.dx * (1.0 - 1e-12)) {
     const std::string used =
         r.has("kernel.h_over_dx") ? "kernel.h_over_dx" : "kernel.support_over_dx";
@@ -511,6 +591,25 @@ void read_motion_and_run(Reader& r, Scene& s) {
   s.dt = r.number_or("run.dt", 0.0);
   s.cfl = r.number_or("run.cfl", 0.25);
   s.max_steps = r.integer_or("run.max_steps", 0);
+  s.max_particles = r.integer_or("run.max_particles", 0);
+  // Every schedule advances (one output at most per step, the next time computed by index), and
+  // no interval asks for more outputs over t_end than a run can sensibly write.
+  const struct {
+    const char* key;
+    double interval;
+    double most;
+  } schedules[] = {{"run.output_interval", s.output_interval, max_snapshots},
+                   {"run.diagnostics_interval", s.diagnostics_interval, max_diagnostics_rows},
+                   {"run.checkpoint_interval", s.checkpoint_interval, max_snapshots}};
+  // (a checkpoint interval left at its default is the output interval, checked already)
+  for (const auto& schedule : schedules)
+    if (s.integrate && s.t_end > 0.0 &&
+        s.t_end / schedule.interval > schedule.most * (1.0 + 1e-9) &&
+        (r.has(schedule.key) || std::string(schedule.key) != "run.checkpoint_interval"))
+      r.fail(schedule.key, "asks for " + format_number(s.t_end / schedule.interval) +
+                               " outputs over run.t_end = " + format_number(s.t_end) +
+                               " s: at most " + format_number(schedule.most) + " (an interval >= " +
+                               format_number(s.t_end / schedule.most) + " s)");
   s.max_density_ratio = r.number_or("run.max_density_ratio", 1.2);
   s.energy_check = r.boolean_or("run.energy_check", true);
   if (r.has("run.dt") && r.has("run.cfl"))
@@ -689,6 +788,7 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
   s.file = file;
   s.overrides = overrides;
   s.text = reader.text();
+  s.locations = reader.locations();
   read_case_and_geometry(reader, s);
   read_fluid_and_kernel(reader, s);
   read_motion_and_run(reader, s);

@@ -2,12 +2,19 @@
 // A validated scene: every value in SI units, every default filled in, every cross-key rule
 // checked (see schema.cpp for the keys and parse.cpp for the checks).
 #include <array>
+#include <map>
 #include <string>
 #include <vector>
 
 namespace tensio {
 
 using Vec3 = std::array<double, 3>; // components beyond the scene's dimension are 0
+
+// Limits of a scene that keep every run finite: the widest kernel support (r_c / dx), and the
+// most snapshots (or checkpoints) and diagnostics rows that the intervals may ask for over t_end.
+constexpr double max_support_over_dx = 20.0;
+constexpr double max_snapshots = 1e5;
+constexpr double max_diagnostics_rows = 1e7;
 
 // The interface model: the paper's Table 1 presets or a custom combination, resolved to its
 // ingredients (methods.md, steps 1 to 5).
@@ -41,6 +48,12 @@ struct Scene {
   std::string file; // the scene file as given on the command line
   std::string text; // the file's contents, with the --set overrides listed after it
   std::vector<std::string> overrides;
+  std::map<std::string, std::string> locations; // key -> file:line:column or --set key=value
+  // Where a key was written, or the file when it was left at its default.
+  std::string where(const std::string& key) const {
+    const auto it = locations.find(key);
+    return it == locations.end() ? file : it->second;
+  }
 
   // [case]
   std::string name;
@@ -51,6 +64,7 @@ struct Scene {
   // [geometry]
   std::string shape;
   double dx = 0.0;
+  std::string lattice = "cartesian"; // or "concentric" (rings or shells about the centre)
   Vec3 center{};
   double radius = 0.0;
   Vec3 size{};
@@ -110,6 +124,7 @@ struct Scene {
   double dt = 0.0; // 0: adaptive
   double cfl = 0.25;
   long max_steps = 0;             // 0: no limit
+  long max_particles = 0;         // 0: fitted to the memory (core/budget.hpp)
   double max_density_ratio = 1.2; // stop when rho / rho0 leaves [1 / r, r]
   bool energy_check = true;       // stop when the kinetic energy exceeds the energy budget
 

@@ -1,5 +1,7 @@
 #include "scene/schema.hpp"
 
+#include "scene/scene.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -49,7 +51,8 @@ std::vector<KeySpec> make_keys() {
               "stay at rest: largest speed and kinetic energy), `laplace` (inside pressure "
               "against sigma (d-1)/R of the shape's area, circularity, reach: the farthest "
               "particle from the centre of mass over R), "
-              "`oscillating_drop` (period of the y-extent against eq. 24, decay), "
+              "`oscillating_drop` (period and amplitude decay rate of a damped cosine fitted to "
+              "the deformation, against eq. 24 and 2 n (n - 1) nu / R^2), "
               "`static_disk` (every interface model on a disk or sphere without time "
               "integration), `dam_break` (every detection method in each snapshot, and "
               "their false positives deep inside the liquid), `rayleigh_plateau` (a "
@@ -66,6 +69,14 @@ std::vector<KeySpec> make_keys() {
                    {"disk", "rectangle", "sphere", "box", "cylinder"}),
       bounded(key("geometry.dx", T::number, "m", "required", "Initial particle spacing."),
               above(0.0)),
+      with_choices(key("geometry.lattice", T::string, "", "\"cartesian\"",
+                       "How the body is filled: `cartesian` (the cell-centred lattice about its "
+                       "centre) or `concentric` (a disk's rings, a sphere's shells, of spacing dx "
+                       "about the centre, each with round(perimeter / dx) particles, or "
+                       "round(area / dx^2) on a golden spiral: a start that fits the body, with no "
+                       "stepped surface; each particle's mass gives rho0 over its ring's or "
+                       "shell's volume)."),
+                   {"cartesian", "concentric"}),
       key("geometry.center", T::vector, "m", "origin", "Centre of the shape."),
       bounded(key("geometry.radius", T::number, "m", "required for disk and sphere",
                   "Radius of a disk or sphere."),
@@ -117,7 +128,7 @@ std::vector<KeySpec> make_keys() {
                    {"cubic_spline", "wendland_c2", "quintic_spline", "spiky3"}),
       bounded(key("kernel.support_over_dx", T::number, "", "3",
                   "Support radius over spacing, r_c/dx; h = r_c / (kernel's support in h)."),
-              above(0.0)),
+              above(0.0), at_most(max_support_over_dx)),
       bounded(key("kernel.h_over_dx", T::number, "", "from support_over_dx",
                   "Smoothing length over spacing, h/dx (instead of support_over_dx, never both)."),
               above(0.0)),
@@ -140,20 +151,23 @@ std::vector<KeySpec> make_keys() {
       key("walls.max", T::vector, "m", "required with walls", "Inner upper corner of the walls."),
       bounded(key("walls.layers", T::integer, "", "ceil(r_c / dx)",
                   "Layers of wall particles (at least enough to fill r_c)."),
-              at_least(1.0)),
+              at_least(1.0), at_most(100.0)),
 
       key("run.integrate", T::boolean, "", "true",
           "false: a geometry-only scene (the plan has no time integration)."),
       bounded(key("run.t_end", T::number, "s", "required when integrating",
                   "The run stops at the first step with t >= t_end."),
               above(0.0)),
-      bounded(key("run.output_interval", T::number, "s", "t_end / 20", "Time between snapshots."),
+      bounded(key("run.output_interval", T::number, "s", "t_end / 20",
+                  "Time between snapshots (at most 1e5 over t_end; at most one a step)."),
               above(0.0)),
       bounded(key("run.diagnostics_interval", T::number, "s", "t_end / 1000",
-                  "Time between rows of diagnostics.csv."),
+                  "Time between rows of diagnostics.csv (at most 1e7 over t_end; at most one a "
+                  "step)."),
               above(0.0)),
       bounded(key("run.checkpoint_interval", T::number, "s", "output_interval",
-                  "Time between checkpoints (one is always written at the end)."),
+                  "Time between checkpoints (one is always written at the end; at most 1e5 over "
+                  "t_end)."),
               above(0.0)),
       bounded(key("run.dt", T::number, "s", "adaptive", "A fixed time step instead of the limits."),
               above(0.0)),
@@ -162,6 +176,12 @@ std::vector<KeySpec> make_keys() {
       bounded(
           key("run.max_steps", T::integer, "", "0", "Stop after this many steps (0: no limit)."),
           at_least(0.0)),
+      bounded(key("run.max_particles", T::integer, "", "fitted to memory",
+                  "The most particles (liquid and walls) a run may hold: `check` and `run` "
+                  "estimate the count and the memory from the geometry before allocating, and "
+                  "refuse a larger scene. Default: those whose fields fill half the memory of the "
+                  "device (the host's for Serial and OpenMP)."),
+              at_least(1.0), at_most(2147483647.0)),
       bounded(key("run.max_density_ratio", T::number, "", "1.2",
                   "The run stops as unstable when a particle's density leaves [rho0 / r, r rho0] "
                   "(weakly compressible SPH is built for about 1 % variation)."),

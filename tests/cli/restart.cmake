@@ -11,8 +11,9 @@ endfunction()
 run_tensio(--out "${OUT}/first" --set "run.t_end=${T}")
 run_tensio(--out "${OUT}/second" --set "run.t_end=${T2}" --restart "${OUT}/first/checkpoint.h5")
 run_tensio(--out "${OUT}/straight" --set "run.t_end=${T2}")
+# the first run's stop at t wrote a snapshot and a diagnostics row that the straight run has not
 execute_process(COMMAND "${COMPARE}" "${OUT}/second/checkpoint.h5" "${OUT}/straight/checkpoint.h5"
-                RESULT_VARIABLE rc)
+                --ignore snapshots --ignore history_ RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the restarted run's final state differs from the straight run's")
 endif()

@@ -320,3 +320,53 @@ TEST(Plan, OnlyTheStagesTheSceneNeeds) {
 }
 
 } // namespace
+
+// geometry.lattice = "concentric": rings (shells) of spacing about dx whose particles' volumes
+// add up to the body's exactly, with no two particles much closer than dx.
+TEST(Scene, ConcentricLatticeFitsTheBody) {
+  const double pi = 3.14159265358979323846;
+  const auto closest = [](const InitialState& s) {
+    double d2 = 1e300;
+    const int dim = s.dimension;
+    for (int i = 0; i < s.count; ++i)
+      for (int j = i + 1; j < s.count; ++j) {
+        double r2 = 0.0;
+        for (int d = 0; d < dim; ++d)
+          r2 += std::pow(s.x[dim * i + d] - s.x[dim * j + d], 2);
+        d2 = std::min(d2, r2);
+      }
+    return std::sqrt(d2);
+  };
+  const auto total = [](const InitialState& s) {
+    double v = 0.0;
+    for (double p : s.volume)
+      v += p;
+    return v;
+  };
+  const auto drop =
+      make_initial_state(scene_from_text("rings", disk, {"geometry.lattice=concentric"}));
+  const double R = 1.7e-3, dx = 1e-4;
+  EXPECT_NEAR(total(drop), pi * R * R, 1e-12 * pi * R * R);
+  EXPECT_NEAR(drop.count, pi * R * R / (dx * dx), 0.01 * drop.count);
+  EXPECT_GT(closest(drop), 0.85 * dx);
+  double farthest = 0.0;
+  for (int i = 0; i < drop.count; ++i)
+    farthest = std::max(farthest, std::hypot(drop.x[2 * i], drop.x[2 * i + 1]));
+  EXPECT_NEAR(farthest, R - 0.5 * dx, 1e-12); // the outer ring, half a spacing inside R
+  const auto annulus = make_initial_state(scene_from_text(
+      "rings_hole", disk, {"geometry.lattice=concentric", "geometry.hole_radius=6e-4"}));
+  EXPECT_NEAR(total(annulus), pi * (R * R - 36e-8), 1e-12 * pi * R * R);
+  const auto ball = make_initial_state(scene_from_text(
+      "shells", "[case]\ndimension = 3\n[geometry]\nshape = \"sphere\"\nradius = 1e-3\ndx = 1e-4\n"
+                "lattice = \"concentric\"\n[run]\nt_end = 0.01\n"));
+  EXPECT_NEAR(total(ball), 4.0 / 3.0 * pi * 1e-9, 1e-12 * 4.0 / 3.0 * pi * 1e-9);
+  EXPECT_NEAR(ball.count, 4.0 / 3.0 * pi * 1e-9 / 1e-12, 0.02 * ball.count);
+  EXPECT_GT(closest(ball), 0.6 * dx);
+  const std::string box = errors_of("concentric_box", "[geometry]\nshape = \"rectangle\"\n"
+                                                      "size = [1e-3, 1e-3]\ndx = 1e-4\nlattice = "
+                                                      "\"concentric\"\n[run]\nt_end = 0.01\n");
+  EXPECT_NE(box.find("geometry.lattice and geometry.shape: the concentric lattice fills a disk or "
+                     "a sphere, not a rectangle"),
+            std::string::npos)
+      << box;
+}

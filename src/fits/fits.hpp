@@ -1,0 +1,33 @@
+#pragma once
+// Least-squares fits of the references' time series, on the host with Eigen.
+#include <vector>
+
+namespace tensio {
+
+// y = intercept + slope t over the points given.
+struct LineFit {
+  double intercept = 0.0;
+  double slope = 0.0;
+  bool valid = false; // at least 3 points of distinct t
+};
+LineFit fit_line(const std::vector<double>& t, const std::vector<double>& y);
+
+// y(t) = mean + amplitude exp(-decay_rate t) cos(angular_frequency t + phase), by least squares
+// over every point. Variable projection: for each (decay_rate, angular_frequency) of a grid the
+// model is linear in (mean, a, b) of mean + exp(-decay t) (a cos w t + b sin w t), solved by QR;
+// the best point of the grid then starts Levenberg-Marquardt on all five parameters. The grid
+// spans angular frequencies of 0.5 to 1.5 times the guess, and decay rates from -0.2 to 1 times
+// it: a best fit on the grid's edge is reported as not converged.
+struct DampedCosine {
+  double mean = 0.0;
+  double amplitude = 0.0;
+  double decay_rate = 0.0;
+  double angular_frequency = 0.0;
+  double phase = 0.0;
+  double rms_residual = 0.0;
+  bool converged = false;
+};
+DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<double>& y,
+                               double angular_frequency_guess);
+
+} // namespace tensio

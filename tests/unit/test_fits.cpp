@@ -1,0 +1,84 @@
+// The least-squares fits of the references (fits/fits.hpp) recover known signals, and the
+// oscillating drop's linear theory is the textbook one.
+#include "fits/fits.hpp"
+#include "references/oscillation.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace {
+
+using namespace tensio;
+
+constexpr double pi = 3.14159265358979323846;
+
+TEST(Fits, LineThroughNoisyPoints) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 1e-3);
+  std::vector<double> t, y;
+  for (int i = 0; i < 200; ++i) {
+    t.push_back(0.01 * i);
+    y.push_back(-2.0 + 3.5 * t.back() + noise(rng));
+  }
+  const LineFit fit = fit_line(t, y);
+  ASSERT_TRUE(fit.valid);
+  EXPECT_NEAR(fit.slope, 3.5, 1e-3);
+  EXPECT_NEAR(fit.intercept, -2.0, 1e-3);
+  EXPECT_FALSE(fit_line({1.0, 1.0, 1.0}, {0.0, 1.0, 2.0}).valid);
+  EXPECT_FALSE(fit_line({1.0, 2.0}, {0.0, 1.0}).valid);
+}
+
+TEST(Fits, DampedCosineRecoversPeriodAndDecay) {
+  // a drop-like signal: 4 periods, 5 % noise of the amplitude, a guess 20 % off
+  const double w = 2.0 * pi / 0.021, g = 4.2, amplitude = 2e-7, mean = 1e-8;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.05 * amplitude);
+  std::vector<double> t, y;
+  for (int i = 0; i <= 1600; ++i) {
+    t.push_back(5e-5 * i);
+    y.push_back(mean + amplitude * std::exp(-g * t.back()) * std::cos(w * t.back() + 0.7) +
+                noise(rng));
+  }
+  const DampedCosine fit = fit_damped_cosine(t, y, 1.2 * w);
+  ASSERT_TRUE(fit.converged);
+  EXPECT_NEAR(fit.angular_frequency, w, 1e-3 * w);
+  EXPECT_NEAR(fit.decay_rate, g, 0.05 * g);
+  EXPECT_NEAR(fit.amplitude, amplitude, 0.01 * amplitude);
+  EXPECT_NEAR(fit.phase, 0.7, 0.01);
+  EXPECT_NEAR(fit.rms_residual, 0.05 * amplitude, 0.005 * amplitude);
+  // a signal with no oscillation near the guess is not a fit
+  std::vector<double> flat(t.size(), 1.0);
+  for (std::size_t i = 0; i < flat.size(); ++i)
+    flat[i] += 1e-3 * std::cos(10.0 * w * t[i]);
+  EXPECT_FALSE(fit_damped_cosine(t, flat, w).converged);
+}
+
+TEST(Fits, OscillatingDropTheory) {
+  const std::string drop = "[case]\nreference = \"oscillating_drop\"\n[geometry]\nshape = "
+                           "\"disk\"\nradius = 1.7e-3\ndx = 1e-4\n[fluid]\nsigma = 0.072\n"
+                           "mu = 0.003\n[surface_tension]\nmethod = \"A\"\n[run]\nt_end = 0.08\n";
+  const Scene s = test::scene_from_text("oscillation_theory", drop);
+  const Oscillation o(s);
+  const double R = 1.7e-3;
+  // eq. 24: T = 2 pi sqrt(rho R^3 / (6 sigma)) = 21.2 ms; decay 2 n (n - 1) nu / R^2 = 4 nu / R^2
+  EXPECT_NEAR(o.period_theory(), 2.0 * pi * std::sqrt(1000.0 * R * R * R / (6.0 * 0.072)),
+              1e-12 * o.period_theory());
+  EXPECT_NEAR(o.period_theory(), 0.02119, 1e-5);
+  EXPECT_NEAR(o.decay_rate_theory(), 4.0 * 3e-6 / (R * R), 1e-12 * o.decay_rate_theory());
+  // 3D (Lamb): omega0^2 = 8 sigma / (rho R^3), decay 5 nu / R^2
+  const Scene ball = test::scene_from_text(
+      "oscillation_theory_3d",
+      "[case]\ndimension = 3\nreference = \"oscillating_drop\"\n[geometry]\nshape = \"sphere\"\n"
+      "radius = 1e-3\ndx = 1e-4\n[fluid]\nsigma = 0.072\nmu = 0.001\n[surface_tension]\n"
+      "method = \"A\"\n[run]\nt_end = 0.01\n");
+  const Oscillation o3(ball);
+  const double r3 = 1e-3;
+  EXPECT_NEAR(o3.angular_frequency_theory(), std::sqrt(8.0 * 0.072 / (1000.0 * r3 * r3 * r3)),
+              1e-12 * o3.angular_frequency_theory());
+  EXPECT_NEAR(o3.decay_rate_theory(), 5.0 * 1e-6 / (r3 * r3), 1e-12 * o3.decay_rate_theory());
+}
+
+} // namespace
