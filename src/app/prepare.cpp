@@ -21,6 +21,12 @@ Prepared prepare(const std::string& file, const std::vector<std::string>& overri
     p.particles = c.count;
     max_speed = c.max_speed;
   }
+  if (static_cast<double>(p.particles) + p.budget.wall_particles > p.budget.max_particles)
+    throw SceneError({p.scene.where("geometry.dx") + ": geometry.dx: the scene holds " +
+                      std::to_string(p.particles) + " particles and " +
+                      std::to_string(static_cast<long>(p.budget.wall_particles)) +
+                      " wall particles: over run.max_particles = " +
+                      std::to_string(static_cast<long>(p.budget.max_particles))});
   if (p.particles == 0)
     throw SceneError({p.scene.where("geometry.dx") +
                       ": geometry.dx: the shape holds no particle at this spacing"});

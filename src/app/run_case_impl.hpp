@@ -19,6 +19,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 
 namespace tensio {
 
@@ -52,23 +53,34 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   const fs::path dir(options.out_dir);
   Simulation<Dim, Shape> sim(scene, plan, c0);
   Checkpoint resumed;
+  Metrics metrics(scene);
   const bool restarting = !options.restart.empty();
   if (restarting) {
+    std::vector<FieldShape> shapes;
+    sim.particles().for_each_state_field([&](const char* name, auto& view) {
+      using View = std::decay_t<decltype(view)>;
+      shapes.push_back({name, View::rank == 1 ? 1 : static_cast<int>(view.extent(1)),
+                        std::is_same_v<typename View::non_const_value_type, int>});
+    });
     std::vector<std::string> names;
-    sim.particles().for_each_state_field([&](const char* name, auto&) { names.push_back(name); });
+    for (const auto& f : shapes)
+      names.push_back(f.name);
     resumed = read_checkpoint(options.restart, names);
-    if (resumed.case_name != scene.name || resumed.dimension != Dim ||
-        resumed.kernel != Shape::name)
+    if (resumed.case_name != scene.name)
       throw RefusedRun(options.restart + ": the checkpoint is of case '" + resumed.case_name +
-                       "' (" + std::to_string(resumed.dimension) + "D, " + resumed.kernel +
-                       "), not of this scene");
+                       "', not of this scene ('" + scene.name + "')");
     const auto mismatches = restart_mismatches(scene, resumed.scene, options.restart);
     if (!mismatches.empty())
       throw SceneError(mismatches);
-    if (resumed.time >= scene.t_end)
-      throw RefusedRun(scene.where("run.t_end") + ": run.t_end: the checkpoint " + options.restart +
-                       " is at t = " + std::to_string(resumed.time) + " s, not before run.t_end");
+    if (resumed.dimension != Dim || resumed.kernel != Shape::name)
+      throw std::runtime_error(options.restart + ": the checkpoint's dimension or kernel (" +
+                               std::to_string(resumed.dimension) + "D, " + resumed.kernel +
+                               ") contradicts its own scene");
+    check_state_shapes(resumed, shapes, options.restart);
+    if (scene.integrate)
+      metrics.resume(resumed.history, resumed.history_labels);
   }
+  // everything above only read: from here on the output directory is the run's
   claim_output_dir(dir, scene.name, restarting, options.overwrite);
 
   if (restarting) {
@@ -80,9 +92,6 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   }
   sim.run_setup(restarting);
 
-  Metrics metrics(scene);
-  if (restarting && scene.integrate)
-    metrics.resume(resumed.history, resumed.history_labels);
   SnapshotWriter snapshots(dir.string(), Dim);
   // diagnostics.csv: the rows of the series so far (a restart writes the checkpoint's again),
   // then one a row as they come; flushed at every checkpoint
@@ -113,7 +122,11 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   SolverTotals solver;
   if (plan.has_stage(StageId::implicit_viscosity)) {
     const fs::path file = dir / "implicit_viscosity.csv";
-    const std::string kept = restarting ? rows_up_to(file, resumed.step) : "";
+    // the rows before the restart: from the directory of the checkpoint, which may be another
+    const std::string kept =
+        restarting ? rows_up_to(fs::path(options.restart).parent_path() / "implicit_viscosity.csv",
+                                resumed.step)
+                   : "";
     if (restarting) {
       solver.solves = static_cast<long>(resumed.solves);
       solver.iterations = static_cast<long>(resumed.solver_iterations);
@@ -137,7 +150,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
                   r.iterations, r.residual);
     solver_csv << row;
   };
-  long last_row_step = -1;
+  long last_row_step = restarting ? metrics.last_step() : -1;
   const auto observe_now = [&]() {
     last_row_step = sim.steps();
     const Observation o =
@@ -212,6 +225,12 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   const long first_step = sim.steps();
   long last_snapshot_step =
       scene.snapshots && !snapshots.entries().empty() ? snapshots.entries().back().step : -1;
+  if (restarting && !options.quiet &&
+      (sim.time() >= scene.t_end || (scene.max_steps > 0 && sim.steps() >= scene.max_steps)))
+    std::fprintf(stderr,
+                 "tensio: the checkpoint is at step %ld, t = %.6e s, where the run ends: no step "
+                 "to take; its outputs are completed\n",
+                 sim.steps(), sim.time());
   Progress progress(sim.time(), scene.t_end, sim.count(), options.quiet);
   while (scene.integrate && sim.time() < scene.t_end &&
          (scene.max_steps == 0 || sim.steps() < scene.max_steps)) {

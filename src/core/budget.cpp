@@ -13,6 +13,9 @@ namespace tensio {
 namespace {
 
 constexpr double pi = 3.14159265358979323846;
+// The most points of the Cartesian lattice's bounding box that filling a body may visit (a few
+// seconds); a thin shell or slab can have few particles in a vast box.
+constexpr double max_lattice_points = 1e9;
 
 std::string number(double v, const char* format = "%.3g") {
   char text[64];
@@ -107,6 +110,10 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory) {
   b.memory = memory;
   b.particles = s.dx > 0.0 ? body_particles(s) : 0.0;
   b.wall_particles = wall_particles(s);
+  b.lattice_points = 1.0;
+  if (s.lattice != "concentric")
+    for (int d = 0; d < dim; ++d)
+      b.lattice_points *= 2.0 * (std::ceil(s.half_extent(d) / s.dx) + 1.0);
   b.grid_cells = 1.0;
   for (int d = 0; d < dim; ++d)
     b.grid_cells *= grid_cells_along(s.domain_max[d] - s.domain_min[d], s.support_radius);
@@ -150,8 +157,16 @@ void check_budget(const Scene& s, const Budget& b) {
     fail(key, "the domain holds " + number(b.grid_cells) +
                   " cells of size r_c = " + number(s.support_radius) + " m (at most " +
                   number(max_grid_cells) + "): make the domain smaller" +
-                  (s.locations.count("domain.min") ? "" : " (its default is ten times the body)"));
+                  (s.locations.count("domain.min")
+                       ? ""
+                       : (s.has_walls() ? " (its default is the walls' box)"
+                                        : " (its default is ten times the body)")));
   }
+  if (b.lattice_points > max_lattice_points)
+    fail(s.locations.count("geometry.hole_radius") ? "geometry.hole_radius" : "geometry.dx",
+         "filling the body visits " + number(b.lattice_points) +
+             " points of the lattice about it (at most " + number(max_lattice_points) +
+             "), for about " + number(b.particles) + " particles: coarsen the resolution");
   const bool walls_dominate = b.wall_particles > b.particles;
   const std::string count_key = walls_dominate && s.locations.count("walls.layers")
                                     ? "walls.layers"

@@ -20,8 +20,9 @@ struct Memory {
 Memory host_memory();
 
 struct Budget {
-  double particles = 0.0;      // the liquid's: exact for boxes, from the volume for round bodies
+  double particles = 0.0;      // the liquid's: counted for boxes, from the volume for round bodies
   double wall_particles = 0.0; // exact
+  double lattice_points = 0.0; // of the box about the body that the Cartesian lattice visits
   double grid_cells = 0.0;     // of one neighbour grid over the domain
   double neighbours = 0.0;     // per particle in the bulk (within r_c)
   double bytes_per_particle = 0.0;

@@ -27,6 +27,8 @@ public:
   void resume(const HostFields& history, const std::vector<std::string>& labels);
   // diagnostics.csv as it stands: the header and a row for each observation so far.
   std::string csv_rows() const;
+  // The step of the last observation, -1 before the first.
+  long last_step() const { return series_.empty() ? -1 : series_.back().step; }
   // Adds the reference's own fields to a snapshot's.
   void annotate_snapshot(HostFields& fields) const { reference_->annotate_snapshot(fields); }
   // metrics.* of summary.json, with the final fields when the reference needs them.

@@ -96,7 +96,7 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
   const double w_lo = 0.5 * guess, w_hi = 1.5 * guess, g_lo = -0.2 * guess, g_hi = guess;
   double best = INFINITY;
   int best_w = 0, best_g = 0;
-  VectorXd p(5);
+  VectorXd p = VectorXd::Zero(5);
   for (int iw = 0; iw < frequencies; ++iw)
     for (int ig = 0; ig < decays; ++ig) {
       const double w = w_lo + (w_hi - w_lo) * iw / (frequencies - 1);
@@ -114,7 +114,8 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
 
   // Levenberg-Marquardt from the grid's best point
   double lambda = 1e-3, cost = residuals(p, t, y).squaredNorm();
-  for (int iteration = 0; iteration < 100; ++iteration) {
+  bool settled = false; // the last step changed the cost by less than 1e-14 of it
+  for (int iteration = 0; iteration < 100 && !settled; ++iteration) {
     const MatrixXd j = jacobian(p, t);
     const VectorXd r = residuals(p, t, y);
     MatrixXd normal = j.transpose() * j;
@@ -125,16 +126,13 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
     const VectorXd trial = p + step;
     const double trial_cost = residuals(trial, t, y).squaredNorm();
     if (trial_cost < cost) {
-      const bool small = cost - trial_cost <= 1e-14 * cost;
+      settled = cost - trial_cost <= 1e-14 * cost;
       p = trial;
       cost = trial_cost;
       lambda = std::max(lambda / 10.0, 1e-12);
-      if (small)
-        break;
     } else {
       lambda *= 10.0;
-      if (lambda > 1e12)
-        break;
+      settled = lambda > 1e12; // no step lowers the cost: a minimum to round-off
     }
   }
   fit.mean = p[0];
@@ -143,8 +141,9 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
   fit.angular_frequency = p[4];
   fit.phase = std::atan2(-p[2], p[1]);
   fit.rms_residual = std::sqrt(cost / static_cast<double>(n));
-  fit.converged = std::isfinite(cost) && best_w > 0 && best_w < frequencies - 1 && best_g > 0 &&
-                  best_g < decays - 1 && fit.amplitude > 0.0;
+  fit.converged = settled && std::isfinite(cost) && best_w > 0 && best_w < frequencies - 1 &&
+                  best_g > 0 && best_g < decays - 1 && fit.amplitude > 0.0 &&
+                  fit.angular_frequency > w_lo && fit.angular_frequency < w_hi;
   return fit;
 }
 

@@ -146,4 +146,18 @@ Checkpoint read_checkpoint(const std::string& path, const std::vector<std::strin
   return c;
 }
 
+void check_state_shapes(const Checkpoint& c, const std::vector<FieldShape>& shapes,
+                        const std::string& path) {
+  const int count = c.state.empty() ? 0 : c.state.front().count();
+  for (const auto& shape : shapes) {
+    const HostField* f = find_field(c.state, shape.name);
+    if (!f || f->components != shape.components || f->integral != shape.integral ||
+        f->count() != count)
+      throw std::runtime_error(
+          path + ": the checkpoint's field " + shape.name + " is not of this scene's shape (" +
+          std::to_string(shape.components) + " components, " +
+          (shape.integral ? "integers" : "numbers") + ", " + std::to_string(count) + " particles)");
+  }
+}
+
 } // namespace tensio

@@ -42,10 +42,21 @@ struct Checkpoint {
   std::vector<std::string> history_labels;
 };
 
+// What a state field must be: its name, its components and whether it holds integers.
+struct FieldShape {
+  std::string name;
+  int components = 1;
+  bool integral = false;
+};
+
 // Writes to path atomically (a temporary file renamed over the old checkpoint).
 void write_checkpoint(const std::string& path, const Checkpoint& checkpoint);
 // Throws std::runtime_error naming the path when the file is not a Tensio checkpoint, or is one
 // whose checksums do not match.
 Checkpoint read_checkpoint(const std::string& path, const std::vector<std::string>& field_names);
+// Throws std::runtime_error naming the path unless every state field has its shape and all hold
+// the same number of particles.
+void check_state_shapes(const Checkpoint& checkpoint, const std::vector<FieldShape>& shapes,
+                        const std::string& path);
 
 } // namespace tensio

@@ -102,7 +102,19 @@ HostField Hdf5File::read(const std::string& name) const {
   check(set, "open dataset " + name, path_);
   const hid_t space = H5Dget_space(set);
   hsize_t dims[2] = {0, 1};
-  const int rank = H5Sget_simple_extent_dims(space, dims, nullptr);
+  const int rank = H5Sget_simple_extent_ndims(space);
+  if (rank < 1 || rank > 2) {
+    H5Sclose(space);
+    H5Dclose(set);
+    throw std::runtime_error(path_ + ": dataset " + name + " has " + std::to_string(rank) +
+                             " dimensions, not 1 or 2");
+  }
+  H5Sget_simple_extent_dims(space, dims, nullptr);
+  if (rank == 2 && dims[1] == 0) {
+    H5Sclose(space);
+    H5Dclose(set);
+    throw std::runtime_error(path_ + ": dataset " + name + " has rows of no component");
+  }
   const hid_t type = H5Dget_type(set);
   HostField f;
   f.name = name;

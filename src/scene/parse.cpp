@@ -91,6 +91,13 @@ public:
     std::error_code ignored;
     if (std::filesystem::is_directory(file_, ignored))
       throw SceneError({file_ + ": is a folder, not a scene file (give the path of a .toml file)"});
+    if (std::filesystem::exists(file_, ignored) &&
+        !std::filesystem::is_regular_file(file_, ignored))
+      throw SceneError({file_ + ": is not a regular file (a device or a pipe), not a scene file"});
+    constexpr std::uintmax_t largest = 16u << 20;
+    if (std::filesystem::exists(file_, ignored) &&
+        std::filesystem::file_size(file_, ignored) > largest)
+      throw SceneError({file_ + ": is larger than 16 MB, not a scene file"});
     std::ifstream in(file_);
     if (!in)
       throw SceneError({file_ + ": cannot read the scene file"});
@@ -615,6 +622,15 @@ void read_motion_and_run(Reader& r, Scene& s) {
   if (r.has("run.dt") && r.has("run.cfl"))
     r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
   s.snapshots = r.boolean_or("output.snapshots", true);
+  // every checkpoint writes the diagnostics series so far: rows x checkpoints bounds that output
+  const double rows = s.t_end / s.diagnostics_interval, saves = s.t_end / s.checkpoint_interval;
+  if (s.integrate && s.t_end > 0.0 && rows * saves > max_series_writes * (1.0 + 1e-9))
+    r.fail(r.has("run.checkpoint_interval") ? "run.checkpoint_interval"
+                                            : "run.diagnostics_interval",
+           "with " + format_number(rows) + " diagnostics rows and " + format_number(saves) +
+               " checkpoints over run.t_end, the checkpoints would write up to " +
+               format_number(rows * saves) + " rows (at most " + format_number(max_series_writes) +
+               "): lengthen run.checkpoint_interval or run.diagnostics_interval");
 
   if (s.reference == "free_fall" && !r.has("body_force.gravity"))
     r.fail_pair("case.reference", "body_force.gravity", "free fall needs a gravity");

@@ -15,6 +15,8 @@ using Vec3 = std::array<double, 3>; // components beyond the scene's dimension a
 constexpr double max_support_over_dx = 20.0;
 constexpr double max_snapshots = 1e5;
 constexpr double max_diagnostics_rows = 1e7;
+// and the most diagnostics rows that all checkpoints together write (each holds the series)
+constexpr double max_series_writes = 1e9;
 
 // The interface model: the paper's Table 1 presets or a custom combination, resolved to its
 // ingredients (methods.md, steps 1 to 5).

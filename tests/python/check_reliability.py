@@ -11,7 +11,8 @@
              ends with the summary's metrics, diagnostics.csv and every snapshot of the
              uninterrupted run, bitwise
   intervals  every case of cases/ finishes at the smallest and largest intervals the schema
-             accepts, and the dam break at a t_end far below one step
+             accepts, and the dam break at a t_end far below one step (the schedule itself is
+             tested by the unit test Reliability.TheOutputScheduleAlwaysMovesPastTheStep)
 """
 import json
 import os
@@ -46,6 +47,17 @@ def listing(d):
     return sorted(os.listdir(d))
 
 
+def contents(d):
+    """Every file under d with a hash of its bytes: a refused run must change none."""
+    import hashlib
+    found = {}
+    for root, _, files in os.walk(d):
+        for n in files:
+            path = os.path.join(root, n)
+            found[os.path.relpath(path, d)] = hashlib.sha256(open(path, "rb").read()).hexdigest()
+    return found
+
+
 def fresh(name):
     d = os.path.join(OUT, name)
     shutil.rmtree(d, ignore_errors=True)
@@ -55,14 +67,14 @@ def fresh(name):
 def outputs():
     d = fresh("owned")
     tensio("run", BASE, "--out", d, "--quiet")
-    before = listing(d)
+    before = contents(d)
     # the same case again, and another case: refused, nothing touched
     r = tensio("run", BASE, "--out", d, "--quiet", expect=2)
     expect_in(r.stderr, f"{d} holds the results of case 'base'", "pass --overwrite")
     r = tensio("run", BASE, "--out", d, "--quiet", "--set", "case.name=other", expect=2)
     expect_in(r.stderr, "holds the results of case 'base'", "nothing was run or written")
-    if listing(d) != before:
-        sys.exit(f"a refused run changed {d}: {before} -> {listing(d)}")
+    if contents(d) != before:
+        sys.exit(f"a refused run changed {d}")
     # --overwrite clears the folder entirely: the plots of the earlier case go too
     os.makedirs(os.path.join(d, "plots"))
     open(os.path.join(d, "report.md"), "w").write("earlier case\n")
@@ -117,6 +129,14 @@ def restart():
     r = tensio("run", BASE, "--out", d, "--quiet", "--restart", checkpoint, "--set",
                "fluid.mu=0.01", "--set", "body_force.gravity=[0.0, -9.81]", expect=2)
     expect_in(r.stderr, "fluid.mu = 0.01", "body_force.gravity = [0, -9.8100000000000005]")
+    # a restart from a checkpoint where the run ends takes no step and completes its outputs as
+    # they were (a kill between the last checkpoint and the summary)
+    done = fresh("restart_finished")
+    shutil.copytree(d, done)
+    os.remove(os.path.join(done, "summary.json"))
+    r = tensio("run", BASE, "--out", done, "--quiet", "--set", "run.t_end=0.002", "--restart",
+               os.path.join(done, "checkpoint.h5"))
+    same_outputs(d, done)
     # run controls may change: a longer run continues
     tensio("run", BASE, "--out", d, "--quiet", "--restart", checkpoint, "--set", "run.t_end=0.003")
     # corruption: inverted bytes inside the position dataset, a changed attribute
@@ -180,8 +200,9 @@ def kill():
         time.sleep(rng.uniform(0.0, 0.8 * wall) / (attempt + 1))
         if p.poll() is None:
             p.send_signal(signal.SIGKILL)
-            p.wait()
-            break
+            if p.wait() == -signal.SIGKILL:
+                break
+        # the run ended before the signal: try again sooner
     else:
         sys.exit("the run always finished before the kill")
     with open(os.path.join(b, "diagnostics.csv")) as f:
@@ -202,7 +223,10 @@ def intervals():
         if run.get("integrate", True) is False:
             continue
         t_end = run["t_end"]
-        for label, values in (("smallest", (t_end / 1e5, t_end / 1e7, t_end / 1e5)),
+        # (output, diagnostics, checkpoint): the smallest each may be, with the others as small
+        # as rows x checkpoints <= 1e9 allows, and the largest
+        for label, values in (("smallest_output", (t_end / 1e5, t_end / 1e4, t_end / 1e5)),
+                              ("smallest_rows", (t_end / 100, t_end / 1e7, t_end / 100)),
                               ("largest", (1e300, 1e300, 1e300))):
             d = fresh(f"intervals_{case[:-5]}_{label}")
             tensio("run", path, "--out", d, "--quiet", "--set", "run.max_steps=3",

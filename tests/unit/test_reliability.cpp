@@ -162,6 +162,14 @@ TEST(Reliability, ScenesOverTheirBudgetAreRefusedAtOnce) {
       check_errors("walls", disk + "[walls]\ntype = \"box\"\nmin = [-200.0, -200.0]\n"
                                    "max = [200.0, 200.0]\n");
   EXPECT_NE(walls.find("walls.max: the scene would hold about"), std::string::npos) << walls;
+  // a thin shell of a vast sphere: few particles, but a lattice box of 8e12 points to visit
+  const std::string shell =
+      check_errors("shell", "[case]\ndimension = 3\n[geometry]\nshape = \"sphere\"\nradius = 1.0\n"
+                            "hole_radius = 0.9999999\ndx = 1e-4\n[run]\nt_end = 0.01\n");
+  EXPECT_NE(shell.find("shell.toml:6:1: geometry.hole_radius: filling the body visits 8e+12 "
+                       "points of the lattice"),
+            std::string::npos)
+      << shell;
   // an explicit limit names where it is set
   const std::string limit = check_errors("limit", disk, {"run.max_particles=100"});
   EXPECT_NE(limit.find("over run.max_particles = 100 (at --set run.max_particles=100)"),
@@ -178,11 +186,17 @@ TEST(Reliability, IntervalsThatCouldNotAdvanceAreRefused) {
               std::string::npos)
         << m;
   }
-  // the smallest accepted intervals
+  // the smallest accepted intervals, as far as rows x checkpoints <= 1e9 allows together
   const Scene s = scene_from_text("smallest", disk,
                                   {"run.output_interval=1e-7", "run.checkpoint_interval=1e-7",
-                                   "run.diagnostics_interval=1e-9"});
+                                   "run.diagnostics_interval=1e-6"});
   EXPECT_DOUBLE_EQ(s.output_interval, 1e-7);
+  const std::string series =
+      errors_of("series", disk, {"run.checkpoint_interval=1e-7", "run.diagnostics_interval=1e-9"});
+  EXPECT_NE(series.find("--set run.checkpoint_interval=1e-7: run.checkpoint_interval: with 10000000 "
+                        "diagnostics rows and 100000 checkpoints"),
+            std::string::npos)
+      << series;
   const std::string support = errors_of("support", disk, {"kernel.support_over_dx=1e20"});
   EXPECT_NE(support.find("kernel.support_over_dx: must be > 0 and <= 20"), std::string::npos)
       << support;
