@@ -21,12 +21,9 @@ Prepared prepare(const std::string& file, const std::vector<std::string>& overri
     p.particles = c.count;
     max_speed = c.max_speed;
   }
-  if (static_cast<double>(p.particles) + p.budget.wall_particles > p.budget.max_particles)
-    throw SceneError({p.scene.where("geometry.dx") + ": geometry.dx: the scene holds " +
-                      std::to_string(p.particles) + " particles and " +
-                      std::to_string(static_cast<long>(p.budget.wall_particles)) +
-                      " wall particles: over run.max_particles = " +
-                      std::to_string(static_cast<long>(p.budget.max_particles))});
+  // the same limits on the counted particles, which the estimate may miss by a few per cent
+  p.budget = estimate_budget(p.scene, p.plan, memory, static_cast<double>(p.particles));
+  check_budget(p.scene, p.budget);
   if (p.particles == 0)
     throw SceneError({p.scene.where("geometry.dx") +
                       ": geometry.dx: the shape holds no particle at this spacing"});

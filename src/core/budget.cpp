@@ -104,11 +104,11 @@ Memory host_memory() {
           "host"};
 }
 
-Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory) {
+Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, double particles) {
   const int dim = s.dimension;
   Budget b;
   b.memory = memory;
-  b.particles = s.dx > 0.0 ? body_particles(s) : 0.0;
+  b.particles = particles >= 0.0 ? particles : (s.dx > 0.0 ? body_particles(s) : 0.0);
   b.wall_particles = wall_particles(s);
   b.lattice_points = 1.0;
   if (s.lattice != "concentric")

@@ -34,7 +34,9 @@ struct Budget {
   double total_particles() const { return particles + wall_particles; }
 };
 
-Budget estimate_budget(const Scene& scene, const Plan& plan, const Memory& memory);
+// particles: the liquid's count once the lattice is counted; below 0, estimated from the geometry.
+Budget estimate_budget(const Scene& scene, const Plan& plan, const Memory& memory,
+                       double particles = -1.0);
 // Throws SceneError, naming the key and where it was written, when the scene is over its budget.
 void check_budget(const Scene& scene, const Budget& budget);
 // One line for the run's header: the estimate and the limit.

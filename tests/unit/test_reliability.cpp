@@ -20,23 +20,13 @@
 namespace {
 
 using namespace tensio;
+using tensio::test::errors_of;
 using tensio::test::scene_from_text;
 using tensio::test::write_scene;
 
 const std::string disk = "[geometry]\nshape = \"disk\"\nradius = 1.7e-3\ndx = 1.0e-4\n"
                          "[run]\nt_end = 0.01\n";
 const Memory eight_gb{8e9, "host"};
-
-std::string errors_of(const std::string& name, const std::string& text,
-                      const std::vector<std::string>& overrides = {}) {
-  try {
-    scene_from_text(name, text, overrides);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << name << " was accepted";
-  return "";
-}
 
 // prepare() as `check` calls it; the scene error's text, or "" when it is accepted.
 std::string check_errors(const std::string& name, const std::string& text,
@@ -193,9 +183,10 @@ TEST(Reliability, IntervalsThatCouldNotAdvanceAreRefused) {
   EXPECT_DOUBLE_EQ(s.output_interval, 1e-7);
   const std::string series =
       errors_of("series", disk, {"run.checkpoint_interval=1e-7", "run.diagnostics_interval=1e-9"});
-  EXPECT_NE(series.find("--set run.checkpoint_interval=1e-7: run.checkpoint_interval: with 10000000 "
-                        "diagnostics rows and 100000 checkpoints"),
-            std::string::npos)
+  EXPECT_NE(
+      series.find("--set run.checkpoint_interval=1e-7: run.checkpoint_interval: with 10000000 "
+                  "diagnostics rows and 100000 checkpoints"),
+      std::string::npos)
       << series;
   const std::string support = errors_of("support", disk, {"kernel.support_over_dx=1e20"});
   EXPECT_NE(support.find("kernel.support_over_dx: must be > 0 and <= 20"), std::string::npos)

@@ -18,23 +18,12 @@
 namespace {
 
 using namespace tensio;
+using tensio::test::errors_of;
 using tensio::test::scene_from_text;
 using tensio::test::write_scene;
 
 const std::string disk = "[geometry]\nshape = \"disk\"\nradius = 1.7e-3\ndx = 1.0e-4\n"
                          "[run]\nt_end = 0.01\n";
-
-// The messages of a scene that must fail, joined.
-std::string errors_of(const std::string& name, const std::string& text,
-                      const std::vector<std::string>& overrides = {}) {
-  try {
-    scene_from_text(name, text, overrides);
-  } catch (const SceneError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << name << " was accepted";
-  return "";
-}
 
 TEST(EnergyBudget, SurfaceEnergyOfTheShapeAndGravityAcrossTheDomain) {
   const double pi = 3.14159265358979323846;
