@@ -106,20 +106,28 @@ struct Kernel {
   static_assert(Dim == 2 || Dim == 3, "Tensio is 2D or 3D");
   double h = 1.0;
   double inv_h = 1.0;
-  double norm = 1.0; // sigma_d / h^d
+  double norm = 1.0;          // sigma_d / h^d
+  double gradient_norm = 1.0; // norm, times the lattice's gradient scale when one is set
   double support_radius = Shape::support;
 
   Kernel() = default;
   explicit Kernel(double smoothing_length)
       : h(smoothing_length), inv_h(1.0 / smoothing_length),
         norm((Dim == 2 ? Shape::sigma2 : Shape::sigma3) / (Dim == 2 ? h * h : h * h * h)),
-        support_radius(Shape::support * smoothing_length) {}
+        gradient_norm(norm), support_radius(Shape::support * smoothing_length) {}
+
+  // The same kernel with its gradient scaled by g (core/gradient_normalisation.hpp).
+  Kernel with_gradient_scale(double g) const {
+    Kernel k = *this;
+    k.gradient_norm = norm * g;
+    return k;
+  }
 
   // W(r, h)
   KOKKOS_INLINE_FUNCTION double value(double r) const { return norm * Shape::w(r * inv_h); }
   // dW/dr (negative inside the support)
   KOKKOS_INLINE_FUNCTION double derivative(double r) const {
-    return norm * inv_h * Shape::dw(r * inv_h);
+    return gradient_norm * inv_h * Shape::dw(r * inv_h);
   }
   // grad_i W_ij = dW/dr * r_ij / r, with r_ij = r_i - r_j and r > 0.
   KOKKOS_INLINE_FUNCTION Vec<Dim> gradient(const Vec<Dim>& rij, double r) const {

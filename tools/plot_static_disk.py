@@ -16,7 +16,7 @@ from tensio_output import Run  # noqa: E402
 
 DETECTION = ["kernel_summation", "cover_vector", "disk_sectors", "combined_cover_vector"]
 NORMALS = ["color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"]
-FORMULAS = ["morris", "sirotkin", "adami"]
+FORMULAS = ["morris", "sirotkin", "adami", "sirotkin_band"]
 DELTAS = ["gradient", "inverse_dx", "kernel"]
 
 

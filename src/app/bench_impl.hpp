@@ -55,7 +55,7 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
   sim.load(initial);
   sim.run_setup();
   auto& p = sim.particles();
-  const smoothing::Kernel<Shape, Dim> kernel(scene.h);
+  const smoothing::Kernel<Shape, Dim> kernel = scene_kernel<Dim, Shape>(scene);
   const InterfaceModel model = interface_parameters(scene);
   const walls::WallSet<Dim> no_walls{};
   const int n = p.n;

@@ -78,9 +78,11 @@ void print_header(const tensio::Prepared& p) {
   const auto& s = p.scene;
   std::fprintf(stderr,
                "tensio: case %s: %dD, %ld particles (and %.0f wall particles), dx = %g m, kernel "
-               "%s, h = %g m, r_c = %g m (%g dx), c0 = %g m/s\n",
+               "%s%s, h = %g m, r_c = %g m (%g dx), c0 = %g m/s\n",
                s.name.c_str(), s.dimension, p.particles, p.budget.wall_particles, s.dx,
-               s.kernel.c_str(), s.h, s.support_radius, s.support_over_dx, p.c0);
+               s.kernel.c_str(),
+               s.normalise_gradient ? " (gradient normalised on the lattice)" : "", s.h,
+               s.support_radius, s.support_over_dx, p.c0);
   std::fprintf(stderr, "%s%s", p.plan.describe().c_str(), tensio::describe(p.budget).c_str());
 }
 

@@ -270,6 +270,8 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   }
   if (plan.has_stage(StageId::surface_delta))
     metrics.record("surface_delta_coefficient", sim.delta_coefficient());
+  if (scene.normalise_gradient)
+    metrics.record("kernel_gradient_scale", sim.gradient_scale());
   if (plan.has_stage(StageId::correction_matrix) || plan.has_stage(StageId::interface_analysis)) {
     metrics.record("correction_matrix_fallbacks", sim.correction_fallbacks());
     metrics.record("correction_matrix_fallbacks_max", sim.correction_fallbacks_max());

@@ -58,14 +58,11 @@ int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, 
   const auto& in_band = p.index("band");
   normals::band<Dim>(grid, p.x, corrected, surface("kernel_summation"), normals::Band::transition,
                      in_band, n);
-  using F = curvature::Formula;
-  const std::pair<F, const char*> formulas[] = {
-      {F::morris, "morris"}, {F::sirotkin, "sirotkin"}, {F::adami, "adami"}};
-  for (const auto& [formula, name] : formulas) {
+  for (const auto& [formula, name] : curvature::formulas) {
     compute_curvature(formula, grid, kernel, p.x, volume, prescribed, all, inverse,
-                      p.scalar(std::string("curvature_prescribed_") + name), n);
+                      p.scalar(std::string("curvature_prescribed_") + name), model.min_det, n);
     compute_curvature(formula, grid, kernel, p.x, volume, corrected, in_band, inverse,
-                      p.scalar(std::string("curvature_") + name), n);
+                      p.scalar(std::string("curvature_") + name), model.min_det, n);
   }
   using D = surface_force::Delta;
   const auto& normal = p.vector("normal_color_gradient_corrected");

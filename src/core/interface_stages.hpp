@@ -65,12 +65,9 @@ inline normals::Scheme normal_scheme(const std::string& name) {
 }
 
 inline curvature::Formula curvature_formula(const std::string& name) {
-  if (name == "morris")
-    return curvature::Formula::morris;
-  if (name == "sirotkin")
-    return curvature::Formula::sirotkin;
-  if (name == "adami")
-    return curvature::Formula::adami;
+  for (const auto& f : curvature::formulas)
+    if (name == f.name)
+      return f.formula;
   throw std::logic_error("unknown curvature formula " + name);
 }
 
@@ -182,17 +179,24 @@ void compute_curvature(curvature::Formula formula, const CellGrid<Dim>& grid,
                        const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
                        const ScalarField& volume, const VectorField<Dim>& nhat,
                        const IndexField& in_band, const MatrixField<Dim>& inverse,
-                       const ScalarField& kappa, int n) {
+                       const ScalarField& kappa, double min_det, int n) {
   using F = curvature::Formula;
   switch (formula) {
   case F::morris:
-    curvature::curvature<F::morris>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, n);
+    curvature::curvature<F::morris>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, min_det,
+                                    n);
     break;
   case F::sirotkin:
-    curvature::curvature<F::sirotkin>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, n);
+    curvature::curvature<F::sirotkin>(grid, kernel, x, volume, nhat, in_band, inverse, kappa,
+                                      min_det, n);
     break;
   case F::adami:
-    curvature::curvature<F::adami>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, n);
+    curvature::curvature<F::adami>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, min_det,
+                                   n);
+    break;
+  case F::sirotkin_band:
+    curvature::curvature<F::sirotkin_band>(grid, kernel, x, volume, nhat, in_band, inverse, kappa,
+                                           min_det, n);
     break;
   }
 }

@@ -1,5 +1,7 @@
 #include "core/plan.hpp"
 
+#include "kernels/curvature_table.hpp"
+
 #include <algorithm>
 #include <sstream>
 
@@ -60,9 +62,9 @@ std::vector<FieldSpec> interface_analysis_fields() {
   f.push_back({"nhat_prescribed", K::vector});
   f.push_back({"band_all", K::index, false});
   f.push_back({"band", K::index});
-  for (const char* c : {"morris", "sirotkin", "adami"}) {
-    f.push_back({std::string("curvature_prescribed_") + c, K::scalar});
-    f.push_back({std::string("curvature_") + c, K::scalar});
+  for (const auto& c : curvature::formulas) {
+    f.push_back({std::string("curvature_prescribed_") + c.name, K::scalar});
+    f.push_back({std::string("curvature_") + c.name, K::scalar});
   }
   for (const char* d : {"gradient", "inverse_dx", "kernel"})
     f.push_back({std::string("delta_") + d, K::scalar});
@@ -111,6 +113,9 @@ void add_interface_stages(const Scene& s, Plan& plan, std::vector<Stage>& stages
   stages.push_back({StageId::normals, "normals", eps.str()});
   stages.push_back({StageId::band, "band", t.band});
   stages.push_back({StageId::curvature, "curvature", t.curvature});
+  if (t.curvature_at == "interface")
+    stages.push_back({StageId::curvature_at_interface, "curvature_at_interface",
+                      "kappa / (1 + kappa s / (d - 1)), s the depth below the surface + dx / 2"});
   std::ostringstream delta;
   delta << t.delta << ", lambda ";
   if (t.normalise_delta)

@@ -23,6 +23,7 @@ enum class StageId {
   normals,
   band,
   curvature,
+  curvature_at_interface,
   surface_delta,
   momentum,
   surface_force,

@@ -71,6 +71,8 @@ public:
   double sound_speed() const { return eos_.c0; }
   // lambda of the surface delta: the scene's, or computed (surface_tension.normalise_delta)
   double delta_coefficient() const { return interface_.lambda; }
+  // the factor of kernel.normalise_gradient (1 without it)
+  double gradient_scale() const { return kernel_.gradient_norm / kernel_.norm; }
   // Particles whose correction matrix fell back to the identity: at the last evaluation, and the
   // most at any one evaluation.
   int correction_fallbacks() const { return fallbacks_; }

@@ -5,6 +5,7 @@
 #include "references/static_disk.hpp"
 
 #include "kernels/constants.hpp"
+#include "kernels/curvature_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -90,7 +91,7 @@ nlohmann::json StaticDisk::summary(const std::vector<Observation>&, const HostFi
                               {"without_normal", missing}};
   }
   const auto& band = find_field(fields, "band")->integer;
-  for (const char* formula : {"morris", "sirotkin", "adami"}) {
+  for (const auto& [id, formula] : curvature::formulas) {
     const auto& k = find_field(fields, std::string("curvature_prescribed_") + formula)->real;
     Stats near, bulk;
     for (int i = 0; i < n; ++i) {

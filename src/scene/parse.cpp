@@ -499,6 +499,7 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
     s.h = s.support_over_dx * s.dx / support;
   }
   s.support_radius = s.support_over_dx * s.dx;
+  s.normalise_gradient = r.boolean_or("kernel.normalise_gradient", false);
   if (r.has("kernel.h_over_dx") && s.support_over_dx > max_support_over_dx)
     r.fail("kernel.h_over_dx", "gives r_c = " + format_number(s.support_over_dx) + " dx for " +
                                    s.kernel + ": at most " + format_number(max_support_over_dx) +
@@ -758,6 +759,7 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.curvature = r.string_or("surface_tension.curvature", t.curvature);
   t.delta = r.string_or("surface_tension.delta", t.delta);
   t.band = r.string_or("surface_tension.band", t.band);
+  t.curvature_at = r.string_or("surface_tension.curvature_at", "particle");
   t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
   t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", false);
   if (t.normalise_delta && r.has("surface_tension.coefficient"))
@@ -793,6 +795,9 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.band != "filter")
     r.fail_pair("surface_tension.band", "surface_tension.detection",
                 "a " + t.band + " band is made from the surface set");
+  if (no_surface_set && t.curvature_at == "interface")
+    r.fail_pair("surface_tension.curvature_at", "surface_tension.detection",
+                "the depth below the interface is measured from the surface set");
   if (no_surface_set && t.delta != "gradient")
     r.fail_pair("surface_tension.delta", "surface_tension.detection",
                 "the " + t.delta + " delta is made from the surface set");

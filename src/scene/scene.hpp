@@ -24,7 +24,7 @@ struct SurfaceTension {
   std::string method = "none"; // none, A, B, C, custom
   std::string detection;       // kernel_summation, cover_vector, disk_sectors, combined, none
   std::string normals; // color_gradient, color_gradient_corrected, russell, ordoubadi, cover_vector
-  std::string curvature;    // morris, sirotkin, adami
+  std::string curvature;    // morris, sirotkin, adami, sirotkin_band
   std::string delta;        // gradient, inverse_dx, kernel
   std::string band;         // transition, surface, filter
   double coefficient = 1.0; // lambda of the surface delta
@@ -32,6 +32,7 @@ struct SurfaceTension {
   // flat free surface of the Cartesian lattice (core/delta_normalisation.hpp)
   bool normalise_delta = false;
   bool allow_correction_matrix = true;
+  std::string curvature_at = "particle"; // particle, interface
   // [detection]
   double threshold = 0.9;
   double candidate_threshold = 0.97;
@@ -99,6 +100,9 @@ struct Scene {
   double support_over_dx = 3.0; // r_c / dx
   double h = 0.0;               // smoothing length
   double support_radius = 0.0;  // r_c
+  // true: the gradient is scaled to be exact for a linear field on the start lattice
+  // (core/gradient_normalisation.hpp)
+  bool normalise_gradient = false;
 
   // [initial_velocity]
   std::string velocity = "rest";

@@ -1,5 +1,6 @@
 #include "scene/schema.hpp"
 
+#include "kernels/curvature_table.hpp"
 #include "kernels/kernel_table.hpp"
 
 #include "scene/scene.hpp"
@@ -35,6 +36,14 @@ std::vector<std::string> kernel_names() {
   std::vector<std::string> names;
   for (const auto& k : smoothing::kernel_table)
     names.emplace_back(k.name);
+  return names;
+}
+
+// the choices of surface_tension.curvature: kernels/curvature_table.hpp
+std::vector<std::string> curvature_names() {
+  std::vector<std::string> names;
+  for (const auto& f : curvature::formulas)
+    names.emplace_back(f.name);
   return names;
 }
 
@@ -150,6 +159,10 @@ std::vector<KeySpec> make_keys() {
       bounded(key("kernel.h_over_dx", T::number, "", "from support_over_dx",
                   "Smoothing length over spacing, h/dx (instead of support_over_dx, never both)."),
               above(0.0)),
+      key("kernel.normalise_gradient", T::boolean, "", "false",
+          "true scales the kernel gradient by one factor, so that the SPH gradient of a linear "
+          "field is exact on the Cartesian lattice of spacing dx (spiky3 at r_c = 3 dx is 3.7 % "
+          "weak in 2D and 1 % in 3D, at every resolution; smooth kernels within 1 %)."),
 
       with_choices(key("initial_velocity.type", T::string, "", "\"rest\"",
                        "`rest`, `uniform` (value) or `oscillating_drop` (eqs. 22-23 with u0, r0)."),
@@ -225,8 +238,17 @@ std::vector<KeySpec> make_keys() {
               "Normal scheme (custom only)."),
           {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}),
       with_choices(key("surface_tension.curvature", T::string, "", "set by the preset",
-                       "Curvature formula (custom only)."),
-                   {"morris", "sirotkin", "adami"}),
+                       "Curvature formula (custom only): the paper's `morris`, `sirotkin` and "
+                       "`adami`, or `sirotkin_band`, eq. 18 with the correction matrix of the "
+                       "band's own neighbours (exact for a linear normal over the set it sums; "
+                       "eq. 18 reads about 25 % low on the band's innermost layer)."),
+                   curvature_names()),
+      with_choices(key("surface_tension.curvature_at", T::string, "", "\"particle\"",
+                       "Where the band's curvature is taken: `particle` (the level set through "
+                       "each particle, the paper's), or `interface`: moved along the normal to the "
+                       "surface, kappa / (1 + kappa s / (d - 1)) with s the particle's depth below "
+                       "the outermost particles + dx / 2 (needs a surface set)."),
+                   {"particle", "interface"}),
       with_choices(key("surface_tension.delta", T::string, "", "set by the preset",
                        "Surface delta (custom only)."),
                    {"gradient", "inverse_dx", "kernel"}),

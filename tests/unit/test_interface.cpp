@@ -237,7 +237,7 @@ double bulk_curvature_error(curvature::Formula formula, double support) {
       });
   body.correct();
   compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.scalar("volume"), nhat, band,
-                    p.matrix("correction"), p.scalar("curvature"), p.n);
+                    p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
   const auto k = to_host("curvature", p.scalar("curvature")).real;
   const auto xs = body.positions();
   double worst = 0.0;
@@ -274,6 +274,107 @@ void prescribe_radial_normals(const VectorField<2>& x, const VectorField<2>& nha
       });
 }
 
+// nhat = A r + b (not a unit field: the formulas take any vector field) on a band that ends
+// inside the liquid, the particles with x > 0. sirotkin_band's divergence is trace A at every
+// band particle, those at the band's edge included; eq. 18's L_i, built over every neighbour,
+// is not consistent with a sum over the band only, and misses it at the edge.
+constexpr double linear_A[2][2] = {{2.0e3, 0.7e3}, {-0.4e3, 1.1e3}}, linear_b[2] = {0.3, -0.2};
+
+// nhat = A r + b everywhere, the band x > 0.
+void linear_normal_on_a_half_band(const VectorField<2>& x, const VectorField<2>& nhat,
+                                  const IndexField& band, int n) {
+  // scalars, captured by value (device code does not read the host's arrays)
+  const double a00 = linear_A[0][0], a01 = linear_A[0][1], a10 = linear_A[1][0],
+               a11 = linear_A[1][1], b0 = linear_b[0], b1 = linear_b[1];
+  Kokkos::parallel_for(
+      "test::linear_normal", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        nhat(i, 0) = b0 + a00 * x(i, 0) + a01 * x(i, 1);
+        nhat(i, 1) = b1 + a10 * x(i, 0) + a11 * x(i, 1);
+        band(i) = x(i, 0) > 0.0 ? 1 : 0;
+      });
+}
+
+// kappa_i = 1 / r_i, the curvature of the circle about the origin through each particle.
+void circle_curvature(const VectorField<2>& x, const ScalarField& kappa, int n) {
+  Kokkos::parallel_for(
+      "test::exact_curvature", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        kappa(i) = 1.0 / compat::sqrt(x(i, 0) * x(i, 0) + x(i, 1) * x(i, 1));
+      });
+}
+
+TEST(Curvature, BandCorrectionMatrixIsExactForALinearNormalUpToTheBandsEdge) {
+  const double dx = 1e-4, support = 3.0;
+  Body<2> body(test::scene_from_text("band_edge", disk_scene(2, 2e-3, dx, support)));
+  auto& p = body.p;
+  const auto nhat = p.vector("nhat");
+  const auto band = p.index("band");
+  linear_normal_on_a_half_band(p.x, nhat, band, p.n);
+  body.correct();
+  const auto curvature_of = [&](curvature::Formula formula) {
+    compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.scalar("volume"), nhat, band,
+                      p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+    return to_host("curvature", p.scalar("curvature")).real;
+  };
+  const auto band_corrected = curvature_of(curvature::Formula::sirotkin_band);
+  const auto eq18 = curvature_of(curvature::Formula::sirotkin);
+  const auto xs = body.positions();
+  const double trace = linear_A[0][0] + linear_A[1][1];
+  double worst_band = 0.0, worst_eq18_edge = 0.0;
+  int edge = 0;
+  for (int i = 0; i < p.n; ++i) {
+    if (xs[2 * i] <= 0.0 || radius_of(xs, i, 2) > 2e-3 - support * dx)
+      continue; // outside the band, or near the drop's own surface
+    worst_band = std::max(worst_band, std::fabs(band_corrected[i] / trace - 1.0));
+    if (xs[2 * i] < dx) {
+      worst_eq18_edge = std::max(worst_eq18_edge, std::fabs(eq18[i] / trace - 1.0));
+      ++edge;
+    }
+  }
+  EXPECT_GT(edge, 10);
+  EXPECT_LT(worst_band, 1e-10);
+  EXPECT_GT(worst_eq18_edge, 0.2) << "eq. 18 at the band's edge";
+}
+
+// On the concentric lattice (rings of spacing dx, the outermost at R - dx / 2) with the exact
+// kappa_i = 1 / r_i of the circle through each particle, curvature_at_interface gives the
+// surface ring 1 / (r_i + dx / 2) = 1 / R exactly and every band particle 1 / R to the spread of
+// the rings' depths (within 1 %).
+TEST(Curvature, AtTheInterfaceTheBandReadsOneOverR) {
+  const double R = 2e-3, dx = 1e-4;
+  Body<2> body(test::scene_from_text("at_interface", disk_scene(2, R, dx, 3.0),
+                                     {"geometry.lattice=concentric"}));
+  auto& p = body.p;
+  const auto surface_flags = body.detect(DetectionMethod::kernel_summation);
+  prescribe_radial_normals(p.x, p.vector("nhat"), p.vector("normal"), dx, p.n);
+  normals::band<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
+                   normals::Band::transition, p.index("band"), p.n);
+  const auto kappa = p.scalar("curvature");
+  circle_curvature(p.x, kappa, p.n);
+  curvature::curvature_at_interface<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
+                                       p.index("band"), dx, kappa, p.n);
+  const auto k = to_host("curvature", kappa).real;
+  const auto in_band = to_host("band", p.index("band")).integer;
+  const auto xs = body.positions();
+  int surface = 0, inner = 0;
+  double worst_surface = 0.0, worst_inner = 0.0;
+  for (int i = 0; i < p.n; ++i) {
+    const double r = radius_of(xs, i, 2);
+    if (surface_flags[i] != 0) {
+      ++surface;
+      worst_surface = std::max(worst_surface, std::fabs(k[i] * (r + 0.5 * dx) - 1.0));
+    } else if (in_band[i] != 0) {
+      ++inner;
+      worst_inner = std::max(worst_inner, std::fabs(k[i] * R - 1.0));
+    } else {
+      EXPECT_DOUBLE_EQ(k[i], 1.0 / r) << "outside the band, kappa is left alone";
+    }
+  }
+  EXPECT_GT(surface, 100);
+  EXPECT_GT(inner, 100);
+  EXPECT_LT(worst_surface, 1e-12);
+  EXPECT_LT(worst_inner, 0.01);
+}
+
 // The CSF force points into the liquid on a convex drop (f = -sigma kappa nhat delta): at every
 // surface particle with prescribed normals, and in total with computed (corrected) normals,
 // whose curvature at r_c = 3 dx is noisy enough to change sign at a few lattice corners.
@@ -293,7 +394,7 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
                      normals::Band::surface, p.index("band"), p.n);
     compute_curvature(curvature::Formula::sirotkin, body.grid.grid(), body.kernel, p.x,
                       p.scalar("volume"), p.vector("nhat"), p.index("band"), p.matrix("correction"),
-                      p.scalar("curvature"), p.n);
+                      p.scalar("curvature"), body.model.min_det, p.n);
     compute_delta(surface_force::Delta::inverse_dx, body.grid.grid(), body.kernel, p.x,
                   p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
     Kokkos::deep_copy(p.a, 0.0);

@@ -412,6 +412,27 @@ TEST(Scene, LaplaceStartNeedsARoundBodyAndASurfaceForce) {
 
 // The normalised delta computes lambda: a coefficient beside it is refused, and the resolved
 // scene says "computed" rather than the preset's value.
+// The interface curvature is measured from the surface set: without one, the key is named.
+TEST(Scene, CurvatureAtTheInterfaceNeedsASurfaceSet) {
+  const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+                             "normals = \"color_gradient\"\ncurvature = \"morris\"\n"
+                             "delta = \"gradient\"\nband = \"filter\"\n";
+  const std::string e =
+      errors_of("interface_no_surface", disk + custom,
+                {"surface_tension.detection=none", "surface_tension.curvature_at=interface"});
+  EXPECT_NE(e.find("surface_tension.curvature_at and surface_tension.detection"), std::string::npos)
+      << e;
+  const Scene s = scene_from_text("interface", disk + custom,
+                                  {"surface_tension.curvature_at=interface",
+                                   "surface_tension.curvature=sirotkin_band",
+                                   "kernel.normalise_gradient=true"});
+  EXPECT_EQ(s.surface_tension.curvature_at, "interface");
+  EXPECT_TRUE(s.normalise_gradient);
+  const std::string keys = to_text(state_keys(s));
+  EXPECT_NE(keys.find("surface_tension.curvature_at = interface"), std::string::npos) << keys;
+  EXPECT_NE(keys.find("kernel.normalise_gradient = true"), std::string::npos) << keys;
+}
+
 TEST(Scene, NormalisedDeltaRefusesAGivenCoefficient) {
   const std::string st = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"A\"\n";
   const std::string both =

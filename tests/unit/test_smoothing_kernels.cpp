@@ -1,9 +1,14 @@
-// Kernel normalisation (the integral of W is 1) and gradient = derivative, in 2D and 3D.
+// Kernel normalisation (the integral of W is 1), gradient = derivative, and the gradient scale
+// that makes the lattice sum of a linear field's gradient exact (kernel.normalise_gradient), in 2D
+// and 3D.
+#include "core/gradient_normalisation.hpp"
+#include "kernels/matrix.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <type_traits>
 
 namespace {
 
@@ -90,6 +95,52 @@ TYPED_TEST(SmoothingKernel, GradientIsDerivativeAlongSeparation) {
     EXPECT_NEAR(g[d], kernel.derivative(r) * rij[d] / r, 1e-12 * std::fabs(kernel.derivative(r)));
   // grad_i W_ij points from i towards j: against r_ij = r_i - r_j
   EXPECT_LT(dot(g, rij), 0.0);
+}
+
+// sum_j V_j (r_j - r_i) (x) grad W_ij over the Cartesian lattice of spacing dx about a particle:
+// I for an SPH gradient exact on linear fields.
+template <class Shape, int Dim>
+Mat<Dim> lattice_moment(const smoothing::Kernel<Shape, Dim>& kernel, double dx) {
+  Mat<Dim> m = Mat<Dim>::zero();
+  for (int a = -6; a <= 6; ++a)
+    for (int b = -6; b <= 6; ++b)
+      for (int c = Dim == 3 ? -6 : 0; c <= (Dim == 3 ? 6 : 0); ++c) {
+        Vec<Dim> rij; // r_i - r_j, with r_i at the origin
+        const int k[3] = {a, b, c};
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          rij[d] = -k[d] * dx;
+          r2 += rij[d] * rij[d];
+        }
+        const double r = std::sqrt(r2);
+        if (r > 0.0 && r < kernel.support_radius)
+          m.add_outer(-std::pow(dx, Dim) * rij, kernel.gradient(rij, r));
+      }
+  return m;
+}
+
+TYPED_TEST(SmoothingKernel, NormalisedGradientIsExactForALinearFieldOnTheLattice) {
+  using Shape = typename TypeParam::shape;
+  constexpr int Dim = TypeParam::dim;
+  const double dx = 1e-4, support_over_dx = 3.0;
+  const smoothing::Kernel<Shape, Dim> kernel(support_over_dx * dx / Shape::support);
+  const double g = lattice_gradient_scale<Dim, Shape>(kernel, dx);
+  const Mat<Dim> plain = lattice_moment(kernel, dx);
+  const Mat<Dim> scaled = lattice_moment(kernel.with_gradient_scale(g), dx);
+  for (int r = 0; r < Dim; ++r)
+    for (int c = 0; c < Dim; ++c) {
+      EXPECT_NEAR(scaled.a[r][c], r == c ? 1.0 : 0.0, 1e-12) << r << ", " << c;
+      EXPECT_NEAR(plain.a[r][c], r == c ? 1.0 / g : 0.0, 1e-12) << r << ", " << c;
+    }
+  EXPECT_DOUBLE_EQ(kernel.with_gradient_scale(g).value(0.5 * dx), kernel.value(0.5 * dx))
+      << "W itself is not scaled";
+  // spiky3's gradient does not vanish at r = 0: its lattice sum is short at every resolution
+  // (an independent sum: 0.962751 in 2D and 0.989560 in 3D); the smooth kernels are within 1.1 %
+  // (the cubic spline in 3D: 1.0 %; the quintic: 0.1 %).
+  if (std::is_same_v<Shape, smoothing::Spiky3>)
+    EXPECT_NEAR(1.0 / g, Dim == 2 ? 0.962751 : 0.989560, 1e-6);
+  else
+    EXPECT_NEAR(g, 1.0, 0.011);
 }
 
 } // namespace
