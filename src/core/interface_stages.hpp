@@ -12,6 +12,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace tensio {
 
@@ -181,23 +182,19 @@ void compute_curvature(curvature::Formula formula, const CellGrid<Dim>& grid,
                        const IndexField& in_band, const MatrixField<Dim>& inverse,
                        const ScalarField& kappa, double min_det, int n) {
   using F = curvature::Formula;
+  const auto run = [&](auto formula_constant) {
+    curvature::curvature<decltype(formula_constant)::value>(grid, kernel, x, volume, nhat, in_band,
+                                                            inverse, kappa, min_det, n);
+  };
   switch (formula) {
   case F::morris:
-    curvature::curvature<F::morris>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, min_det,
-                                    n);
-    break;
+    return run(std::integral_constant<F, F::morris>{});
   case F::sirotkin:
-    curvature::curvature<F::sirotkin>(grid, kernel, x, volume, nhat, in_band, inverse, kappa,
-                                      min_det, n);
-    break;
+    return run(std::integral_constant<F, F::sirotkin>{});
   case F::adami:
-    curvature::curvature<F::adami>(grid, kernel, x, volume, nhat, in_band, inverse, kappa, min_det,
-                                   n);
-    break;
+    return run(std::integral_constant<F, F::adami>{});
   case F::sirotkin_band:
-    curvature::curvature<F::sirotkin_band>(grid, kernel, x, volume, nhat, in_band, inverse, kappa,
-                                           min_det, n);
-    break;
+    return run(std::integral_constant<F, F::sirotkin_band>{});
   }
 }
 
