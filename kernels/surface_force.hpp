@@ -6,6 +6,20 @@
 //               the support; lambda = 1 integrates to one across a flat interface)
 // Force per volume on band particles: f_s,i = -sigma kappa_i nhat_i delta_i, pointing into the
 // liquid on a convex drop; it enters the momentum equation as f_s,i / rho_i.
+// The continuum surface stress (CSS, Lafaurie et al. 1994; in SPH, Hu & Adams 2006) is the
+// momentum-conserving form: tau_i = sigma delta_i (I - nhat_i nhat_i) on band particles, zero
+// elsewhere, whose divergence is -sigma kappa nhat delta, discretised like the pressure term of
+// the momentum equation (kernels/momentum.hpp):
+//   m_i a_i += sum_j (V_i^2 + V_j^2) (1 - eps f_ij^4) (tau_i + tau_j) / 2 . grad W_ij,
+// with Monaghan's (2000) artificial stress f_ij = W(r_ij) / W(dx), eps = 0.3: tau is a tension
+// along the surface, and without it the surface particles pair up within a few hundred steps
+// (the tensile instability); with it a pair closer than dx repels. Each pair term is
+// antisymmetric in i and j, bit for bit, so the surface forces sum to zero. No curvature enters.
+// At a free surface the missing outer neighbours add tau_i . sum_j (V_i^2 + V_j^2) / 2 grad W_ij
+// to particle i: that sum is a colour gradient, along nhat_i, which tau_i projects out. What the
+// truncated support does change is the tension the stress carries: lambda is set so that a
+// flat surface pulls as hard as a pressure sigma per unit length pushes through the bulk
+// (core/delta_normalisation.hpp).
 #include "kernels/cell_grid.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
@@ -66,6 +80,54 @@ void add_csf_acceleration(double sigma, const ScalarField& kappa, const VectorFi
         const double scale = -sigma * kappa(i) * delta(i) / rho(i);
         for (int d = 0; d < Dim; ++d)
           a(i, d) += scale * nhat(i, d);
+      });
+}
+
+// tau . g for tau = tension (I - nhat nhat)
+template <int Dim>
+KOKKOS_INLINE_FUNCTION Vec<Dim> stress_dot(double tension, const Vec<Dim>& nhat,
+                                           const Vec<Dim>& g) {
+  return tension * (g - dot(nhat, g) * nhat);
+}
+
+// The CSS pair force on i from j (above): tension = sigma delta on band particles, else 0.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION Vec<Dim> css_pair(double volume_i, double tension_i, const Vec<Dim>& nhat_i,
+                                         double volume_j, double tension_j, const Vec<Dim>& nhat_j,
+                                         const Vec<Dim>& grad_w, double w_over_w_dx,
+                                         double artificial_stress) {
+  const double f2 = w_over_w_dx * w_over_w_dx;
+  const double scale =
+      0.5 * (volume_i * volume_i + volume_j * volume_j) * (1.0 - artificial_stress * f2 * f2);
+  return scale * (stress_dot(tension_i, nhat_i, grad_w) + stress_dot(tension_j, nhat_j, grad_w));
+}
+
+// a_i += (1 / m_i) sum_j css_pair(i, j): the CSS above.
+template <int Dim, class Shape>
+void add_css_acceleration(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+                          double sigma, double dx, double artificial_stress,
+                          const VectorField<Dim>& x, const VectorField<Dim>& nhat,
+                          const ScalarField& delta, const IndexField& in_band, const ScalarField& m,
+                          const ScalarField& volume, const VectorField<Dim>& a, int n) {
+  const double inverse_w_dx = 1.0 / kernel.value(dx);
+  Kokkos::parallel_for(
+      "tensio::surface_force::css", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        const Vec<Dim> nhat_i = load<Dim>(nhat, i);
+        const double tension_i = in_band(i) != 0 ? sigma * delta(i) : 0.0;
+        const double volume_i = volume(i);
+        Vec<Dim> force = Vec<Dim>::zero();
+        for_each_neighbor(grid, x, i, load<Dim>(x, i),
+                          [&](const int j, const Vec<Dim>& rij, const double r) {
+                            const double tension_j = in_band(j) != 0 ? sigma * delta(j) : 0.0;
+                            if (tension_i == 0.0 && tension_j == 0.0)
+                              return;
+                            force += css_pair(volume_i, tension_i, nhat_i, volume(j), tension_j,
+                                              load<Dim>(nhat, j), kernel.gradient(rij, r),
+                                              kernel.value(r) * inverse_w_dx, artificial_stress);
+                          });
+        const double inverse_mass = 1.0 / m(i);
+        for (int d = 0; d < Dim; ++d)
+          a(i, d) += inverse_mass * force[d];
       });
 }
 

@@ -11,7 +11,8 @@ add_executable(tensio_unit_tests
   unit/test_neighbors.cpp
   unit/test_reliability.cpp
   unit/test_scene.cpp
-  unit/test_smoothing_kernels.cpp)
+  unit/test_smoothing_kernels.cpp
+  unit/test_surface_stress.cpp)
 target_link_libraries(tensio_unit_tests PRIVATE tensio_core GTest::gtest)
 target_compile_definitions(tensio_unit_tests PRIVATE TENSIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tensio_warnings(tensio_unit_tests)
@@ -68,6 +69,10 @@ add_test(NAME cli.determinism_across_threads_implicit_viscosity
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/implicit_viscosity.toml -DOUT=${_out}/determinism_implicit
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+add_test(NAME cli.determinism_across_threads_surface_stress
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/surface_stress.toml -DOUT=${_out}/determinism_surface_stress
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
 add_test(NAME cli.restart_is_bitwise
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/base.toml -DOUT=${_out}/restart -DT=0.002 -DT2=0.004
@@ -106,7 +111,8 @@ add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
     tests/sweep/tiny.toml ${_out}/sweep
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads
-  cli.determinism_across_threads_interface_shifting cli.restart_is_bitwise
+  cli.determinism_across_threads_interface_shifting
+  cli.determinism_across_threads_surface_stress cli.restart_is_bitwise
   cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
 if(NOT TENSIO_BACKEND STREQUAL "CUDA")

@@ -10,6 +10,17 @@
 // the column's particles standing for dx^(d-1) of the surface each with volume dx^d. The value
 // depends on the kernel, support, detection, normals, band and delta, and not on dx or the
 // liquid.
+// The css force is normalised on the same slab by what it transmits: the surface stress's pairs
+// across the plane x = 0 under the upper surface must pull as hard as a pressure sigma per unit
+// length pushes through the bulk lattice, where sum_j V_j r_ij (x) grad W_ij = M I (M = 1 / the
+// scale of core/gradient_normalisation.hpp: 0.963 for spiky3 at 3 dx in 2D, 1 when the gradient
+// is normalised), so that the pressure that balances the tension reads sigma / R:
+//   lambda = M sigma L / sum_{i: x_i < 0, j: x_j > 0} F_ij,x,
+// F_ij the pair force of kernels/surface_force.hpp at lambda = 1 and L the length of surface the
+// summed particles stand for (1 in 2D, where forces are per unit depth; dx in 3D, one layer in
+// z). Near a free surface a particle has no partners above it, so the stress carries less than
+// sigma int delta dn: this rule, not the delta's integral, sets the tension of a flat surface.
+#include "core/gradient_normalisation.hpp"
 #include "core/simulation.hpp"
 #include "scene/initial_state.hpp"
 
@@ -47,6 +58,47 @@ inline Scene flat_surface_slab(const Scene& s) {
   return slab;
 }
 
+// The css pair forces across x = 0 (in x) under the slab's upper surface, at lambda = 1.
+template <int Dim, class Shape>
+double tension_across_a_cut(const Scene& slab, Particles<Dim>& p) {
+  const smoothing::Kernel<Shape, Dim> kernel = scene_kernel<Dim, Shape>(slab);
+  const HostField x = to_host("x", p.x), nhat = to_host("nhat", p.vector("nhat"));
+  const HostField delta = to_host("delta", p.scalar("delta"));
+  const HostField band = to_host("band", p.index("band"));
+  const HostField m = to_host("m", p.m), rho = to_host("rho", p.rho);
+  const auto at = [](const HostField& f, int i, int d) { return f.real[i * Dim + d]; };
+  const auto nhat_of = [&](int k) {
+    Vec<Dim> v;
+    for (int d = 0; d < Dim; ++d)
+      v[d] = at(nhat, k, d);
+    return v;
+  };
+  const auto tension = [&](int k) { return band.integer[k] != 0 ? delta.real[k] : 0.0; };
+  const double rc = slab.support_radius, dx = slab.dx, w_dx = kernel.value(dx);
+  double force = 0.0;
+  for (int i = 0; i < p.n; ++i) {
+    const bool in_layer = Dim == 2 || (at(x, i, 2) > 0.0 && at(x, i, 2) < dx);
+    if (!(at(x, i, 0) < 0.0 && at(x, i, 0) > -rc && at(x, i, 1) > 0.0 && in_layer))
+      continue;
+    const double volume_i = m.real[i] / rho.real[i];
+    for (int j = 0; j < p.n; ++j) {
+      if (!(at(x, j, 0) > 0.0))
+        continue;
+      Vec<Dim> rij;
+      for (int d = 0; d < Dim; ++d)
+        rij[d] = at(x, i, d) - at(x, j, d);
+      const double r = norm(rij);
+      if (!(r < rc) || (band.integer[i] == 0 && band.integer[j] == 0))
+        continue;
+      force += surface_force::css_pair(volume_i, tension(i), nhat_of(i), m.real[j] / rho.real[j],
+                                       tension(j), nhat_of(j), kernel.gradient(rij, r),
+                                       kernel.value(r) / w_dx,
+                                       slab.surface_tension.artificial_stress)[0];
+    }
+  }
+  return force;
+}
+
 template <int Dim, class Shape>
 double flat_surface_lambda(const Scene& scene) {
   const Scene slab = flat_surface_slab(scene);
@@ -55,6 +107,14 @@ double flat_surface_lambda(const Scene& scene) {
   sim.load(make_initial_state(slab));
   sim.run_setup();
   auto& p = sim.particles();
+  if (scene.surface_tension.force == "css") {
+    const double force = tension_across_a_cut<Dim, Shape>(slab, p);
+    if (!(force > 0.0))
+      throw std::runtime_error("surface_tension.normalise_delta: the surface stress transmits no "
+                               "tension across a flat surface with these interface choices");
+    const double moment = 1.0 / lattice_gradient_scale(scene_kernel<Dim, Shape>(slab), slab.dx);
+    return moment * (Dim == 2 ? 1.0 : scene.dx) / force;
+  }
   const HostField x = to_host("x", p.x);
   const HostField delta = to_host("delta", p.scalar("delta"));
   const HostField band = to_host("band", p.index("band"));

@@ -25,6 +25,8 @@ struct InterfaceModel {
   curvature::Formula curvature = curvature::Formula::morris;
   surface_force::Delta delta = surface_force::Delta::gradient;
   normals::Band band = normals::Band::filter;
+  bool conserving_force = false;  // the css surface stress instead of the csf body force
+  double artificial_stress = 0.3; // Monaghan's eps of the css force
   double lambda = 1.0;
   double threshold = 0.9;
   double candidate_threshold = 0.97;
@@ -115,7 +117,10 @@ inline InterfaceModel resolve_interface_model(const Scene& s) {
     return m;
   m.detection = detection_method(t.detection);
   m.normals = normal_scheme(t.normals);
-  m.curvature = curvature_formula(t.curvature);
+  if (t.needs_curvature())
+    m.curvature = curvature_formula(t.curvature);
+  m.conserving_force = t.force == "css";
+  m.artificial_stress = t.artificial_stress;
   m.delta = delta_option(t.delta);
   m.band = band_rule(t.band);
   return m;

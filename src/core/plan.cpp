@@ -106,14 +106,16 @@ void add_interface_stages(const Scene& s, Plan& plan, std::vector<Stage>& stages
   plan.fields.push_back({"normal", K::vector});
   plan.fields.push_back({"nhat", K::vector});
   plan.fields.push_back({"band", K::index});
-  plan.fields.push_back({"curvature", K::scalar});
+  if (t.needs_curvature())
+    plan.fields.push_back({"curvature", K::scalar});
   plan.fields.push_back({"delta", K::scalar});
   std::ostringstream eps;
   eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx";
   stages.push_back({StageId::normals, "normals", eps.str()});
   stages.push_back({StageId::band, "band", t.band});
-  stages.push_back({StageId::curvature, "curvature", t.curvature});
-  if (t.curvature_at == "interface")
+  if (t.needs_curvature())
+    stages.push_back({StageId::curvature, "curvature", t.curvature});
+  if (t.needs_curvature() && t.curvature_at == "interface")
     stages.push_back({StageId::curvature_at_interface, "curvature_at_interface",
                       "kappa / (1 + kappa s / (d - 1)), s the depth below the surface + dx / 2"});
   std::ostringstream delta;
@@ -166,9 +168,17 @@ Plan make_plan(const Scene& s) {
   if (s.has_walls())
     forces.push_back({StageId::wall_momentum, "wall_momentum",
                       "pressure and no-slip viscous terms of the walls"});
-  if (surface_tension)
-    forces.push_back({StageId::surface_force, "surface_force",
-                      "CSF: a += -sigma kappa nhat delta / rho on the band"});
+  if (surface_tension) {
+    std::ostringstream force;
+    if (s.surface_tension.force == "css")
+      force
+          << "CSS: tau = sigma delta (I - nhat nhat) on the band, a += sum_j (V_i^2 + V_j^2) (1 - "
+          << s.surface_tension.artificial_stress
+          << " f_ij^4) (tau_i + tau_j) / 2 . grad W_ij / m_i";
+    else
+      force << "CSF: a += -sigma kappa nhat delta / rho on the band";
+    forces.push_back({StageId::surface_force, "surface_force", force.str()});
+  }
   plan.setup.insert(plan.setup.end(), forces.begin(), forces.end());
   const Stage check{StageId::state_check, "state_check", "finite, inside the domain"};
   plan.step = {

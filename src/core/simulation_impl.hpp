@@ -329,8 +329,13 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
                   P::optional(p.indices, "surface"), m.lambda, m.dx, p.scalar("delta"), n);
     break;
   case StageId::surface_force:
-    surface_force::add_csf_acceleration<Dim>(m.sigma, p.scalar("curvature"), p.vector("nhat"),
-                                             p.scalar("delta"), p.index("band"), p.rho, p.a, n);
+    if (m.conserving_force)
+      surface_force::add_css_acceleration(grid, kernel_, m.sigma, m.dx, m.artificial_stress, p.x,
+                                          p.vector("nhat"), p.scalar("delta"), p.index("band"), p.m,
+                                          p.scalar("volume"), p.a, n);
+    else
+      surface_force::add_csf_acceleration<Dim>(m.sigma, p.scalar("curvature"), p.vector("nhat"),
+                                               p.scalar("delta"), p.index("band"), p.rho, p.a, n);
     break;
   default:
     throw std::logic_error("stage " + std::to_string(static_cast<int>(id)) + " has no kernel");

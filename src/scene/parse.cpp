@@ -664,7 +664,11 @@ void read_motion_and_run(Reader& r, Scene& s) {
 // gradient delta (lambda 3) on the transition band; B = the same on surface particles only with
 // lambda / dx (the paper's lambda 6.5); C = cover-vector normals + Morris curvature on surface
 // particles only with lambda / dx, for which the paper gives no lambda: 1, Ehigiamusoe's 1/dx,
-// the value that integrates to one across the single layer.
+// the value that integrates to one across the single layer. css = A's detection, normals and
+// gradient delta with the momentum-conserving surface stress instead of the CSF body force (no
+// curvature), carried by the surface particles only (on A's transition band the stress's
+// tangential variations at the concentric lattice's seams grow until the static drop stops, at
+// R/dx = 34), its lambda normalised on a flat surface.
 void apply_preset(SurfaceTension& t) {
   if (t.method == "A") {
     t = {t.method,   "kernel_summation", "color_gradient_corrected",
@@ -676,6 +680,9 @@ void apply_preset(SurfaceTension& t) {
          6.5};
   } else if (t.method == "C") {
     t = {t.method, "cover_vector", "cover_vector", "morris", "inverse_dx", "surface", 1.0};
+  } else if (t.method == "css") {
+    t = {t.method, "kernel_summation", "color_gradient_corrected", "", "gradient", "surface", 1.0,
+         "css"};
   }
 }
 
@@ -742,8 +749,9 @@ void read_surface_tension(Reader& r, Scene& s) {
   }
   apply_preset(t);
   if (t.method == "custom") {
+    t.force = r.string_or("surface_tension.force", "csf");
     for (const char* k : ingredients)
-      if (!r.has(k))
+      if (!r.has(k) && (t.force == "csf" || std::string(k) != "surface_tension.curvature"))
         r.fail_pair(k, "surface_tension.method", "is required with method = \"custom\"");
     t.detection = "kernel_summation";
     t.coefficient = 1.0;
@@ -753,7 +761,21 @@ void read_surface_tension(Reader& r, Scene& s) {
         r.fail_pair(k, "surface_tension.method",
                     "is set by method = \"" + t.method +
                         "\"; choose the ingredients with method = \"custom\"");
+    if (r.has("surface_tension.force"))
+      r.fail_pair("surface_tension.force", "surface_tension.method",
+                  "is set by method = \"" + t.method +
+                      "\"; choose the force with method = \"custom\"");
   }
+  t.artificial_stress = r.number_or("surface_tension.artificial_stress", 0.3);
+  if (t.force != "css" && r.has("surface_tension.artificial_stress"))
+    r.fail_pair("surface_tension.artificial_stress", "surface_tension.force",
+                "only the css force has an artificial stress");
+  if (t.force == "css")
+    for (const char* k : {"surface_tension.curvature", "surface_tension.curvature_at"})
+      if (r.has(k))
+        r.fail_pair(k, "surface_tension.force",
+                    "has no effect with the css force, the divergence of a stress, which needs "
+                    "no curvature");
   t.detection = r.string_or("surface_tension.detection", t.detection);
   t.normals = r.string_or("surface_tension.normals", t.normals);
   t.curvature = r.string_or("surface_tension.curvature", t.curvature);
@@ -761,10 +783,14 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.band = r.string_or("surface_tension.band", t.band);
   t.curvature_at = r.string_or("surface_tension.curvature_at", "particle");
   t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
-  t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", false);
+  t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", t.method == "css");
   if (t.normalise_delta && r.has("surface_tension.coefficient"))
     r.fail_pair("surface_tension.coefficient", "surface_tension.normalise_delta",
-                "lambda is computed when the delta is normalised: give one or the other");
+                std::string("lambda is computed when the delta is normalised") +
+                    (r.has("surface_tension.normalise_delta")
+                         ? ""
+                         : " (method = \"css\" normalises it unless normalise_delta = false)") +
+                    ": give one or the other");
   t.allow_correction_matrix = r.boolean_or("surface_tension.allow_correction_matrix", true);
   t.threshold = r.number_or("detection.threshold", 0.9);
   t.candidate_threshold = r.number_or("detection.candidate_threshold", 0.97);

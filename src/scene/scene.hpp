@@ -21,13 +21,15 @@ constexpr double max_series_writes = 1e9;
 // The interface model: the paper's Table 1 presets or a custom combination, resolved to its
 // ingredients (methods.md, steps 1 to 5).
 struct SurfaceTension {
-  std::string method = "none"; // none, A, B, C, custom
+  std::string method = "none"; // none, A, B, C, css, custom
   std::string detection;       // kernel_summation, cover_vector, disk_sectors, combined, none
   std::string normals; // color_gradient, color_gradient_corrected, russell, ordoubadi, cover_vector
-  std::string curvature;    // morris, sirotkin, adami, sirotkin_band
-  std::string delta;        // gradient, inverse_dx, kernel
-  std::string band;         // transition, surface, filter
-  double coefficient = 1.0; // lambda of the surface delta
+  std::string curvature;     // morris, sirotkin, adami, sirotkin_band; empty with the css force
+  std::string delta;         // gradient, inverse_dx, kernel
+  std::string band;          // transition, surface, filter
+  double coefficient = 1.0;  // lambda of the surface delta
+  std::string force = "csf"; // csf (a body force sigma kappa nhat delta), css (a surface stress)
+  double artificial_stress = 0.3; // css: Monaghan's eps, against the tensile instability
   // true: lambda is computed when the run starts, so that the delta integrates to one across a
   // flat free surface of the Cartesian lattice (core/delta_normalisation.hpp)
   bool normalise_delta = false;
@@ -44,6 +46,8 @@ struct SurfaceTension {
   double epsilon_dx = 0.01; // epsilon = epsilon_dx / dx
 
   bool active() const { return method != "none"; }
+  // the css force is the divergence of a stress: it needs no curvature
+  bool needs_curvature() const { return active() && force == "csf"; }
   bool needs_correction_matrix() const {
     return normals == "color_gradient_corrected" || curvature == "sirotkin";
   }

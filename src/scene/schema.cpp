@@ -225,9 +225,12 @@ std::vector<KeySpec> make_keys() {
       key("output.snapshots", T::boolean, "", "true", "Write HDF5 snapshots and the XDMF index."),
 
       with_choices(key("surface_tension.method", T::string, "", "\"none\"",
-                       "Interface model: the paper's Table 1 presets `A`, `B`, `C`, or `custom` "
-                       "with the ingredients below; `none`: no surface-tension stages."),
-                   {"none", "A", "B", "C", "custom"}),
+                       "Interface model: the paper's Table 1 presets `A`, `B`, `C`; `css`, A's "
+                       "detection, normals and gradient delta on the surface particles with "
+                       "the momentum-conserving surface stress (no curvature stage, lambda "
+                       "normalised); or `custom` with the ingredients below; `none`: no "
+                       "surface-tension stages."),
+                   {"none", "A", "B", "C", "css", "custom"}),
       with_choices(key("surface_tension.detection", T::string, "",
                        "A, B: kernel_summation; C: cover_vector",
                        "Surface-particle detection (`combined`: kernel summation picks "
@@ -257,13 +260,27 @@ std::vector<KeySpec> make_keys() {
                        "normal and a surface particle within r_c), `surface` (surface particles "
                        "only), `filter` (every particle with |n| > epsilon)."),
                    {"transition", "surface", "filter"}),
-      bounded(key("surface_tension.coefficient", T::number, "", "A: 3, B: 6.5, C: 1, custom: 1",
+      with_choices(key("surface_tension.force", T::string, "", "A, B, C: csf; css: css",
+                       "The surface force (custom only): `csf`, the paper's body force -sigma "
+                       "kappa nhat delta on the band; `css`, the continuum surface stress tau = "
+                       "sigma delta (I - nhat nhat), summed in pairs like the pressure so that "
+                       "the total momentum is conserved to round-off (needs no curvature)."),
+                   {"csf", "css"}),
+      bounded(key("surface_tension.artificial_stress", T::number, "", "0.3",
+                  "css: Monaghan's (2000) eps: each pair's stress is scaled by 1 - eps (W(r) / "
+                  "W(dx))^4, so that surface particles closer than about 0.8 dx repel instead of "
+                  "pairing up under the tension (the tensile instability)."),
+              at_least(0.0), at_most(10.0)),
+      bounded(key("surface_tension.coefficient", T::number, "",
+                  "A: 3, B: 6.5, C: 1, custom: 1 (css: normalised)",
                   "lambda of the surface delta."),
               above(0.0)),
-      key("surface_tension.normalise_delta", T::boolean, "", "false",
+      key("surface_tension.normalise_delta", T::boolean, "", "css: true; others: false",
           "true computes lambda when the run starts, so that the delta integrates to one across "
           "a flat free surface of the Cartesian lattice with this kernel, support, detection, "
-          "normals and band (instead of a coefficient calibrated for one of them)."),
+          "normals and band (instead of a coefficient calibrated for one of them); with the css "
+          "force, so that the stress pulls across a cut normal to that surface as hard as a "
+          "pressure sigma per unit length pushes through the bulk."),
       key("surface_tension.allow_correction_matrix", T::boolean, "", "true",
           "false forbids the correction-matrix stage (and the ingredients that need it)."),
       bounded(key("detection.threshold", T::number, "", "0.9",

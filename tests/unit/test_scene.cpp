@@ -433,6 +433,56 @@ TEST(Scene, CurvatureAtTheInterfaceNeedsASurfaceSet) {
   EXPECT_NE(keys.find("kernel.normalise_gradient = true"), std::string::npos) << keys;
 }
 
+// method = "css": the surface stress needs no curvature, so the plan has no curvature stage or
+// field; its lambda is normalised; a curvature, a force or an artificial stress where it has no
+// effect is refused, naming the key.
+TEST(Scene, SurfaceStressRunsNoCurvatureStage) {
+  const std::string st = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"css\"\n";
+  const Scene css = scene_from_text("css", disk + st);
+  EXPECT_EQ(css.surface_tension.force, "css");
+  EXPECT_TRUE(css.surface_tension.normalise_delta);
+  EXPECT_EQ(css.surface_tension.band, "surface");
+  const Plan plan = make_plan(css);
+  EXPECT_FALSE(plan.has_stage(StageId::curvature));
+  EXPECT_FALSE(plan.has_field("curvature"));
+  EXPECT_TRUE(plan.has_stage(StageId::surface_force));
+  EXPECT_NE(plan.describe().find("CSS: "), std::string::npos) << plan.describe();
+  EXPECT_TRUE(make_plan(scene_from_text("csf", disk + st, {"surface_tension.method=A"}))
+                  .has_stage(StageId::curvature));
+
+  const std::string curvature =
+      errors_of("css_curvature", disk + st, {"surface_tension.curvature=morris"});
+  EXPECT_NE(curvature.find("surface_tension.curvature and surface_tension.method"),
+            std::string::npos)
+      << curvature;
+  const std::string force =
+      errors_of("a_force", disk + st, {"surface_tension.method=A", "surface_tension.force=css"});
+  EXPECT_NE(force.find("surface_tension.force and surface_tension.method"), std::string::npos)
+      << force;
+  const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+                             "normals = \"color_gradient\"\ndelta = \"gradient\"\n"
+                             "band = \"transition\"\n";
+  const Scene custom_css =
+      scene_from_text("custom_css", disk + custom,
+                      {"surface_tension.force=css", "surface_tension.artificial_stress=0.2"});
+  EXPECT_EQ(custom_css.surface_tension.artificial_stress, 0.2);
+  EXPECT_FALSE(custom_css.surface_tension.normalise_delta);
+  const std::string at =
+      errors_of("custom_css_at", disk + custom,
+                {"surface_tension.force=css", "surface_tension.curvature_at=interface"});
+  EXPECT_NE(at.find("surface_tension.curvature_at and surface_tension.force"), std::string::npos)
+      << at;
+  const std::string missing = errors_of("custom_csf", disk + custom);
+  EXPECT_NE(missing.find("surface_tension.curvature and surface_tension.method"), std::string::npos)
+      << missing;
+  const std::string stress =
+      errors_of("csf_stress", disk + custom,
+                {"surface_tension.curvature=morris", "surface_tension.artificial_stress=0.2"});
+  EXPECT_NE(stress.find("surface_tension.artificial_stress and surface_tension.force"),
+            std::string::npos)
+      << stress;
+}
+
 TEST(Scene, NormalisedDeltaRefusesAGivenCoefficient) {
   const std::string st = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"A\"\n";
   const std::string both =
