@@ -9,17 +9,17 @@
 // The continuum surface stress (CSS, Lafaurie et al. 1994; in SPH, Hu & Adams 2006) is the
 // momentum-conserving form: tau_i = sigma delta_i (I - nhat_i nhat_i) on band particles, zero
 // elsewhere, whose divergence is -sigma kappa nhat delta, discretised like the pressure term of
-// the momentum equation (kernels/momentum.hpp):
+// the momentum equation (kernels/momentum.hpp), with the arithmetic mean of the pair's stresses:
 //   m_i a_i += sum_j (V_i^2 + V_j^2) (1 - eps f_ij^4) (tau_i + tau_j) / 2 . grad W_ij,
 // with Monaghan's (2000) artificial stress f_ij = W(r_ij) / W(dx), eps = 0.3: tau is a tension
 // along the surface, and without it the surface particles pair up within a few hundred steps
-// (the tensile instability); with it a pair closer than dx repels. Each pair term is
-// antisymmetric in i and j, bit for bit, so the surface forces sum to zero. No curvature enters.
-// At a free surface the missing outer neighbours add tau_i . sum_j (V_i^2 + V_j^2) / 2 grad W_ij
-// to particle i: that sum is a colour gradient, along nhat_i, which tau_i projects out. What the
-// truncated support does change is the tension the stress carries: lambda is set so that a
-// flat surface pulls as hard as a pressure sigma per unit length pushes through the bulk
-// (core/delta_normalisation.hpp).
+// (the tensile instability); with it a pair closer than about 0.8 dx repels (spiky3, 3 dx). Each
+// pair term is antisymmetric in i and j, bit for bit, so the surface forces sum to zero. No
+// curvature enters. At a free surface the missing outer neighbours add tau_i . sum_j (V_i^2 +
+// V_j^2) / 2 grad W_ij to particle i: that sum is a colour gradient, along nhat_i, which tau_i
+// projects out. What the truncated support does change is the tension the stress carries: lambda is
+// set so that a flat surface pulls as hard as a pressure sigma per unit length pushes through the
+// bulk (core/delta_normalisation.hpp).
 #include "kernels/cell_grid.hpp"
 #include "kernels/smoothing_kernels.hpp"
 

@@ -12,7 +12,7 @@
 // liquid.
 // The css force is normalised on the same slab by what it transmits: the surface stress's pairs
 // across the plane x = 0 under the upper surface must pull as hard as a pressure sigma per unit
-// length pushes through the bulk lattice, where sum_j V_j r_ij (x) grad W_ij = M I (M = 1 / the
+// length pushes through the bulk lattice, where sum_j V_j r_ji (x) grad W_ij = M I (M = 1 / the
 // scale of core/gradient_normalisation.hpp: 0.963 for spiky3 at 3 dx in 2D, 1 when the gradient
 // is normalised), so that the pressure that balances the tension reads sigma / R:
 //   lambda = M sigma L / sum_{i: x_i < 0, j: x_j > 0} F_ij,x,
@@ -110,8 +110,9 @@ double flat_surface_lambda(const Scene& scene) {
   if (scene.surface_tension.force == "css") {
     const double force = tension_across_a_cut<Dim, Shape>(slab, p);
     if (!(force > 0.0))
-      throw std::runtime_error("surface_tension.normalise_delta: the surface stress transmits no "
-                               "tension across a flat surface with these interface choices");
+      throw std::runtime_error(scene.where("surface_tension.method") +
+                               ": surface_tension.normalise_delta: the surface stress transmits "
+                               "no tension across a flat surface with these interface choices");
     const double moment = 1.0 / lattice_gradient_scale(scene_kernel<Dim, Shape>(slab), slab.dx);
     return moment * (Dim == 2 ? 1.0 : scene.dx) / force;
   }

@@ -770,6 +770,10 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (t.force != "css" && r.has("surface_tension.artificial_stress"))
     r.fail_pair("surface_tension.artificial_stress", "surface_tension.force",
                 "only the css force has an artificial stress");
+  if (t.force == "css" && t.artificial_stress > 0.0 && !(s.support_over_dx > 1.0))
+    r.fail_pair("surface_tension.artificial_stress", "kernel.support_over_dx",
+                "the artificial stress is scaled by W(dx), which vanishes at r_c <= dx: give r_c > "
+                "dx or artificial_stress = 0");
   if (t.force == "css")
     for (const char* k : {"surface_tension.curvature", "surface_tension.curvature_at"})
       if (r.has(k))
@@ -783,13 +787,13 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.band = r.string_or("surface_tension.band", t.band);
   t.curvature_at = r.string_or("surface_tension.curvature_at", "particle");
   t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
-  t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", t.method == "css");
+  t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", t.force == "css");
   if (t.normalise_delta && r.has("surface_tension.coefficient"))
     r.fail_pair("surface_tension.coefficient", "surface_tension.normalise_delta",
                 std::string("lambda is computed when the delta is normalised") +
                     (r.has("surface_tension.normalise_delta")
                          ? ""
-                         : " (method = \"css\" normalises it unless normalise_delta = false)") +
+                         : " (the css force normalises it unless normalise_delta = false)") +
                     ": give one or the other");
   t.allow_correction_matrix = r.boolean_or("surface_tension.allow_correction_matrix", true);
   t.threshold = r.number_or("detection.threshold", 0.9);

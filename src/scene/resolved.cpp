@@ -69,7 +69,7 @@ ResolvedKeys state_keys(const Scene& s) {
       {"surface_tension.normals", t.normals},
       {"surface_tension.force", t.force},
       {"surface_tension.artificial_stress", exact(t.artificial_stress)},
-      {"surface_tension.curvature", t.curvature.empty() ? "none" : t.curvature},
+      {"surface_tension.curvature", t.curvature},
       {"surface_tension.curvature_at", t.curvature_at},
       {"surface_tension.delta", t.delta},
       {"surface_tension.band", t.band},
@@ -119,6 +119,10 @@ std::vector<std::string> restart_mismatches(const Scene& scene, const std::strin
     for (const auto& [k, v] : saved)
       if (k == key)
         before = v;
+    // a key that the checkpoint does not list came after it was written; left at its default, it
+    // keeps the behaviour from before it existed (each new key's default does)
+    if (before == "(no value)" && scene.locations.count(key) == 0)
+      continue;
     if (before != value)
       messages.push_back(scene.where(key) + ": " + key + " = " + value + ", but " + before +
                          " in the checkpoint " + checkpoint +

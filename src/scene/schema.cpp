@@ -232,7 +232,7 @@ std::vector<KeySpec> make_keys() {
                        "surface-tension stages."),
                    {"none", "A", "B", "C", "css", "custom"}),
       with_choices(key("surface_tension.detection", T::string, "",
-                       "A, B: kernel_summation; C: cover_vector",
+                       "A, B, css: kernel_summation; C: cover_vector",
                        "Surface-particle detection (`combined`: kernel summation picks "
                        "candidates for detection.combined_with)."),
                    {"kernel_summation", "cover_vector", "disk_sectors", "combined", "none"}),
@@ -260,7 +260,7 @@ std::vector<KeySpec> make_keys() {
                        "normal and a surface particle within r_c), `surface` (surface particles "
                        "only), `filter` (every particle with |n| > epsilon)."),
                    {"transition", "surface", "filter"}),
-      with_choices(key("surface_tension.force", T::string, "", "A, B, C: csf; css: css",
+      with_choices(key("surface_tension.force", T::string, "", "A, B, C, custom: csf; css: css",
                        "The surface force (custom only): `csf`, the paper's body force -sigma "
                        "kappa nhat delta on the band; `css`, the continuum surface stress tau = "
                        "sigma delta (I - nhat nhat), summed in pairs like the pressure so that "
@@ -275,7 +275,7 @@ std::vector<KeySpec> make_keys() {
                   "A: 3, B: 6.5, C: 1, custom: 1 (css: normalised)",
                   "lambda of the surface delta."),
               above(0.0)),
-      key("surface_tension.normalise_delta", T::boolean, "", "css: true; others: false",
+      key("surface_tension.normalise_delta", T::boolean, "", "the css force: true; otherwise false",
           "true computes lambda when the run starts, so that the delta integrates to one across "
           "a flat free surface of the Cartesian lattice with this kernel, support, detection, "
           "normals and band (instead of a coefficient calibrated for one of them); with the css "

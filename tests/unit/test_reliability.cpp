@@ -236,6 +236,17 @@ TEST(Reliability, ARestartNamesEveryKeyThatChangesTheState) {
   const Scene b = scene_from_text("saved", disk + "[fluid]\nsigma = 0.07\n[surface_tension]\n"
                                                   "method = \"B\"\n");
   EXPECT_EQ(restart_mismatches(b, to_text(state_keys(a)), "c.h5").size(), 4u);
+  // a checkpoint written before a key existed: the key left at its default matches, set does not
+  ResolvedKeys older;
+  for (const auto& kv : state_keys(saved))
+    if (kv.first != "kernel.normalise_gradient")
+      older.push_back(kv);
+  EXPECT_TRUE(restart_mismatches(saved, to_text(older), "c.h5").empty());
+  const Scene normalised = scene_from_text("saved", disk, {"kernel.normalise_gradient=true"});
+  const auto set = restart_mismatches(normalised, to_text(older), "c.h5");
+  ASSERT_EQ(set.size(), 1u);
+  EXPECT_NE(set[0].find("kernel.normalise_gradient = true, but (no value)"), std::string::npos)
+      << set[0];
 }
 
 TEST(Reliability, TheDiagnosticsSeriesSurvivesACheckpointBitwise) {

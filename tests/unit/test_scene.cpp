@@ -466,7 +466,17 @@ TEST(Scene, SurfaceStressRunsNoCurvatureStage) {
       scene_from_text("custom_css", disk + custom,
                       {"surface_tension.force=css", "surface_tension.artificial_stress=0.2"});
   EXPECT_EQ(custom_css.surface_tension.artificial_stress, 0.2);
-  EXPECT_FALSE(custom_css.surface_tension.normalise_delta);
+  EXPECT_TRUE(custom_css.surface_tension.normalise_delta);
+  const std::string custom_curvature =
+      errors_of("custom_css_curvature", disk + custom,
+                {"surface_tension.force=css", "surface_tension.curvature=morris"});
+  EXPECT_NE(custom_curvature.find("surface_tension.curvature and surface_tension.force"),
+            std::string::npos)
+      << custom_curvature;
+  const std::string narrow = errors_of("css_narrow", disk + st, {"kernel.support_over_dx=1"});
+  EXPECT_NE(narrow.find("surface_tension.artificial_stress and kernel.support_over_dx"),
+            std::string::npos)
+      << narrow;
   const std::string at =
       errors_of("custom_css_at", disk + custom,
                 {"surface_tension.force=css", "surface_tension.curvature_at=interface"});

@@ -1,6 +1,8 @@
 // The momentum-conserving surface force (surface_tension.method = "css"): on a jittered drop its
 // forces sum to zero to round-off in 2D and 3D (the CSF force's do not), an isolated drop's
-// centre of mass stays where it started, and a flat free surface feels no force.
+// centre of mass stays where it started, a drop's diameter carries the tension that lambda was
+// normalised for on a flat surface, and a flat free surface feels no force.
+#include "core/gradient_normalisation.hpp"
 #include "core/host_fields.hpp"
 #include "core/simulation.hpp"
 #include "scene/initial_state.hpp"
@@ -10,8 +12,8 @@
 
 #include <cmath>
 #include <iomanip>
-#include <sstream>
 #include <random>
+#include <sstream>
 
 namespace {
 
@@ -138,6 +140,40 @@ TEST(SurfaceStress, CentreOfMassStaysPut) {
   RecordProperty("A_drift_m", scientific(csf));
   EXPECT_LT(css, 1e-12 * radius) << "css drift " << css << " m";
   EXPECT_GT(csf, 1e3 * css) << "A drift " << csf << " m";
+}
+
+// What the normalised lambda promises, on a body it was not calibrated on: the drop's upper half
+// is pulled towards the lower half by the tension of the two places where the diameter y = 0
+// cuts the surface, 2 M sigma per unit depth (M = 0.963, the bulk lattice moment of spiky3 at
+// 3 dx, which the pressure that balances it reads through as well). On the concentric lattice at
+// rest (p = 0) the setup's acceleration is the css force alone, and the pairs inside the upper
+// half cancel exactly: the sum over it is the tension across the cut. Measured 0.994 and 0.986 of
+// 2 M sigma at R/dx = 17 and 34 (the concentric rings are not the Cartesian rows lambda was set
+// on); without M it would read 3 % high.
+TEST(SurfaceStress, ADiameterCarriesTwiceTheTension) {
+  for (const double dx : {1.0e-4, 5.0e-5}) {
+    std::ostringstream text;
+    text << "[case]\nreference = \"laplace\"\n[geometry]\nshape = \"disk\"\nradius = 1.7e-3\n"
+         << "dx = " << dx << "\nlattice = \"concentric\"\n[fluid]\nsigma = 0.072\nc0 = 4.0\n"
+         << "[surface_tension]\nmethod = \"css\"\n[run]\nt_end = 1.0\n";
+    const Scene scene = test::scene_from_text("diameter", text.str());
+    const Plan plan = make_plan(scene);
+    Simulation<2, smoothing::Spiky3> sim(scene, plan, scene.c0);
+    sim.load(make_initial_state(scene));
+    sim.run_setup();
+    const HostFields state = sim.state_fields();
+    const auto& a = find_field(state, "a")->real;
+    const auto& x = find_field(state, "x")->real;
+    const auto& m = find_field(state, "m")->real;
+    double pull = 0.0;
+    for (int i = 0; i < sim.count(); ++i)
+      if (x[2 * static_cast<std::size_t>(i) + 1] > 0.0)
+        pull += m[i] * a[2 * static_cast<std::size_t>(i) + 1];
+    const double moment =
+        1.0 / lattice_gradient_scale(smoothing::Kernel<smoothing::Spiky3, 2>(scene.h), dx);
+    RecordProperty("ratio_dx_" + scientific(dx), scientific(-pull / (2.0 * moment * 0.072)));
+    EXPECT_NEAR(-pull / (2.0 * moment * 0.072), 1.0, 0.02) << "R/dx " << 1.7e-3 / dx;
+  }
 }
 
 // A flat free surface: the stress is uniform along it and tangential, so the particles of the
