@@ -751,7 +751,7 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (t.method == "custom") {
     t.force = r.string_or("surface_tension.force", "csf");
     for (const char* k : ingredients)
-      if (!r.has(k) && (t.force == "csf" || std::string(k) != "surface_tension.curvature"))
+      if (!r.has(k) && (t.needs_curvature() || std::string(k) != "surface_tension.curvature"))
         r.fail_pair(k, "surface_tension.method", "is required with method = \"custom\"");
     t.detection = "kernel_summation";
     t.coefficient = 1.0;

@@ -40,4 +40,11 @@ inline std::string errors_of(const std::string& name, const std::string& text,
   return "";
 }
 
+// A scene that must fail with a message holding `fragment` (e.g. the two keys it names).
+inline void expect_refused(const std::string& name, const std::string& text,
+                           const std::vector<std::string>& overrides, const std::string& fragment) {
+  const std::string e = errors_of(name, text, overrides);
+  EXPECT_NE(e.find(fragment), std::string::npos) << name << ": " << e;
+}
+
 } // namespace tensio::test

@@ -23,6 +23,7 @@ namespace {
 
 using namespace tensio;
 using tensio::test::errors_of;
+using tensio::test::expect_refused;
 using tensio::test::scene_from_text;
 using tensio::test::write_scene;
 
@@ -450,15 +451,12 @@ TEST(Scene, SurfaceStressRunsNoCurvatureStage) {
   EXPECT_TRUE(make_plan(scene_from_text("csf", disk + st, {"surface_tension.method=A"}))
                   .has_stage(StageId::curvature));
 
-  const std::string curvature =
-      errors_of("css_curvature", disk + st, {"surface_tension.curvature=morris"});
-  EXPECT_NE(curvature.find("surface_tension.curvature and surface_tension.method"),
-            std::string::npos)
-      << curvature;
-  const std::string force =
-      errors_of("a_force", disk + st, {"surface_tension.method=A", "surface_tension.force=css"});
-  EXPECT_NE(force.find("surface_tension.force and surface_tension.method"), std::string::npos)
-      << force;
+  expect_refused("css_curvature", disk + st, {"surface_tension.curvature=morris"},
+                 "surface_tension.curvature and surface_tension.method");
+  expect_refused("a_force", disk + st, {"surface_tension.method=A", "surface_tension.force=css"},
+                 "surface_tension.force and surface_tension.method");
+  expect_refused("css_narrow", disk + st, {"kernel.support_over_dx=1"},
+                 "surface_tension.artificial_stress and kernel.support_over_dx");
   const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
                              "normals = \"color_gradient\"\ndelta = \"gradient\"\n"
                              "band = \"transition\"\n";
@@ -467,30 +465,17 @@ TEST(Scene, SurfaceStressRunsNoCurvatureStage) {
                       {"surface_tension.force=css", "surface_tension.artificial_stress=0.2"});
   EXPECT_EQ(custom_css.surface_tension.artificial_stress, 0.2);
   EXPECT_TRUE(custom_css.surface_tension.normalise_delta);
-  const std::string custom_curvature =
-      errors_of("custom_css_curvature", disk + custom,
-                {"surface_tension.force=css", "surface_tension.curvature=morris"});
-  EXPECT_NE(custom_curvature.find("surface_tension.curvature and surface_tension.force"),
-            std::string::npos)
-      << custom_curvature;
-  const std::string narrow = errors_of("css_narrow", disk + st, {"kernel.support_over_dx=1"});
-  EXPECT_NE(narrow.find("surface_tension.artificial_stress and kernel.support_over_dx"),
-            std::string::npos)
-      << narrow;
-  const std::string at =
-      errors_of("custom_css_at", disk + custom,
-                {"surface_tension.force=css", "surface_tension.curvature_at=interface"});
-  EXPECT_NE(at.find("surface_tension.curvature_at and surface_tension.force"), std::string::npos)
-      << at;
-  const std::string missing = errors_of("custom_csf", disk + custom);
-  EXPECT_NE(missing.find("surface_tension.curvature and surface_tension.method"), std::string::npos)
-      << missing;
-  const std::string stress =
-      errors_of("csf_stress", disk + custom,
-                {"surface_tension.curvature=morris", "surface_tension.artificial_stress=0.2"});
-  EXPECT_NE(stress.find("surface_tension.artificial_stress and surface_tension.force"),
-            std::string::npos)
-      << stress;
+  expect_refused("custom_css_curvature", disk + custom,
+                 {"surface_tension.force=css", "surface_tension.curvature=morris"},
+                 "surface_tension.curvature and surface_tension.force");
+  expect_refused("custom_css_at", disk + custom,
+                 {"surface_tension.force=css", "surface_tension.curvature_at=interface"},
+                 "surface_tension.curvature_at and surface_tension.force");
+  expect_refused("custom_csf", disk + custom, {},
+                 "surface_tension.curvature and surface_tension.method");
+  expect_refused("csf_stress", disk + custom,
+                 {"surface_tension.curvature=morris", "surface_tension.artificial_stress=0.2"},
+                 "surface_tension.artificial_stress and surface_tension.force");
 }
 
 TEST(Scene, NormalisedDeltaRefusesAGivenCoefficient) {

@@ -47,6 +47,17 @@ std::string scientific(double v) {
   return s.str();
 }
 
+// The state after the setup stages of a run of the scene from `initial`: with v = 0 and p = 0,
+// its acceleration is the surface force alone.
+template <int Dim>
+HostFields after_setup(const Scene& scene, const InitialState& initial) {
+  const Plan plan = make_plan(scene); // the simulation keeps a reference
+  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, scene.c0);
+  sim.load(initial);
+  sim.run_setup();
+  return sim.state_fields();
+}
+
 struct ForceSum {
   double sum = 0.0;   // |sum_i m_i a_i|
   double scale = 0.0; // sum_i |m_i a_i|
@@ -58,16 +69,12 @@ template <int Dim>
 ForceSum surface_force_sum(const std::string& method) {
   const Scene scene =
       test::scene_from_text(method + "_" + std::to_string(Dim), drop_scene(Dim, method));
-  const Plan plan = make_plan(scene);
-  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, scene.c0);
-  sim.load(jittered_start(scene));
-  sim.run_setup();
-  const HostFields state = sim.state_fields();
+  const HostFields state = after_setup<Dim>(scene, jittered_start(scene));
   const auto& a = find_field(state, "a")->real;
   const auto& m = find_field(state, "m")->real;
   Vec<Dim> total = Vec<Dim>::zero();
   ForceSum f;
-  for (int i = 0; i < sim.count(); ++i) {
+  for (int i = 0; i < static_cast<int>(m.size()); ++i) {
     Vec<Dim> force;
     for (int d = 0; d < Dim; ++d)
       force[d] = m[i] * a[static_cast<std::size_t>(i) * Dim + d];
@@ -157,16 +164,12 @@ TEST(SurfaceStress, ADiameterCarriesTwiceTheTension) {
          << "dx = " << dx << "\nlattice = \"concentric\"\n[fluid]\nsigma = 0.072\nc0 = 4.0\n"
          << "[surface_tension]\nmethod = \"css\"\n[run]\nt_end = 1.0\n";
     const Scene scene = test::scene_from_text("diameter", text.str());
-    const Plan plan = make_plan(scene);
-    Simulation<2, smoothing::Spiky3> sim(scene, plan, scene.c0);
-    sim.load(make_initial_state(scene));
-    sim.run_setup();
-    const HostFields state = sim.state_fields();
+    const HostFields state = after_setup<2>(scene, make_initial_state(scene));
     const auto& a = find_field(state, "a")->real;
     const auto& x = find_field(state, "x")->real;
     const auto& m = find_field(state, "m")->real;
     double pull = 0.0;
-    for (int i = 0; i < sim.count(); ++i)
+    for (int i = 0; i < static_cast<int>(m.size()); ++i)
       if (x[2 * static_cast<std::size_t>(i) + 1] > 0.0)
         pull += m[i] * a[2 * static_cast<std::size_t>(i) + 1];
     const double moment =
@@ -184,18 +187,13 @@ TEST(SurfaceStress, AFlatSurfaceFeelsNoForce) {
       "flat_css", "[case]\nreference = \"laplace\"\n[geometry]\nshape = \"rectangle\"\nsize = "
                   "[4.0e-3, 2.0e-3]\ndx = 1.0e-4\n[fluid]\nsigma = 0.072\nc0 = 4.0\n"
                   "[surface_tension]\nmethod = \"css\"\n[run]\nt_end = 1.0\n");
-  const Plan plan = make_plan(scene);
-  Simulation<2, smoothing::Spiky3> sim(scene, plan, scene.c0);
-  const InitialState initial = make_initial_state(scene);
-  sim.load(initial);
-  sim.run_setup();
-  const HostFields state = sim.state_fields();
+  const HostFields state = after_setup<2>(scene, make_initial_state(scene));
   const auto& a = find_field(state, "a")->real;
   const auto& x = find_field(state, "x")->real;
   const double scale = 0.072 / (1000.0 * 1e-4 * 1e-4);
   double middle = 0.0, corner = 0.0;
   int counted = 0;
-  for (int i = 0; i < sim.count(); ++i) {
+  for (int i = 0; i < static_cast<int>(x.size() / 2); ++i) {
     const double ax = a[2 * static_cast<std::size_t>(i)],
                  ay = a[2 * static_cast<std::size_t>(i) + 1];
     const double xi = x[2 * static_cast<std::size_t>(i)],
