@@ -34,9 +34,15 @@ double equivalent_radius(const Scene& s) {
     return s.radius;
   if (s.shape == "cylinder")
     return 0.5 * s.size[1];
+  // a rectangle or box with rounded corners: the shrunk box grown by a disk or ball of radius r
+  const double r = s.corner_radius;
+  const double a = s.size[0] - 2.0 * r, b = s.size[1] - 2.0 * r;
   if (s.dimension == 2)
-    return std::sqrt(s.size[0] * s.size[1] / pi);
-  return std::cbrt(3.0 * s.size[0] * s.size[1] * s.size[2] / (4.0 * pi));
+    return std::sqrt((a * b + 2.0 * r * (a + b) + pi * r * r) / pi);
+  const double c = s.size[2] - 2.0 * r;
+  const double volume = a * b * c + 2.0 * r * (a * b + b * c + c * a) + pi * r * r * (a + b + c) +
+                        4.0 / 3.0 * pi * r * r * r;
+  return std::cbrt(3.0 * volume / (4.0 * pi));
 }
 
 std::vector<double> distances(const HostField& x, const Vec3& centre) {

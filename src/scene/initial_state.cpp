@@ -28,10 +28,16 @@ bool inside(const Scene& s, const Vec3& p) {
       return cap * cap + y * y + z * z < 0.25 * s.size[1] * s.size[1];
     return y * y + z * z < radius * radius;
   }
-  for (int d = 0; d < s.dimension; ++d)
-    if (std::fabs(p[d] - s.center[d]) >= 0.5 * s.size[d] - 1e-9 * s.dx)
+  // a rectangle or box, its corners rounded: within corner_radius of the box shrunk by it
+  double outside2 = 0.0;
+  for (int d = 0; d < s.dimension; ++d) {
+    const double u = std::fabs(p[d] - s.center[d]);
+    if (u >= 0.5 * s.size[d] - 1e-9 * s.dx)
       return false;
-  return true;
+    const double beyond = u - (0.5 * s.size[d] - s.corner_radius);
+    outside2 += beyond > 0.0 ? beyond * beyond : 0.0;
+  }
+  return s.corner_radius == 0.0 || outside2 < s.corner_radius * s.corner_radius;
 }
 
 // Eqs. 22-23 of the paper, with x, y measured from the drop's centre.

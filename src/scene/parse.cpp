@@ -405,6 +405,7 @@ void read_case_and_geometry(Reader& r, Scene& s) {
   s.radius = r.number_or("geometry.radius", 0.0);
   s.size = r.vector_or("geometry.size", Vec3{});
   s.hole_radius = r.number_or("geometry.hole_radius", 0.0);
+  s.corner_radius = r.number_or("geometry.corner_radius", 0.0);
   s.perturbation = r.number_or("geometry.perturbation", 0.0);
   s.wavelength = r.number_or("geometry.wavelength", 0.0);
   if (s.shape == "cylinder" && r.has("geometry.size") && s.size[1] != s.size[2])
@@ -438,6 +439,12 @@ void read_case_and_geometry(Reader& r, Scene& s) {
     r.fail("geometry.size", "is required for a " + s.shape);
   if (!round && !s.shape.empty() && r.has("geometry.radius"))
     r.fail_pair("geometry.radius", "geometry.shape", "a " + s.shape + " has a size, not a radius");
+  if (r.has("geometry.corner_radius") && (round || s.shape == "cylinder"))
+    r.fail_pair("geometry.corner_radius", "geometry.shape",
+                "rounded corners need a rectangle or a box, not a " + s.shape);
+  else if (s.corner_radius > 0.0 && r.has("geometry.size") &&
+           2.0 * s.corner_radius > *std::min_element(s.size.begin(), s.size.begin() + s.dimension))
+    r.fail_pair("geometry.corner_radius", "geometry.size", "is more than half the smallest side");
   if (r.has("geometry.hole_radius") && !round)
     r.fail_pair("geometry.hole_radius", "geometry.shape", "a hole needs a disk or a sphere");
   if (round && s.hole_radius >= s.radius && s.radius > 0.0)

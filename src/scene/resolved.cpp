@@ -39,6 +39,7 @@ ResolvedKeys state_keys(const Scene& s) {
       {"geometry.radius", exact(s.radius)},
       {"geometry.size", exact(s.size, dim)},
       {"geometry.hole_radius", exact(s.hole_radius)},
+      {"geometry.corner_radius", exact(s.corner_radius)},
       {"geometry.perturbation", exact(s.perturbation)},
       {"geometry.wavelength", exact(s.wavelength)},
       {"domain.min", exact(s.domain_min, dim)},

@@ -81,7 +81,8 @@ struct Scene {
   double radius = 0.0;
   Vec3 size{};
   double hole_radius = 0.0;
-  double perturbation = 0.0; // a cylinder's radius R (1 + perturbation cos(2 pi x / wavelength))
+  double corner_radius = 0.0; // a rectangle's corners, a box's edges and corners, rounded
+  double perturbation = 0.0;  // a cylinder's radius R (1 + perturbation cos(2 pi x / wavelength))
   double wavelength = 0.0;
 
   // [domain]

@@ -111,6 +111,12 @@ std::vector<KeySpec> make_keys() {
       bounded(key("geometry.size", T::vector, "m", "required for rectangle and box",
                   "Side lengths of a rectangle or box."),
               above(0.0)),
+      bounded(key("geometry.corner_radius", T::number, "m", "0",
+                  "Radius that rounds a rectangle's corners, a box's edges and corners (the "
+                  "rectangle or box shrunk by it, grown by a disk or ball of it): a start whose "
+                  "curvature is bounded by 1 / corner_radius at every resolution, where a sharp "
+                  "corner's grows as 1 / dx. At most half the smallest side."),
+              at_least(0.0)),
       bounded(key("geometry.hole_radius", T::number, "m", "0",
                   "Radius of an empty hole about the centre (an interior void)."),
               at_least(0.0)),

@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -383,6 +384,50 @@ TEST(Scene, ConcentricLatticeFitsTheBody) {
                      "a sphere, not a rectangle"),
             std::string::npos)
       << box;
+}
+
+// geometry.corner_radius rounds a rectangle's corners and a box's edges and corners: the filled
+// lattice holds the rounded body's area (volume) to its cells, every particle lies within the
+// radius of the shrunk box, the Laplace reference takes the rounded body's equivalent radius, and
+// the key is refused on a round body and beyond half the smallest side.
+TEST(Scene, CornerRadiusRoundsTheBox) {
+  const double L = 1e-3, r = 2e-4, a = L - 2.0 * r;
+  const auto square = make_initial_state(
+      scene_from_text("rounded_square", "[geometry]\nshape = \"rectangle\"\nsize = [1e-3, 1e-3]\n"
+                                        "dx = 1e-5\ncorner_radius = 2e-4\n[run]\nt_end = 0.01\n"));
+  const double area = a * a + 4.0 * r * a + pi * r * r;
+  EXPECT_NEAR(square.count * 1e-10, area, 2e-3 * area);
+  double worst = 0.0;
+  for (int i = 0; i < square.count; ++i) {
+    const double u = std::max(0.0, std::fabs(square.x[2 * i]) - 0.5 * a);
+    const double v = std::max(0.0, std::fabs(square.x[2 * i + 1]) - 0.5 * a);
+    worst = std::max(worst, std::hypot(u, v));
+  }
+  EXPECT_LT(worst, r);
+  EXPECT_GT(worst, r - 1e-5); // the rounded corner is filled to its edge
+  const Scene sq = scene_from_text("rounded_square_ref",
+                                   "[geometry]\nshape = \"rectangle\"\nsize = [1e-3, 1e-3]\n"
+                                   "dx = 1e-5\ncorner_radius = 2e-4\n[run]\nt_end = 0.01\n");
+  EXPECT_NEAR(equivalent_radius(sq), std::sqrt(area / pi), 1e-15);
+
+  const auto box = make_initial_state(scene_from_text(
+      "rounded_box", "[case]\ndimension = 3\n[geometry]\nshape = \"box\"\n"
+                     "size = [1e-3, 1e-3, 1e-3]\ndx = 2.5e-5\ncorner_radius = 3e-4\n[run]\n"
+                     "t_end = 0.01\n"));
+  const double c = L - 6e-4, R3 = 3e-4;
+  const double volume =
+      c * c * c + 6.0 * R3 * c * c + 3.0 * pi * R3 * R3 * c + 4.0 / 3.0 * pi * R3 * R3 * R3;
+  EXPECT_NEAR(box.count * std::pow(2.5e-5, 3), volume, 5e-3 * volume);
+
+  const std::string rect = "[geometry]\nshape = \"rectangle\"\nsize = [1e-3, 4e-4]\n"
+                           "dx = 1e-5\n[run]\nt_end = 0.01\n";
+  expect_refused("corner_too_big", rect, {"geometry.corner_radius=2.1e-4"},
+                 "geometry.corner_radius and geometry.size: is more than half the smallest side");
+  expect_refused("corner_disk", disk, {"geometry.corner_radius=1e-4"},
+                 "geometry.corner_radius and geometry.shape: rounded corners need a rectangle or "
+                 "a box, not a disk");
+  expect_refused("corner_negative", rect, {"geometry.corner_radius=-1e-4"},
+                 "geometry.corner_radius");
 }
 
 // geometry.initial_pressure = "laplace" is refused where there is no single Laplace pressure or
