@@ -7,6 +7,7 @@
 // a Laplacian of the density that damps the acoustic noise of weakly compressible SPH. Its pair
 // terms are antisymmetric, so it moves mass between particles and creates none.
 #include "kernels/cell_grid.hpp"
+#include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::continuity {
@@ -28,7 +29,7 @@ void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
         for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
           const double volume_j = volume(j);
           const Vec<Dim> grad = kernel.gradient(rij, r);
-          divergence += volume_j * dot(vi - load<Dim>(v, j), grad);
+          divergence += pair_terms::divergence(volume_j, vi - load<Dim>(v, j), grad);
           if constexpr (Diffusion) {
             // psi_ij . grad W_ij with r_j - r_i = -r_ij
             laplacian -= volume_j * 2.0 * (rho(j) - rho_i) * dot(rij, grad) / (r * r);

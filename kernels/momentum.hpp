@@ -6,6 +6,7 @@
 // (= eta for one liquid), v_ij = v_i - v_j. Each pair term is antisymmetric in i and j, so the
 // internal forces sum to zero.
 #include "kernels/cell_grid.hpp"
+#include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::momentum {
@@ -39,13 +40,9 @@ void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
           const double volume_j = volume(j);
           const double volumes = volume_i * volume_i + volume_j * volume_j;
           const double dwdr = kernel.derivative(r);
-          const double p_ij = (rho_j * p_i + rho_i * p(j)) / (rho_i + rho_j);
-          const double scale = -volumes * p_ij * dwdr / r; // times r_ij: -p~ grad W_ij
-          force += scale * rij;
-          if constexpr (Viscous) {
-            const Vec<Dim> vij = vi - load<Dim>(v, j);
-            force += (volumes * eta_ij * dwdr / r) * vij;
-          }
+          force += pair_terms::pressure(volumes, rho_i, rho_j, p_i, p(j), dwdr, r) * rij;
+          if constexpr (Viscous)
+            force += pair_terms::viscous(volumes, eta_ij, dwdr, r) * (vi - load<Dim>(v, j));
         });
         store<Dim>(a, i, (1.0 / m(i)) * force + gravity);
       });

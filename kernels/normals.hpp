@@ -3,13 +3,13 @@
 // colour gradient, pointing INTO the liquid; the outward unit normal is nhat_i = -n_i / |n_i|.
 // The filter of eq. 13 keeps n_i where |n_i| > epsilon (0.01 / dx in the paper) and sets both
 // n_i and nhat_i to zero elsewhere: a zero nhat means "no reliable normal".
+#include "kernels/band_table.hpp"
 #include "kernels/cell_grid.hpp"
 #include "kernels/matrix.hpp"
+#include "kernels/normals_table.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::normals {
-
-enum class Scheme { color_gradient, color_gradient_corrected, russell, ordoubadi, cover_vector };
 
 template <int Dim>
 struct Inputs {
@@ -104,14 +104,9 @@ struct NormalsFunctor {
 template <Scheme S, int Dim, class Shape>
 void interface_normals(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
                        const Inputs<Dim>& in, double epsilon, const Outputs<Dim>& out, int n) {
-  const char* labels[] = {"tensio::normals::color_gradient",
-                          "tensio::normals::color_gradient_corrected", "tensio::normals::russell",
-                          "tensio::normals::ordoubadi", "tensio::normals::cover_vector"};
-  Kokkos::parallel_for(labels[static_cast<int>(S)], each_particle(n),
+  Kokkos::parallel_for(schemes[static_cast<int>(S)].label, each_particle(n),
                        NormalsFunctor<S, Dim, Shape>{grid, kernel, in, out, epsilon});
 }
-
-enum class Band { transition, surface, filter };
 
 // The particles that carry curvature and force (the paper's transition band):
 //   transition: a kept normal, and a surface particle within r_c (itself included), so that

@@ -21,11 +21,10 @@
 // set so that a flat surface pulls as hard as a pressure sigma per unit length pushes through the
 // bulk (core/delta_normalisation.hpp).
 #include "kernels/cell_grid.hpp"
+#include "kernels/delta_table.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::surface_force {
-
-enum class Delta { gradient, inverse_dx, kernel };
 
 template <Delta D, int Dim, class Shape>
 struct DeltaFunctor {

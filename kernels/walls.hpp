@@ -11,6 +11,7 @@
 // wall particles as neighbours in the continuity equation (with v_w, see continuity()), the
 // momentum equation (with p_w, rho_w and the no-slip v_w), the colour and the detection.
 #include "kernels/cell_grid.hpp"
+#include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::walls {
@@ -88,16 +89,17 @@ void continuity(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kern
       "tensio::walls::continuity", each_particle(n), KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> vi = load<Dim>(v, i);
         double sum = 0.0;
-        for_each_neighbor(
-            wgrid, wx, -1, load<Dim>(x, i), [&](const int k, const Vec<Dim>& rij, const double r) {
-              sum += mass / wrho(k) * dot(vi - load<Dim>(wv, k), kernel.gradient(rij, r));
-            });
+        for_each_neighbor(wgrid, wx, -1, load<Dim>(x, i),
+                          [&](const int k, const Vec<Dim>& rij, const double r) {
+                            sum += pair_terms::divergence(mass / wrho(k), vi - load<Dim>(wv, k),
+                                                          kernel.gradient(rij, r));
+                          });
         drho(i) += rho(i) * sum;
       });
 }
 
-// The wall particles' pressure and no-slip viscous terms of the momentum equation (the same
-// pair terms as momentum.hpp, with the wall's p_w, rho_w and v_w), added to a.
+// The wall particles' pressure and no-slip viscous terms of the momentum equation (the pair
+// terms of kernels/pair_terms.hpp, with the wall's p_w, rho_w and v_w), added to a.
 template <int Dim, class Shape>
 void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel, double eta,
               const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
@@ -115,16 +117,15 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
         const double rho_i = rho(i), p_i = p(i);
         const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
-        for_each_neighbor(wgrid, wx, -1, load<Dim>(x, i),
-                          [&](const int k, const Vec<Dim>& rij, const double r) {
-                            const double rho_k = wrho(k);
-                            const double volume_k = mass / rho_k;
-                            const double volumes = volume_i * volume_i + volume_k * volume_k;
-                            const double dwdr = kernel.derivative(r);
-                            const double p_ik = (rho_k * p_i + rho_i * wp(k)) / (rho_i + rho_k);
-                            force += (-volumes * p_ik * dwdr / r) * rij;
-                            force += (volumes * eta * dwdr / r) * (vi - load<Dim>(wv, k));
-                          });
+        for_each_neighbor(
+            wgrid, wx, -1, load<Dim>(x, i), [&](const int k, const Vec<Dim>& rij, const double r) {
+              const double rho_k = wrho(k);
+              const double volume_k = mass / rho_k;
+              const double volumes = volume_i * volume_i + volume_k * volume_k;
+              const double dwdr = kernel.derivative(r);
+              force += pair_terms::pressure(volumes, rho_i, rho_k, p_i, wp(k), dwdr, r) * rij;
+              force += pair_terms::viscous(volumes, eta, dwdr, r) * (vi - load<Dim>(wv, k));
+            });
         for (int d = 0; d < Dim; ++d)
           a(i, d) += force[d] / m(i);
       });

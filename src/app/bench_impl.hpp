@@ -80,23 +80,17 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
                           cover, n);
     });
   };
-  using DM = DetectionMethod;
-  // kernel summation needs the colour: its cost includes that neighbour pass
+  // kernel summation and the combined scheme need the colour: their costs include that pass
   const double colour_seconds = time(
       [&] { colour::smoothed_colour(sim.grid(), kernel, p.x, p.scalar("volume"), colour, n); });
-  const double summation =
-      colour_seconds + detect(DM::kernel_summation, DM::none, "surface_kernel_summation");
-  return {{"dimension", Dim},
-          {"particles", n},
-          {"repetitions", steps},
-          {"seconds",
-           {{"kernel_summation", summation},
-            {"cover_vector", detect(DM::cover_vector, DM::none, "surface_cover_vector")},
-            {"disk_sectors", detect(DM::disk_sectors, DM::none, "surface_disk_sectors")},
-            {"combined_cover_vector", colour_seconds + detect(DM::combined, DM::cover_vector,
-                                                              "surface_combined_cover_vector")},
-            {"combined_disk_sectors", colour_seconds + detect(DM::combined, DM::disk_sectors,
-                                                              "surface_combined_disk_sectors")}}}};
+  nlohmann::json seconds;
+  for (const auto& d : detection::analysed) {
+    const bool uses_colour =
+        d.method == DetectionMethod::kernel_summation || d.method == DetectionMethod::combined;
+    seconds[d.name] = (uses_colour ? colour_seconds : 0.0) +
+                      detect(d.method, d.combined_with, (std::string("surface_") + d.name).c_str());
+  }
+  return {{"dimension", Dim}, {"particles", n}, {"repetitions", steps}, {"seconds", seconds}};
 }
 
 } // namespace tensio

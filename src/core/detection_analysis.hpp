@@ -29,13 +29,13 @@ void analyse_detection(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
     detect_surface<Dim>(method, m, grid, p.x, walls, colour, candidate,
                         p.index(std::string("surface_") + name), cover, n);
   };
-  using DM = DetectionMethod;
-  detect(DM::kernel_summation, DM::none, "kernel_summation");
-  detect(DM::disk_sectors, DM::none, "disk_sectors");
-  detect(DM::combined, DM::disk_sectors, "combined_disk_sectors");
-  detect(DM::combined, DM::cover_vector, "combined_cover_vector");
-  // last, so that cover holds b_i of every particle for the cover-vector normals
-  detect(DM::cover_vector, DM::none, "cover_vector");
+  // the cover vector last, so that cover holds b_i of every particle for its normals
+  for (const auto& d : detection::analysed)
+    if (d.method != DetectionMethod::cover_vector)
+      detect(d.method, d.combined_with, d.name);
+  for (const auto& d : detection::analysed)
+    if (d.method == DetectionMethod::cover_vector)
+      detect(d.method, d.combined_with, d.name);
 }
 
 } // namespace tensio

@@ -24,13 +24,9 @@ int analyse_interface(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, 
   const int fallbacks =
       correction::inverse_correction_matrix(grid, kernel, p.x, volume, inverse, model.min_det, n);
   using S = normals::Scheme;
-  const std::pair<S, const char*> schemes[] = {
-      {S::color_gradient, "color_gradient"},
-      {S::color_gradient_corrected, "color_gradient_corrected"},
-      {S::russell, "russell"},
-      {S::ordoubadi, "ordoubadi"},
-      {S::cover_vector, "cover_vector"}};
-  for (const auto& [scheme, name] : schemes) {
+  for (const auto& entry : normals::schemes) {
+    const S scheme = entry.scheme;
+    const char* name = entry.name;
     const normals::Inputs<Dim> in{p.x,
                                   volume,
                                   colour,

@@ -6,17 +6,17 @@
 #include "kernels/correction_matrix.hpp"
 #include "kernels/curvature.hpp"
 #include "kernels/detection.hpp"
+#include "kernels/detection_table.hpp"
 #include "kernels/normals.hpp"
 #include "kernels/surface_force.hpp"
 #include "scene/scene.hpp"
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 namespace tensio {
-
-enum class DetectionMethod { kernel_summation, cover_vector, disk_sectors, combined, none };
 
 struct InterfaceModel {
   DetectionMethod detection = DetectionMethod::none;
@@ -40,56 +40,34 @@ struct InterfaceModel {
   double min_det = 1e-3;
 };
 
+// The enum of a scene's choice, from its table (kernels/*_table.hpp); the scene reader has
+// already refused any name the table does not hold.
+template <class Entry, std::size_t N, class Member>
+auto choice(const Entry (&table)[N], Member member, const std::string& name, const char* what) {
+  for (const Entry& e : table)
+    if (name == e.name)
+      return e.*member;
+  throw std::logic_error(std::string("unknown ") + what + " " + name);
+}
+
 inline DetectionMethod detection_method(const std::string& name) {
-  if (name == "kernel_summation")
-    return DetectionMethod::kernel_summation;
-  if (name == "cover_vector")
-    return DetectionMethod::cover_vector;
-  if (name == "disk_sectors")
-    return DetectionMethod::disk_sectors;
-  if (name == "combined")
-    return DetectionMethod::combined;
-  return DetectionMethod::none;
+  return choice(detection::methods, &detection::MethodEntry::method, name, "detection");
 }
 
 inline normals::Scheme normal_scheme(const std::string& name) {
-  using S = normals::Scheme;
-  if (name == "color_gradient")
-    return S::color_gradient;
-  if (name == "color_gradient_corrected")
-    return S::color_gradient_corrected;
-  if (name == "russell")
-    return S::russell;
-  if (name == "ordoubadi")
-    return S::ordoubadi;
-  if (name == "cover_vector")
-    return S::cover_vector;
-  throw std::logic_error("unknown normal scheme " + name);
+  return choice(normals::schemes, &normals::SchemeEntry::scheme, name, "normal scheme");
 }
 
 inline curvature::Formula curvature_formula(const std::string& name) {
-  for (const auto& f : curvature::formulas)
-    if (name == f.name)
-      return f.formula;
-  throw std::logic_error("unknown curvature formula " + name);
+  return choice(curvature::formulas, &curvature::FormulaName::formula, name, "curvature formula");
 }
 
 inline surface_force::Delta delta_option(const std::string& name) {
-  if (name == "gradient")
-    return surface_force::Delta::gradient;
-  if (name == "inverse_dx")
-    return surface_force::Delta::inverse_dx;
-  if (name == "kernel")
-    return surface_force::Delta::kernel;
-  throw std::logic_error("unknown surface delta " + name);
+  return choice(surface_force::deltas, &surface_force::DeltaEntry::delta, name, "surface delta");
 }
 
 inline normals::Band band_rule(const std::string& name) {
-  if (name == "transition")
-    return normals::Band::transition;
-  if (name == "surface")
-    return normals::Band::surface;
-  return normals::Band::filter;
+  return choice(normals::bands, &normals::BandEntry::band, name, "band");
 }
 
 // The detection parameters of a scene (used by every run, and by the static-disk analysis).

@@ -1,6 +1,9 @@
 #include "core/plan.hpp"
 
 #include "kernels/curvature_table.hpp"
+#include "kernels/delta_table.hpp"
+#include "kernels/detection_table.hpp"
+#include "kernels/normals_table.hpp"
 
 #include <algorithm>
 #include <sstream>
@@ -44,9 +47,8 @@ std::vector<FieldSpec> detection_analysis_fields() {
                               {"colour", K::scalar},
                               {"cover", K::vector},
                               {"candidate", K::index, false}};
-  for (const char* d : {"kernel_summation", "cover_vector", "disk_sectors", "combined_cover_vector",
-                        "combined_disk_sectors"})
-    f.push_back({std::string("surface_") + d, K::index});
+  for (const auto& d : detection::analysed)
+    f.push_back({std::string("surface_") + d.name, K::index});
   return f;
 }
 
@@ -54,10 +56,9 @@ std::vector<FieldSpec> interface_analysis_fields() {
   using K = FieldKind;
   std::vector<FieldSpec> f = detection_analysis_fields();
   f.push_back({"correction", K::matrix, false});
-  for (const char* n :
-       {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}) {
-    f.push_back({std::string("normal_") + n, K::vector});
-    f.push_back({std::string("nhat_") + n, K::vector});
+  for (const auto& s : normals::schemes) {
+    f.push_back({std::string("normal_") + s.name, K::vector});
+    f.push_back({std::string("nhat_") + s.name, K::vector});
   }
   f.push_back({"nhat_prescribed", K::vector});
   f.push_back({"band_all", K::index, false});
@@ -66,8 +67,8 @@ std::vector<FieldSpec> interface_analysis_fields() {
     f.push_back({std::string("curvature_prescribed_") + c.name, K::scalar});
     f.push_back({std::string("curvature_") + c.name, K::scalar});
   }
-  for (const char* d : {"gradient", "inverse_dx", "kernel"})
-    f.push_back({std::string("delta_") + d, K::scalar});
+  for (const auto& d : surface_force::deltas)
+    f.push_back({std::string("delta_") + d.name, K::scalar});
   return f;
 }
 

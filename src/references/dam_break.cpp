@@ -1,6 +1,7 @@
 #include "references/dam_break.hpp"
 
 #include "kernels/constants.hpp"
+#include "kernels/detection_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -117,8 +118,8 @@ nlohmann::json DamBreak::summary(const std::vector<Observation>&, const HostFiel
       deep_particles(x, find_field(*fields, "wall_x"), scene_.support_radius, scene_.dx);
   const long deep_count = std::count(deep.begin(), deep.end(), true);
   nlohmann::json detection;
-  for (const char* method : {"kernel_summation", "cover_vector", "disk_sectors",
-                             "combined_cover_vector", "combined_disk_sectors"}) {
+  for (const auto& variant : detection::analysed) {
+    const char* method = variant.name;
     const auto& flags = find_field(*fields, std::string("surface_") + method)->integer;
     long false_positives = 0;
     for (std::size_t i = 0; i < flags.size(); ++i)

@@ -6,6 +6,8 @@
 
 #include "kernels/constants.hpp"
 #include "kernels/curvature_table.hpp"
+#include "kernels/detection_table.hpp"
+#include "kernels/normals_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -56,14 +58,14 @@ nlohmann::json StaticDisk::summary(const std::vector<Observation>&, const HostFi
   const int n = static_cast<int>(rad.r.size());
   const double R = scene_.radius;
   nlohmann::json detection, normal_metrics, prescribed, computed;
-  for (const char* method : {"kernel_summation", "cover_vector", "disk_sectors",
-                             "combined_cover_vector", "combined_disk_sectors"}) {
+  for (const auto& variant : detection::analysed) {
+    const char* method = variant.name;
     const auto& flags = find_field(fields, std::string("surface_") + method)->integer;
     detection[method]["surface_count"] = std::count(flags.begin(), flags.end(), 1);
   }
   const auto& surface = find_field(fields, "surface_kernel_summation")->integer;
-  for (const char* scheme :
-       {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}) {
+  for (const auto& entry : normals::schemes) {
+    const char* scheme = entry.name;
     const auto& nhat = find_field(fields, std::string("nhat_") + scheme)->real;
     const auto& on = std::string(scheme) == "cover_vector"
                          ? find_field(fields, "surface_cover_vector")->integer

@@ -2,6 +2,7 @@
 
 #include "kernels/kernel_table.hpp"
 
+#include "scene/methods_table.hpp"
 #include "scene/schema.hpp"
 
 // CUDA's and HIP's headers define __noinline__ as a macro, which breaks toml++'s
@@ -667,30 +668,11 @@ void read_motion_and_run(Reader& r, Scene& s) {
   }
 }
 
-// The paper's Table 1 (methods.md, step 5): A = corrected normals + Sirotkin curvature +
-// gradient delta (lambda 3) on the transition band; B = the same on surface particles only with
-// lambda / dx (the paper's lambda 6.5); C = cover-vector normals + Morris curvature on surface
-// particles only with lambda / dx, for which the paper gives no lambda: 1, Ehigiamusoe's 1/dx,
-// the value that integrates to one across the single layer. css = A's detection, normals and
-// gradient delta with the momentum-conserving surface stress instead of the CSF body force (no
-// curvature), carried by the surface particles only (on A's transition band the stress's
-// tangential variations at the concentric lattice's seams grow until the static drop stops, at
-// R/dx = 34), its lambda normalised on a flat surface.
+// A preset's ingredients (src/scene/methods_table.hpp); custom and none keep the scene's.
 void apply_preset(SurfaceTension& t) {
-  if (t.method == "A") {
-    t = {t.method,   "kernel_summation", "color_gradient_corrected",
-         "sirotkin", "gradient",         "transition",
-         3.0};
-  } else if (t.method == "B") {
-    t = {t.method,   "kernel_summation", "color_gradient_corrected",
-         "sirotkin", "inverse_dx",       "surface",
-         6.5};
-  } else if (t.method == "C") {
-    t = {t.method, "cover_vector", "cover_vector", "morris", "inverse_dx", "surface", 1.0};
-  } else if (t.method == "css") {
-    t = {t.method, "kernel_summation", "color_gradient_corrected", "", "gradient", "surface", 1.0,
-         "css"};
-  }
+  for (const Preset& p : presets)
+    if (t.method == p.name)
+      t = {t.method, p.detection, p.normals, p.curvature, p.delta, p.band, p.coefficient, p.force};
 }
 
 void read_shifting(Reader& r, Scene& s) {

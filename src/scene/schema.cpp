@@ -1,8 +1,13 @@
 #include "scene/schema.hpp"
 
+#include "kernels/band_table.hpp"
 #include "kernels/curvature_table.hpp"
+#include "kernels/delta_table.hpp"
+#include "kernels/detection_table.hpp"
 #include "kernels/kernel_table.hpp"
+#include "kernels/normals_table.hpp"
 
+#include "scene/methods_table.hpp"
 #include "scene/scene.hpp"
 
 #include <algorithm>
@@ -31,20 +36,46 @@ KeySpec key(std::string path, ValueType type, std::string unit, std::string def,
   return k;
 }
 
-// the choices of kernel.name: kernels/kernel_table.hpp
-std::vector<std::string> kernel_names() {
+// The choices of a key from its table (kernels/*_table.hpp): the names, and the key's text
+// followed by each name with its description.
+template <class Entry, std::size_t N>
+std::vector<std::string> names_of(const Entry (&table)[N]) {
   std::vector<std::string> names;
-  for (const auto& k : smoothing::kernel_table)
-    names.emplace_back(k.name);
+  for (const Entry& e : table)
+    names.emplace_back(e.name);
+  return names;
+}
+template <class Entry, std::size_t N>
+std::string described(const std::string& lead, const Entry (&table)[N]) {
+  std::string text = lead + ":";
+  for (std::size_t i = 0; i < N; ++i)
+    text += std::string(i ? ", " : " ") + "`" + table[i].name + "` (" + table[i].description + ")";
+  return text + ".";
+}
+
+// surface_tension.method: none, the presets of src/scene/methods_table.hpp, custom
+std::vector<std::string> method_names() {
+  std::vector<std::string> names = names_of(presets);
+  names.insert(names.begin(), "none");
+  names.emplace_back("custom");
   return names;
 }
 
-// the choices of surface_tension.curvature: kernels/curvature_table.hpp
-std::vector<std::string> curvature_names() {
-  std::vector<std::string> names;
-  for (const auto& f : curvature::formulas)
-    names.emplace_back(f.name);
-  return names;
+// The presets' detections, grouped: "A, B, css: kernel_summation; C: cover_vector".
+std::string preset_detections() {
+  std::vector<std::pair<std::string, std::string>> groups; // detection, presets
+  for (const Preset& p : presets) {
+    auto it = std::find_if(groups.begin(), groups.end(),
+                           [&](const auto& g) { return g.first == p.detection; });
+    if (it == groups.end())
+      groups.emplace_back(p.detection, p.name);
+    else
+      it->second += std::string(", ") + p.name;
+  }
+  std::string text;
+  for (const auto& [detection, names] : groups)
+    text += (text.empty() ? "" : "; ") + names + ": " + detection;
+  return text;
 }
 
 KeySpec with_choices(KeySpec k, std::vector<std::string> choices) {
@@ -158,7 +189,7 @@ std::vector<KeySpec> make_keys() {
               above(0.0)),
 
       with_choices(key("kernel.name", T::string, "", "\"spiky3\"", "Smoothing kernel."),
-                   kernel_names()),
+                   names_of(smoothing::kernel_table)),
       bounded(key("kernel.support_over_dx", T::number, "", "3",
                   "Support radius over spacing, r_c/dx; h = r_c / (kernel's support in h)."),
               above(0.0), at_most(max_support_over_dx)),
@@ -231,27 +262,23 @@ std::vector<KeySpec> make_keys() {
       key("output.snapshots", T::boolean, "", "true", "Write HDF5 snapshots and the XDMF index."),
 
       with_choices(key("surface_tension.method", T::string, "", "\"none\"",
-                       "Interface model: the paper's Table 1 presets `A`, `B`, `C`; `css`, A's "
-                       "detection, normals and gradient delta on the surface particles with "
-                       "the momentum-conserving surface stress (no curvature stage, lambda "
-                       "normalised); or `custom` with the ingredients below; `none`: no "
-                       "surface-tension stages."),
-                   {"none", "A", "B", "C", "css", "custom"}),
-      with_choices(key("surface_tension.detection", T::string, "",
-                       "A, B, css: kernel_summation; C: cover_vector",
-                       "Surface-particle detection (`combined`: kernel summation picks "
-                       "candidates for detection.combined_with)."),
-                   {"kernel_summation", "cover_vector", "disk_sectors", "combined", "none"}),
-      with_choices(
-          key("surface_tension.normals", T::string, "", "set by the preset",
-              "Normal scheme (custom only)."),
-          {"color_gradient", "color_gradient_corrected", "russell", "ordoubadi", "cover_vector"}),
+                       described("Interface model: the paper's Table 1 presets `A`, `B`, `C`, "
+                                 "and `css`, or `custom` with the ingredients below, or `none`, "
+                                 "no surface-tension stages. The presets",
+                                 presets)),
+                   method_names()),
+      with_choices(key("surface_tension.detection", T::string, "", preset_detections(),
+                       described("Surface-particle detection", detection::methods)),
+                   names_of(detection::methods)),
+      with_choices(key("surface_tension.normals", T::string, "", "set by the preset",
+                       described("Normal scheme (custom only)", normals::schemes)),
+                   names_of(normals::schemes)),
       with_choices(key("surface_tension.curvature", T::string, "", "set by the preset",
                        "Curvature formula (custom only): the paper's `morris`, `sirotkin` and "
                        "`adami`, or `sirotkin_band`, eq. 18 with the correction matrix of the "
                        "band's own neighbours (exact for a linear normal over the set it sums; "
                        "eq. 18 reads about 25 % low on the band's innermost layer)."),
-                   curvature_names()),
+                   names_of(curvature::formulas)),
       with_choices(key("surface_tension.curvature_at", T::string, "", "\"particle\"",
                        "Where the band's curvature is taken: `particle` (the level set through "
                        "each particle, the paper's), or `interface`: moved along the normal to the "
@@ -259,13 +286,12 @@ std::vector<KeySpec> make_keys() {
                        "the outermost particles + dx / 2 (needs a surface set)."),
                    {"particle", "interface"}),
       with_choices(key("surface_tension.delta", T::string, "", "set by the preset",
-                       "Surface delta (custom only)."),
-                   {"gradient", "inverse_dx", "kernel"}),
-      with_choices(key("surface_tension.band", T::string, "", "set by the preset",
-                       "Particles that carry curvature and force (custom only): `transition` (a "
-                       "normal and a surface particle within r_c), `surface` (surface particles "
-                       "only), `filter` (every particle with |n| > epsilon)."),
-                   {"transition", "surface", "filter"}),
+                       described("Surface delta (custom only)", surface_force::deltas)),
+                   names_of(surface_force::deltas)),
+      with_choices(
+          key("surface_tension.band", T::string, "", "set by the preset",
+              described("Particles that carry curvature and force (custom only)", normals::bands)),
+          names_of(normals::bands)),
       with_choices(key("surface_tension.force", T::string, "", "A, B, C, custom: csf; css: css",
                        "The surface force (custom only): `csf`, the paper's body force -sigma "
                        "kappa nhat delta on the band; `css`, the continuum surface stress tau = "

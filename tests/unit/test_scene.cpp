@@ -8,6 +8,7 @@
 #include "references/laplace.hpp"
 #include "references/rayleigh_plateau.hpp"
 #include "scene/initial_state.hpp"
+#include "scene/methods_table.hpp"
 #include "scene/resolved.hpp"
 #include "scene/schema.hpp"
 #include "scene_fixture.hpp"
@@ -384,6 +385,46 @@ TEST(Scene, ConcentricLatticeFitsTheBody) {
                      "a sphere, not a rectangle"),
             std::string::npos)
       << box;
+}
+
+// Each preset of src/scene/methods_table.hpp names choices its keys accept, the scene reader
+// gives a scene that names it exactly those ingredients, and the schema lists it among the
+// methods with its description.
+TEST(Scene, PresetsNameTheChoicesOfTheirKeys) {
+  const auto accepts = [](const char* path, const std::string& value) {
+    const auto& c = find_key(path)->choices;
+    return std::find(c.begin(), c.end(), value) != c.end();
+  };
+  for (const Preset& p : presets) {
+    SCOPED_TRACE(p.name);
+    EXPECT_TRUE(accepts("surface_tension.method", p.name));
+    EXPECT_NE(find_key("surface_tension.method")->doc.find(p.description), std::string::npos);
+    EXPECT_TRUE(accepts("surface_tension.detection", p.detection));
+    EXPECT_TRUE(accepts("surface_tension.normals", p.normals));
+    EXPECT_TRUE(accepts("surface_tension.delta", p.delta));
+    EXPECT_TRUE(accepts("surface_tension.band", p.band));
+    EXPECT_TRUE(accepts("surface_tension.force", p.force));
+    EXPECT_EQ(std::string(p.curvature).empty(), std::string(p.force) == "css");
+    if (*p.curvature) {
+      EXPECT_TRUE(accepts("surface_tension.curvature", p.curvature));
+    }
+    const SurfaceTension t =
+        scene_from_text(std::string("preset_") + p.name,
+                        disk + "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"" + p.name +
+                            "\"\n")
+            .surface_tension;
+    EXPECT_EQ(t.detection, p.detection);
+    EXPECT_EQ(t.normals, p.normals);
+    EXPECT_EQ(t.curvature, p.curvature);
+    EXPECT_EQ(t.delta, p.delta);
+    EXPECT_EQ(t.band, p.band);
+    EXPECT_EQ(t.force, p.force);
+    if (!t.normalise_delta) {
+      EXPECT_EQ(t.coefficient, p.coefficient);
+    }
+  }
+  EXPECT_EQ(find_key("surface_tension.detection")->default_text,
+            "A, B, css: kernel_summation; C: cover_vector");
 }
 
 // geometry.corner_radius rounds a rectangle's corners and a box's edges and corners: the filled

@@ -1,0 +1,33 @@
+#pragma once
+// The pair terms of the momentum and continuity equations (methods.md, "Fluid model"; the paper's
+// eqs. 1 and 2), shared by the liquid-liquid loops (kernels/momentum.hpp, kernels/continuity.hpp)
+// and the liquid-wall loops (kernels/walls.hpp), where j is a wall particle with its extrapolated
+// p_w, rho_w and velocity. With V = m / rho and r_ij = r_i - r_j:
+//   pressure   -(V_i^2 + V_j^2) p~_ij dW/dr / r,  p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j)
+//   viscous     (V_i^2 + V_j^2) eta dW/dr / r
+// are the factors of r_ij and of v_ij = v_i - v_j in m_i dv_i/dt, each antisymmetric in i and j;
+//   divergence  V_j (v_i - v_j) . grad W_ij
+// is the pair's share of d rho_i / dt / rho_i.
+#include "kernels/vec.hpp"
+
+#include <Kokkos_Core.hpp>
+
+namespace tensio::pair_terms {
+
+KOKKOS_INLINE_FUNCTION double pressure(double volumes, double rho_i, double rho_j, double p_i,
+                                       double p_j, double dwdr, double r) {
+  const double p_ij = (rho_j * p_i + rho_i * p_j) / (rho_i + rho_j);
+  return -volumes * p_ij * dwdr / r;
+}
+
+KOKKOS_INLINE_FUNCTION double viscous(double volumes, double eta, double dwdr, double r) {
+  return volumes * eta * dwdr / r;
+}
+
+template <int Dim>
+KOKKOS_INLINE_FUNCTION double divergence(double volume_j, const Vec<Dim>& v_ij,
+                                         const Vec<Dim>& grad) {
+  return volume_j * dot(v_ij, grad);
+}
+
+} // namespace tensio::pair_terms
