@@ -2,12 +2,17 @@
 add_library(tensio_scene STATIC
   scene/schema.cpp
   scene/parse.cpp
+  scene/reader.cpp
+  scene/read_geometry.cpp
+  scene/read_fluid.cpp
+  scene/read_run.cpp
+  scene/read_surface_tension.cpp
   scene/initial_state.cpp
   scene/resolved.cpp
   core/plan.cpp
   core/budget.cpp
   app/prepare.cpp)
-# kernels/kernel_table.hpp (plain constants) is the scene library's one include from kernels/
+# kernels/*_table.hpp (plain constants, no Kokkos) are the scene library's only includes from kernels/
 target_include_directories(tensio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
 target_link_libraries(tensio_scene PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 tensio_warnings(tensio_scene)

@@ -1,0 +1,129 @@
+// The [initial_velocity], [body_force], [run], [output], [shifting] and [viscosity] sections: the
+// start, the schedule and the integration.
+#include "scene/sections.hpp"
+
+#include <string>
+
+namespace tensio {
+
+void read_motion_and_run(Reader& r, Scene& s) {
+  s.velocity = r.string_or("initial_velocity.type", "rest");
+  s.velocity_value = r.vector_or("initial_velocity.value", Vec3{});
+  s.u0 = r.number_or("initial_velocity.u0", 2.0);
+  s.r0 = r.number_or("initial_velocity.r0", 0.05);
+  if (r.has("initial_velocity.value") && s.velocity != "uniform")
+    r.fail_pair("initial_velocity.value", "initial_velocity.type",
+                "a value is only used by type = \"uniform\"");
+  for (const char* k : {"initial_velocity.u0", "initial_velocity.r0"})
+    if (r.has(k) && s.velocity != "oscillating_drop")
+      r.fail_pair(k, "initial_velocity.type", "only used by type = \"oscillating_drop\"");
+  if (s.velocity == "oscillating_drop" && s.dimension != 2)
+    r.fail_pair("initial_velocity.type", "case.dimension",
+                "the oscillating-drop field of eqs. 22-23 is two-dimensional");
+  s.gravity = r.vector_or("body_force.gravity", Vec3{});
+
+  s.integrate = r.boolean_or("run.integrate", true);
+  if (s.integrate && !r.has("run.t_end"))
+    r.fail("run.t_end", "is required (the end time, in s, > 0)");
+  if (!s.integrate) {
+    for (const char* k :
+         {"run.t_end", "run.output_interval", "run.diagnostics_interval", "run.checkpoint_interval",
+          "run.dt", "run.cfl", "run.max_steps", "run.max_density_ratio", "run.energy_check"})
+      if (r.has(k))
+        r.fail_pair(k, "run.integrate", "has no effect in a scene without time integration");
+  }
+  s.t_end = r.number_or("run.t_end", 0.0);
+  s.output_interval = r.number_or("run.output_interval", s.t_end / 20.0);
+  s.diagnostics_interval = r.number_or("run.diagnostics_interval", s.t_end / 1000.0);
+  s.checkpoint_interval = r.number_or("run.checkpoint_interval", s.output_interval);
+  s.dt = r.number_or("run.dt", 0.0);
+  s.cfl = r.number_or("run.cfl", 0.25);
+  s.max_steps = r.integer_or("run.max_steps", 0);
+  s.max_particles = r.integer_or("run.max_particles", 0);
+  // Every schedule advances (one output at most per step, the next time computed by index), and
+  // no interval asks for more outputs over t_end than a run can sensibly write.
+  const struct {
+    const char* key;
+    double interval;
+    double most;
+  } schedules[] = {{"run.output_interval", s.output_interval, max_snapshots},
+                   {"run.diagnostics_interval", s.diagnostics_interval, max_diagnostics_rows},
+                   {"run.checkpoint_interval", s.checkpoint_interval, max_snapshots}};
+  // (a checkpoint interval left at its default is the output interval, checked already)
+  for (const auto& schedule : schedules)
+    if (s.integrate && s.t_end > 0.0 &&
+        s.t_end / schedule.interval > schedule.most * (1.0 + 1e-9) &&
+        (r.has(schedule.key) || std::string(schedule.key) != "run.checkpoint_interval"))
+      r.fail(schedule.key, "asks for " + format_number(s.t_end / schedule.interval) +
+                               " outputs over run.t_end = " + format_number(s.t_end) +
+                               " s: at most " + format_number(schedule.most) + " (an interval >= " +
+                               format_number(s.t_end / schedule.most) + " s)");
+  s.max_density_ratio = r.number_or("run.max_density_ratio", 1.2);
+  s.energy_check = r.boolean_or("run.energy_check", true);
+  if (r.has("run.dt") && r.has("run.cfl"))
+    r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
+  s.snapshots = r.boolean_or("output.snapshots", true);
+  // every checkpoint writes the diagnostics series so far: rows x checkpoints bounds that output
+  const double rows = s.t_end / s.diagnostics_interval, saves = s.t_end / s.checkpoint_interval;
+  if (s.integrate && s.t_end > 0.0 && rows * saves > max_series_writes * (1.0 + 1e-9))
+    r.fail(r.has("run.checkpoint_interval") ? "run.checkpoint_interval"
+                                            : "run.diagnostics_interval",
+           "with " + format_number(rows) + " diagnostics rows and " + format_number(saves) +
+               " checkpoints over run.t_end, the checkpoints would write up to " +
+               format_number(rows * saves) + " rows (at most " + format_number(max_series_writes) +
+               "): lengthen run.checkpoint_interval or run.diagnostics_interval");
+
+  if (s.reference == "free_fall" && !r.has("body_force.gravity"))
+    r.fail_pair("case.reference", "body_force.gravity", "free fall needs a gravity");
+  if (s.reference == "rayleigh_plateau" && (s.shape != "cylinder" || s.perturbation <= 0.0))
+    r.fail_pair("case.reference", "geometry.perturbation",
+                "the Rayleigh-Plateau reference needs a perturbed cylinder");
+  if (s.reference == "static_disk") {
+    if (s.integrate)
+      r.fail_pair("case.reference", "run.integrate",
+                  "the static disk is geometry only: set run.integrate = false");
+    if (s.shape != "disk" && s.shape != "sphere")
+      r.fail_pair("case.reference", "geometry.shape", "the static disk needs a disk or a sphere");
+  }
+}
+
+void read_shifting(Reader& r, Scene& s) {
+  s.shifting = r.string_or("shifting.method", "none");
+  s.shifting_max_over_dx = r.number_or("shifting.max_over_dx", 0.1);
+  s.shifting_coefficient = r.number_or("shifting.coefficient", 0.5);
+  if (s.shifting == "none") {
+    for (const char* k : {"shifting.max_over_dx", "shifting.coefficient"})
+      if (r.has(k))
+        r.fail_pair(k, "shifting.method", "has no effect without shifting");
+    return;
+  }
+  if (!s.integrate)
+    r.fail_pair("shifting.method", "run.integrate", "shifting needs time integration");
+  else if (!s.surface_tension.active() || s.surface_tension.detection == "none")
+    r.fail_pair("shifting.method", "surface_tension.method",
+                "shifting needs the surface flags and normals of a surface-tension method with "
+                "a detection");
+}
+
+void read_viscosity(Reader& r, Scene& s) {
+  s.viscosity_integration = r.string_or("viscosity.integration", "explicit");
+  s.viscosity_tolerance = r.number_or("viscosity.tolerance", 1e-8);
+  s.viscosity_max_iterations = r.integer_or("viscosity.max_iterations", 500);
+  if (!s.implicit_viscosity()) {
+    for (const char* k : {"viscosity.tolerance", "viscosity.max_iterations"})
+      if (r.has(k))
+        r.fail_pair(k, "viscosity.integration", "has no effect with explicit viscosity");
+    return;
+  }
+  if (!s.integrate)
+    r.fail_pair("viscosity.integration", "run.integrate",
+                "implicit viscosity needs time integration");
+  else if (s.mu <= 0.0)
+    r.fail_pair("viscosity.integration", "fluid.mu", "implicit viscosity needs mu > 0");
+  else if (s.has_walls())
+    r.fail_pair("viscosity.integration", "walls.type",
+                "implicit viscosity is not implemented with walls (their no-slip term is "
+                "explicit)");
+}
+
+} // namespace tensio

@@ -1,0 +1,142 @@
+// The [surface_tension], [detection] and [normals] sections: the method, its preset ingredients
+// (src/scene/methods_table.hpp) or a custom choice, and the rules between them.
+#include "scene/sections.hpp"
+
+#include "scene/methods_table.hpp"
+#include "scene/schema.hpp"
+
+#include <string>
+
+namespace tensio {
+
+namespace {
+
+// A preset's ingredients (src/scene/methods_table.hpp); custom and none keep the scene's.
+void apply_preset(SurfaceTension& t) {
+  for (const Preset& p : presets)
+    if (t.method == p.name)
+      t = {t.method, p.detection, p.normals, p.curvature, p.delta, p.band, p.coefficient, p.force};
+}
+
+} // namespace
+
+void read_surface_tension(Reader& r, Scene& s) {
+  SurfaceTension& t = s.surface_tension;
+  t.method = r.string_or("surface_tension.method", "none");
+  const char* ingredients[] = {"surface_tension.normals", "surface_tension.curvature",
+                               "surface_tension.delta", "surface_tension.band"};
+  if (t.method == "none") {
+    if (s.sigma > 0.0 && s.reference != "static_disk")
+      r.fail_pair("fluid.sigma", "surface_tension.method",
+                  "sigma > 0 has no effect without a surface-tension method");
+    for (const char* section : {"surface_tension.", "detection.", "normals."})
+      for (const auto& k : scene_keys())
+        if (k.path.rfind(section, 0) == 0 && k.path != "surface_tension.method" && r.has(k.path) &&
+            s.reference != "static_disk")
+          r.fail_pair(k.path, "surface_tension.method", "has no effect with method = \"none\"");
+  } else {
+    if (!(s.sigma > 0.0))
+      r.fail_pair("fluid.sigma", "surface_tension.method",
+                  "a surface-tension method needs sigma > 0");
+    if (!s.integrate)
+      r.fail_pair("surface_tension.method", "run.integrate",
+                  "a surface-tension force needs time integration");
+  }
+  apply_preset(t);
+  if (t.method == "custom") {
+    t.force = r.string_or("surface_tension.force", "csf");
+    for (const char* k : ingredients)
+      if (!r.has(k) && (t.needs_curvature() || std::string(k) != "surface_tension.curvature"))
+        r.fail_pair(k, "surface_tension.method", "is required with method = \"custom\"");
+    t.detection = "kernel_summation";
+    t.coefficient = 1.0;
+  } else if (t.method != "none") {
+    for (const char* k : ingredients)
+      if (r.has(k))
+        r.fail_pair(k, "surface_tension.method",
+                    "is set by method = \"" + t.method +
+                        "\"; choose the ingredients with method = \"custom\"");
+    if (r.has("surface_tension.force"))
+      r.fail_pair("surface_tension.force", "surface_tension.method",
+                  "is set by method = \"" + t.method +
+                      "\"; choose the force with method = \"custom\"");
+  }
+  t.artificial_stress = r.number_or("surface_tension.artificial_stress", 0.3);
+  if (t.force != "css" && r.has("surface_tension.artificial_stress"))
+    r.fail_pair("surface_tension.artificial_stress", "surface_tension.force",
+                "only the css force has an artificial stress");
+  if (t.force == "css" && t.artificial_stress > 0.0 && !(s.support_over_dx > 1.0))
+    r.fail_pair("surface_tension.artificial_stress", "kernel.support_over_dx",
+                "the artificial stress is scaled by W(dx), which vanishes at r_c <= dx: give r_c > "
+                "dx or artificial_stress = 0");
+  if (t.force == "css")
+    for (const char* k : {"surface_tension.curvature", "surface_tension.curvature_at"})
+      if (r.has(k))
+        r.fail_pair(k, "surface_tension.force",
+                    "has no effect with the css force, the divergence of a stress, which needs "
+                    "no curvature");
+  t.detection = r.string_or("surface_tension.detection", t.detection);
+  t.normals = r.string_or("surface_tension.normals", t.normals);
+  t.curvature = r.string_or("surface_tension.curvature", t.curvature);
+  t.delta = r.string_or("surface_tension.delta", t.delta);
+  t.band = r.string_or("surface_tension.band", t.band);
+  t.curvature_at = r.string_or("surface_tension.curvature_at", "particle");
+  t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
+  t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", t.force == "css");
+  if (t.normalise_delta && r.has("surface_tension.coefficient"))
+    r.fail_pair("surface_tension.coefficient", "surface_tension.normalise_delta",
+                std::string("lambda is computed when the delta is normalised") +
+                    (r.has("surface_tension.normalise_delta")
+                         ? ""
+                         : " (the css force normalises it unless normalise_delta = false)") +
+                    ": give one or the other");
+  t.allow_correction_matrix = r.boolean_or("surface_tension.allow_correction_matrix", true);
+  t.threshold = r.number_or("detection.threshold", 0.9);
+  t.candidate_threshold = r.number_or("detection.candidate_threshold", 0.97);
+  t.cone_angle = r.number_or("detection.cone_angle", 60.0);
+  t.sector_radius_over_rc = r.number_or("detection.sector_radius_over_rc", 1.0);
+  t.sectors = static_cast<int>(r.integer_or("detection.sectors", 8));
+  t.combined_with = r.string_or("detection.combined_with", "cover_vector");
+  t.epsilon_dx = r.number_or("normals.epsilon_dx", 0.01);
+  if ((s.reference == "laplace" || s.reference == "oscillating_drop") && !t.active())
+    r.fail_pair("case.reference", "surface_tension.method",
+                "the " + s.reference + " reference measures a surface-tension method");
+  if (!t.active())
+    return;
+
+  if (r.has("detection.combined_with") && t.detection != "combined")
+    r.fail_pair("detection.combined_with", "surface_tension.detection",
+                "only used by detection = \"combined\"");
+  if (r.has("detection.sectors") && s.dimension == 3)
+    r.fail_pair("detection.sectors", "case.dimension",
+                "3D disk sectors use the 26 directions of a cube");
+  const bool no_surface_set = t.detection == "none";
+  if (no_surface_set && t.normals == "cover_vector")
+    r.fail_pair("surface_tension.normals", "surface_tension.detection",
+                "cover_vector normals need a surface set");
+  if (no_surface_set && t.normals == "ordoubadi")
+    r.fail_pair("surface_tension.normals", "surface_tension.detection",
+                "ordoubadi images are made from the surface set");
+  if (no_surface_set && t.band != "filter")
+    r.fail_pair("surface_tension.band", "surface_tension.detection",
+                "a " + t.band + " band is made from the surface set");
+  if (no_surface_set && t.curvature_at == "interface")
+    r.fail_pair("surface_tension.curvature_at", "surface_tension.detection",
+                "the depth below the interface is measured from the surface set");
+  if (no_surface_set && t.delta != "gradient")
+    r.fail_pair("surface_tension.delta", "surface_tension.detection",
+                "the " + t.delta + " delta is made from the surface set");
+  if (t.delta == "gradient" && t.normals == "cover_vector")
+    r.fail_pair("surface_tension.delta", "surface_tension.normals",
+                "the gradient delta needs |n| of a colour-gradient scheme, not a cover vector");
+  if (!t.allow_correction_matrix) {
+    if (t.curvature == "sirotkin")
+      r.fail_pair("surface_tension.curvature", "surface_tension.allow_correction_matrix",
+                  "sirotkin curvature needs the correction matrix");
+    if (t.normals == "color_gradient_corrected")
+      r.fail_pair("surface_tension.normals", "surface_tension.allow_correction_matrix",
+                  "corrected normals need the correction matrix");
+  }
+}
+
+} // namespace tensio
