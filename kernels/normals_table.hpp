@@ -24,7 +24,7 @@ inline constexpr SchemeEntry schemes[] = {
     {Scheme::ordoubadi, "ordoubadi", "tensio::normals::ordoubadi",
      "the colour gradient with Ordoubadi's image particles of colour 0"},
     {Scheme::cover_vector, "cover_vector", "tensio::normals::cover_vector",
-     "minus the cover vector, on the surface particles"}};
+     "minus the cover vector, on the surface particles; needs the cover-vector detection"}};
 
 // the kernels take their labels by the enum's value
 constexpr bool schemes_in_enum_order() {

@@ -9,6 +9,7 @@ add_executable(tensio_unit_tests
   unit/test_integration.cpp
   unit/test_interface.cpp
   unit/test_neighbors.cpp
+  unit/test_plan.cpp
   unit/test_reliability.cpp
   unit/test_scene.cpp
   unit/test_smoothing_kernels.cpp

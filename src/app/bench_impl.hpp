@@ -48,9 +48,12 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
 
 template <int Dim, class Shape>
 nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, int steps) {
+  // the fields of the dam break's detection analysis, whose kernels are timed one by one here
   Plan plan;
-  plan.setup.push_back({StageId::binning, "binning", ""});
-  plan.fields = detection_analysis_fields();
+  plan.setup = {{StageId::binning, "binning", ""}};
+  plan.output = {
+      {StageId::detection_analysis, "detection_analysis", "", {}, detection_analysis_fields()}};
+  derive_fields(plan);
   Simulation<Dim, Shape> sim(scene, plan, 1.0);
   sim.load(initial);
   sim.run_setup();
@@ -68,10 +71,10 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
     Kokkos::fence();
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
   };
-  const auto& colour = p.scalar("colour");
-  equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), n);
-  const auto& candidate = p.index("candidate");
-  const auto& cover = p.vector("cover");
+  const auto& colour = sim.fields().colour;
+  equation_of_state::volumes(p.m, p.rho, sim.fields().volume, n);
+  const auto& candidate = sim.fields().candidate;
+  const auto& cover = sim.fields().cover;
   const auto detect = [&](DetectionMethod method, DetectionMethod with, const char* field) {
     InterfaceModel m = model;
     m.combined_with = with;
@@ -82,7 +85,7 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
   };
   // kernel summation and the combined scheme need the colour: their costs include that pass
   const double colour_seconds = time(
-      [&] { colour::smoothed_colour(sim.grid(), kernel, p.x, p.scalar("volume"), colour, n); });
+      [&] { colour::smoothed_colour(sim.grid(), kernel, p.x, sim.fields().volume, colour, n); });
   nlohmann::json seconds;
   for (const auto& d : detection::analysed) {
     const bool uses_colour =

@@ -60,11 +60,11 @@ inline Scene flat_surface_slab(const Scene& s) {
 
 // The css pair forces across x = 0 (in x) under the slab's upper surface, at lambda = 1.
 template <int Dim, class Shape>
-double tension_across_a_cut(const Scene& slab, Particles<Dim>& p) {
+double tension_across_a_cut(const Scene& slab, Particles<Dim>& p, const StepFields<Dim>& fields) {
   const smoothing::Kernel<Shape, Dim> kernel = scene_kernel<Dim, Shape>(slab);
-  const HostField x = to_host("x", p.x), nhat = to_host("nhat", p.vector("nhat"));
-  const HostField delta = to_host("delta", p.scalar("delta"));
-  const HostField band = to_host("band", p.index("band"));
+  const HostField x = to_host("x", p.x), nhat = to_host("nhat", fields.nhat);
+  const HostField delta = to_host("delta", fields.delta);
+  const HostField band = to_host("band", fields.band);
   const HostField m = to_host("m", p.m), rho = to_host("rho", p.rho);
   const auto at = [](const HostField& f, int i, int d) { return f.real[i * Dim + d]; };
   const auto nhat_of = [&](int k) {
@@ -108,7 +108,7 @@ double flat_surface_lambda(const Scene& scene) {
   sim.run_setup();
   auto& p = sim.particles();
   if (scene.surface_tension.force == "css") {
-    const double force = tension_across_a_cut<Dim, Shape>(slab, p);
+    const double force = tension_across_a_cut<Dim, Shape>(slab, p, sim.fields());
     if (!(force > 0.0))
       throw std::runtime_error(scene.where("surface_tension.method") +
                                ": surface_tension.normalise_delta: the surface stress transmits "
@@ -117,8 +117,8 @@ double flat_surface_lambda(const Scene& scene) {
     return moment * (Dim == 2 ? 1.0 : scene.dx) / force;
   }
   const HostField x = to_host("x", p.x);
-  const HostField delta = to_host("delta", p.scalar("delta"));
-  const HostField band = to_host("band", p.index("band"));
+  const HostField delta = to_host("delta", sim.fields().delta);
+  const HostField band = to_host("band", sim.fields().band);
   // the column through x = z = dx / 2, above the slab's middle
   const double dx = scene.dx;
   double sum = 0.0;

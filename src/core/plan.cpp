@@ -7,8 +7,38 @@
 
 #include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 namespace tensio {
+
+namespace {
+
+// The derived fields of the step stages: kind, and whether snapshots hold them.
+const FieldSpec& step_field(const std::string& name) {
+  using K = FieldKind;
+  static const FieldSpec fields[] = {{"p", K::scalar},           {"volume", K::scalar, false},
+                                     {"drho", K::scalar, false}, {"colour", K::scalar},
+                                     {"surface", K::index},      {"candidate", K::index, false},
+                                     {"cover", K::vector},       {"correction", K::matrix, false},
+                                     {"normal", K::vector},      {"nhat", K::vector},
+                                     {"band", K::index},         {"curvature", K::scalar},
+                                     {"delta", K::scalar},       {"shift", K::vector, false}};
+  for (const FieldSpec& f : fields)
+    if (f.name == name)
+      return f;
+  throw std::logic_error("no step field '" + name + "'");
+}
+
+// A stage with the step fields it reads and writes.
+Stage stage(StageId id, std::string name, std::string detail, std::vector<std::string> reads = {},
+            const std::vector<std::string>& writes = {}) {
+  Stage s{id, std::move(name), std::move(detail), std::move(reads), {}};
+  for (const auto& w : writes)
+    s.writes.push_back(step_field(w));
+  return s;
+}
+
+} // namespace
 
 bool Plan::has_field(const std::string& name) const {
   return std::any_of(fields.begin(), fields.end(),
@@ -74,15 +104,12 @@ std::vector<FieldSpec> interface_analysis_fields() {
 
 namespace {
 
-void add_interface_stages(const Scene& s, Plan& plan, std::vector<Stage>& stages) {
-  using K = FieldKind;
+// The surface-tension stages (methods.md, steps 1 to 5) with the fields each needs of the others.
+void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
   const SurfaceTension& t = s.surface_tension;
-  const bool cover_needed = t.detection == "cover_vector" || t.normals == "cover_vector" ||
-                            (t.detection == "combined" && t.combined_with == "cover_vector");
-  plan.fields.push_back({"colour", K::scalar});
-  stages.push_back({StageId::colour, "colour", "c_i = sum_j V_j W_ij"});
+  stages.push_back(
+      stage(StageId::colour, "colour", "c_i = sum_j V_j W_ij", {"volume"}, {"colour"}));
   if (t.needs_surface_set()) {
-    plan.fields.push_back({"surface", K::index});
     std::ostringstream d;
     if (t.detection == "kernel_summation")
       d << "kernel summation, c < " << t.threshold;
@@ -93,42 +120,91 @@ void add_interface_stages(const Scene& s, Plan& plan, std::vector<Stage>& stages
         << " sectors, radius " << t.sector_radius_over_rc << " r_c";
     else
       d << "combined: c < " << t.candidate_threshold << ", then " << t.combined_with;
+    std::vector<std::string> writes = {"surface"};
     if (t.detection == "combined")
-      plan.fields.push_back({"candidate", K::index, false});
-    stages.push_back({StageId::detection, "detection", d.str()});
+      writes.push_back("candidate");
+    // the cover vector b_i, where the detection computes it (for the cover-vector normals)
+    if (t.detection == "cover_vector" ||
+        (t.detection == "combined" && t.combined_with == "cover_vector"))
+      writes.push_back("cover");
+    stages.push_back(stage(StageId::detection, "detection", d.str(), {"colour"}, writes));
   }
-  if (cover_needed)
-    plan.fields.push_back({"cover", K::vector});
-  if (t.needs_correction_matrix()) {
-    plan.fields.push_back({"correction", K::matrix, false});
-    stages.push_back({StageId::correction_matrix, "correction_matrix",
-                      "L_i^-1, identity where |det L_i| is tiny"});
-  }
-  plan.fields.push_back({"normal", K::vector});
-  plan.fields.push_back({"nhat", K::vector});
-  plan.fields.push_back({"band", K::index});
-  if (t.needs_curvature())
-    plan.fields.push_back({"curvature", K::scalar});
-  plan.fields.push_back({"delta", K::scalar});
+  if (t.needs_correction_matrix())
+    stages.push_back(stage(StageId::correction_matrix, "correction_matrix",
+                           "L_i^-1, identity where |det L_i| is tiny", {"volume"}, {"correction"}));
+  std::vector<std::string> normal_inputs = {"volume", "colour"};
+  if (t.normals == "color_gradient_corrected")
+    normal_inputs.push_back("correction");
+  if (t.normals == "ordoubadi" || t.normals == "cover_vector")
+    normal_inputs.push_back("surface");
+  if (t.normals == "cover_vector")
+    normal_inputs.push_back("cover");
   std::ostringstream eps;
   eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx";
-  stages.push_back({StageId::normals, "normals", eps.str()});
-  stages.push_back({StageId::band, "band", t.band});
-  if (t.needs_curvature())
-    stages.push_back({StageId::curvature, "curvature", t.curvature});
+  stages.push_back(
+      stage(StageId::normals, "normals", eps.str(), normal_inputs, {"normal", "nhat"}));
+  std::vector<std::string> band_inputs = {"nhat"};
+  if (t.band != "filter")
+    band_inputs.push_back("surface");
+  stages.push_back(stage(StageId::band, "band", t.band, band_inputs, {"band"}));
+  if (t.needs_curvature()) {
+    std::vector<std::string> inputs = {"volume", "nhat", "band"};
+    if (t.curvature == "sirotkin")
+      inputs.push_back("correction");
+    stages.push_back(stage(StageId::curvature, "curvature", t.curvature, inputs, {"curvature"}));
+  }
   if (t.needs_curvature() && t.curvature_at == "interface")
-    stages.push_back({StageId::curvature_at_interface, "curvature_at_interface",
-                      "kappa / (1 + kappa s / (d - 1)), s the depth below the surface + dx / 2"});
+    stages.push_back(
+        stage(StageId::curvature_at_interface, "curvature_at_interface",
+              "kappa / (1 + kappa s / (d - 1)), s the depth below the surface + dx / 2",
+              {"nhat", "surface", "band", "curvature"}, {"curvature"}));
   std::ostringstream delta;
   delta << t.delta << ", lambda ";
   if (t.normalise_delta)
     delta << "normalised on a flat surface";
   else
     delta << t.coefficient;
-  stages.push_back({StageId::surface_delta, "surface_delta", delta.str()});
+  std::vector<std::string> delta_inputs = {"normal"};
+  if (t.delta != "gradient")
+    delta_inputs.push_back("surface");
+  stages.push_back(
+      stage(StageId::surface_delta, "surface_delta", delta.str(), delta_inputs, {"delta"}));
+}
+
+Stage surface_force_stage(const SurfaceTension& t) {
+  std::ostringstream force;
+  if (t.force == "css") {
+    force << "CSS: tau = sigma delta (I - nhat nhat) on the band, a += sum_j (V_i^2 + V_j^2) (1 - "
+          << t.artificial_stress << " f_ij^4) (tau_i + tau_j) / 2 . grad W_ij / m_i";
+    return stage(StageId::surface_force, "surface_force", force.str(),
+                 {"volume", "nhat", "delta", "band"});
+  }
+  force << "CSF: a += -sigma kappa nhat delta / rho on the band";
+  return stage(StageId::surface_force, "surface_force", force.str(),
+               {"curvature", "nhat", "delta", "band"});
+}
+
+void add_writes(const std::vector<Stage>& stages, std::vector<FieldSpec>& fields) {
+  for (const Stage& s : stages)
+    for (const FieldSpec& w : s.writes)
+      if (std::none_of(fields.begin(), fields.end(),
+                       [&](const FieldSpec& f) { return f.name == w.name; }))
+        fields.push_back(w);
 }
 
 } // namespace
+
+void derive_fields(Plan& plan) {
+  plan.fields.clear();
+  for (const auto* stages : {&plan.setup, &plan.step, &plan.output})
+    add_writes(*stages, plan.fields);
+  for (const auto* stages : {&plan.setup, &plan.step, &plan.output})
+    for (const Stage& s : *stages)
+      for (const std::string& r : s.reads)
+        if (!plan.has_field(r))
+          throw std::logic_error("the plan's stage " + s.name + " reads the field '" + r +
+                                 "', which no stage of the plan writes");
+}
 
 Plan make_plan(const Scene& s) {
   Plan plan;
@@ -140,82 +216,74 @@ Plan make_plan(const Scene& s) {
     gravity = gravity || g != 0.0;
   if (gravity)
     terms += ", gravity";
-  const Stage binning{StageId::binning, "binning", "cells of r_c, stable sort"};
+  const Stage binning = stage(StageId::binning, "binning", "cells of r_c, stable sort");
   std::ostringstream tait;
   tait << "Tait, gamma " << s.gamma << (s.negative_pressure ? "" : ", p >= 0");
-  const Stage eos{StageId::equation_of_state, "equation_of_state", tait.str()};
-  const Stage momentum{StageId::momentum, "momentum", terms};
+  const Stage eos =
+      stage(StageId::equation_of_state, "equation_of_state", tait.str(), {}, {"p", "volume"});
+  const Stage momentum = stage(StageId::momentum, "momentum", terms, {"volume", "p"});
   plan.setup = {binning};
   if (!s.integrate) {
-    if (s.reference == "static_disk") {
-      plan.fields = interface_analysis_fields();
-      plan.setup.push_back({StageId::interface_analysis, "interface_analysis",
-                            "every detection, normal, curvature and delta"});
-    }
+    if (s.reference == "static_disk")
+      plan.setup.push_back({StageId::interface_analysis,
+                            "interface_analysis",
+                            "every detection, normal, curvature and delta",
+                            {},
+                            interface_analysis_fields()});
+    derive_fields(plan);
     return plan;
   }
-  plan.fields.push_back({"p", FieldKind::scalar});
-  plan.fields.push_back({"volume", FieldKind::scalar, false});
-  plan.fields.push_back({"drho", FieldKind::scalar, false});
   std::vector<Stage> forces = {eos};
-  const Stage wall_boundary{StageId::wall_boundary, "wall_boundary",
-                            "Adami 2012: wall p, rho, no-slip v from the liquid"};
   if (s.has_walls())
-    forces.push_back(wall_boundary);
+    forces.push_back(stage(StageId::wall_boundary, "wall_boundary",
+                           "Adami 2012: wall p, rho, no-slip v from the liquid", {"p"}));
   const bool surface_tension = s.surface_tension.active();
   if (surface_tension)
-    add_interface_stages(s, plan, forces);
+    add_interface_stages(s, forces);
   forces.push_back(momentum);
   if (s.has_walls())
-    forces.push_back({StageId::wall_momentum, "wall_momentum",
-                      "pressure and no-slip viscous terms of the walls"});
-  if (surface_tension) {
-    std::ostringstream force;
-    if (s.surface_tension.force == "css")
-      force
-          << "CSS: tau = sigma delta (I - nhat nhat) on the band, a += sum_j (V_i^2 + V_j^2) (1 - "
-          << s.surface_tension.artificial_stress
-          << " f_ij^4) (tau_i + tau_j) / 2 . grad W_ij / m_i";
-    else
-      force << "CSF: a += -sigma kappa nhat delta / rho on the band";
-    forces.push_back({StageId::surface_force, "surface_force", force.str()});
-  }
+    forces.push_back(stage(StageId::wall_momentum, "wall_momentum",
+                           "pressure and no-slip viscous terms of the walls", {"volume", "p"}));
+  if (surface_tension)
+    forces.push_back(surface_force_stage(s.surface_tension));
   plan.setup.insert(plan.setup.end(), forces.begin(), forces.end());
-  const Stage check{StageId::state_check, "state_check", "finite, inside the domain"};
+  const Stage check = stage(StageId::state_check, "state_check", "finite, inside the domain");
+  const Stage kick = stage(StageId::kick, "kick", "v += dt/2 a");
   plan.step = {
-      {StageId::time_step, "time_step",
-       s.dt > 0.0               ? "fixed"
-       : s.implicit_viscosity() ? "acoustic, capillary, body-force limits (viscosity implicit)"
-                                : "acoustic, viscous, capillary, body-force limits"},
-      {StageId::kick, "kick", "v += dt/2 a"},
-      {StageId::continuity_density, "continuity_density",
-       s.density_diffusion > 0.0 ? "d rho/dt from the velocity divergence, density diffusion"
-                                 : "d rho/dt from the velocity divergence"},
+      stage(StageId::time_step, "time_step",
+            s.dt > 0.0               ? "fixed"
+            : s.implicit_viscosity() ? "acoustic, capillary, body-force limits (viscosity implicit)"
+                                     : "acoustic, viscous, capillary, body-force limits"),
+      kick,
+      stage(StageId::continuity_density, "continuity_density",
+            s.density_diffusion > 0.0 ? "d rho/dt from the velocity divergence, density diffusion"
+                                      : "d rho/dt from the velocity divergence",
+            {"volume"}, {"drho"}),
   };
   if (s.has_walls())
-    plan.step.push_back(
-        {StageId::wall_continuity, "wall_continuity", "the walls' share of d rho/dt"});
-  plan.step.push_back({StageId::drift, "drift", "x += dt v, rho += dt d rho/dt"});
-  if (s.shifting != "none") {
-    plan.fields.push_back({"shift", FieldKind::vector, false});
-    plan.step.push_back({StageId::shifting, "shifting",
-                         "Lind 2012 / Sun 2017: full in the bulk, tangential at the surface"});
-  }
+    plan.step.push_back(stage(StageId::wall_continuity, "wall_continuity",
+                              "the walls' share of d rho/dt", {"drho"}, {"drho"}));
+  plan.step.push_back(stage(StageId::drift, "drift", "x += dt v, rho += dt d rho/dt", {"drho"}));
+  if (s.shifting != "none")
+    plan.step.push_back(stage(StageId::shifting, "shifting",
+                              "Lind 2012 / Sun 2017: full in the bulk, tangential at the surface",
+                              {"volume", "surface", "nhat"}, {"shift"}));
   plan.step.push_back(check);
   plan.step.push_back(binning);
   plan.step.insert(plan.step.end(), forces.begin(), forces.end());
-  plan.step.push_back({StageId::kick, "kick", "v += dt/2 a"});
+  plan.step.push_back(kick);
   if (s.implicit_viscosity())
-    plan.step.push_back({StageId::implicit_viscosity, "implicit_viscosity",
-                         "backward Euler (M + dt K) v = M v*, Jacobi-CG per component"});
+    plan.step.push_back(stage(StageId::implicit_viscosity, "implicit_viscosity",
+                              "backward Euler (M + dt K) v = M v*, Jacobi-CG per component",
+                              {"volume"}));
   plan.step.push_back(check);
-  if (s.reference == "dam_break") {
-    for (const auto& f : detection_analysis_fields())
-      if (!plan.has_field(f.name))
-        plan.fields.push_back(f);
-    plan.output.push_back({StageId::detection_analysis, "detection_analysis",
-                           "every detection method, for the snapshot"});
-  }
+  if (s.reference == "dam_break")
+    plan.output.push_back({StageId::detection_analysis,
+                           "detection_analysis",
+                           "every detection method, for the snapshot",
+                           {},
+                           detection_analysis_fields()});
+  derive_fields(plan);
   return plan;
 }
 

@@ -36,12 +36,6 @@ enum class StageId {
   implicit_viscosity,
 };
 
-struct Stage {
-  StageId id;
-  std::string name;   // as in the stage timers and the summary
-  std::string detail; // the model or the terms it evaluates
-};
-
 enum class FieldKind { scalar, vector, matrix, index };
 
 struct FieldSpec {
@@ -50,11 +44,22 @@ struct FieldSpec {
   bool output = true; // written to snapshots (scratch fields are not)
 };
 
+// A stage and the derived fields it touches (the state, id x v a rho m, is always there): what
+// it reads must be written by a stage of the plan, and what it writes is allocated.
+struct Stage {
+  StageId id;
+  std::string name;   // as in the stage timers and the summary
+  std::string detail; // the model or the terms it evaluates
+  std::vector<std::string> reads = {};
+  std::vector<FieldSpec> writes = {};
+};
+
 struct Plan {
-  std::vector<Stage> setup;      // once, before the first step
-  std::vector<Stage> step;       // every step, in this order
-  std::vector<Stage> output;     // before each snapshot
-  std::vector<FieldSpec> fields; // derived fields beyond the state (id, x, v, a, rho, m)
+  std::vector<Stage> setup;  // once, before the first step
+  std::vector<Stage> step;   // every step, in this order
+  std::vector<Stage> output; // before each snapshot
+  // derived fields beyond the state: those the stages write, in the order of their first write
+  std::vector<FieldSpec> fields;
 
   bool has_field(const std::string& name) const;
   bool has_stage(StageId id) const;
@@ -63,6 +68,9 @@ struct Plan {
 };
 
 Plan make_plan(const Scene& scene);
+// Sets plan.fields from the stages' writes; throws std::logic_error naming the stage and the
+// field where a stage reads a derived field that no stage of the plan writes.
+void derive_fields(Plan& plan);
 
 // The fields that the static-disk analysis writes: every detection, normal, curvature and delta.
 std::vector<FieldSpec> interface_analysis_fields();

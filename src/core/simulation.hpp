@@ -7,6 +7,7 @@
 #include "core/neighbor_grid.hpp"
 #include "core/particles.hpp"
 #include "core/plan.hpp"
+#include "core/step_fields.hpp"
 #include "kernels/continuity.hpp"
 #include "kernels/diagnostics.hpp"
 #include "kernels/equation_of_state.hpp"
@@ -95,6 +96,8 @@ public:
     return diagnostics::totals<Dim>(particles_.x, particles_.v, particles_.m, particles_.n);
   }
   Particles<Dim>& particles() { return particles_; }
+  // The plan's derived fields, typed (bound when the particles are loaded).
+  const StepFields<Dim>& fields() const { return fields_; }
   const CellGrid<Dim>& grid() const { return grid_.grid(); }
   // Wall particle positions (empty without walls).
   HostField wall_positions() const;
@@ -119,6 +122,7 @@ private:
   double diffusion_ = 0.0; // delta h c0 of the density diffusion
   Vec<Dim> domain_lo_, domain_hi_;
   Particles<Dim> particles_;
+  StepFields<Dim> fields_;
   NeighborGrid<Dim> grid_;
   walls::WallSet<Dim> walls_;
   implicit_viscosity::ViscousSystem<Dim, Shape> viscous_system_;

@@ -98,6 +98,7 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
           a(i, d) = 0.0;
       });
   p.allocate_derived(plan_.fields);
+  fields_ = bind_step_fields(p);
   load_walls(initial);
   time_ = 0.0;
   steps_ = 0;
@@ -142,6 +143,7 @@ void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& i
   p.for_each_state_field(
       [&](const char* name, auto& view) { from_host(*find_field(state, name), view); });
   p.allocate_derived(plan_.fields);
+  fields_ = bind_step_fields(p);
   load_walls(initial);
   time_ = time;
   steps_ = step;
@@ -204,6 +206,7 @@ void Simulation<Dim, Shape>::run_stages(const std::vector<Stage>& stages) {
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   auto& p = particles_;
+  const auto& f = fields_;
   const int n = p.n;
   switch (stage.id) {
   case StageId::binning:
@@ -225,16 +228,15 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     integration::kick<Dim>(p.v, p.a, 0.5 * dt_, n);
     break;
   case StageId::continuity_density:
-    continuity::density_rate(grid_.grid(), kernel_, diffusion_, p.x, p.v, p.scalar("volume"), p.rho,
-                             p.scalar("drho"), n);
+    continuity::density_rate(grid_.grid(), kernel_, diffusion_, p.x, p.v, f.volume, p.rho, f.drho,
+                             n);
     break;
   case StageId::drift:
-    integration::drift<Dim>(p.x, p.v, p.rho, p.scalar("drho"), dt_,
+    integration::drift<Dim>(p.x, p.v, p.rho, f.drho, dt_,
                             scene_.negative_pressure ? 0.0 : scene_.rho0, n);
     break;
   case StageId::shifting:
-    shifting::shift_particles(grid_.grid(), kernel_, p.x, p.v, p.scalar("volume"),
-                              p.index("surface"), p.vector("nhat"), p.vector("shift"),
+    shifting::shift_particles(grid_.grid(), kernel_, p.x, p.v, f.volume, f.surface, f.nhat, f.shift,
                               scene_.shifting_coefficient * scene_.h * dt_, scene_.dx,
                               scene_.shifting_max_over_dx * scene_.dx, n);
     break;
@@ -245,22 +247,21 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     solve_viscosity();
     break;
   case StageId::equation_of_state:
-    equation_of_state::pressure(eos_, p.m, p.rho, p.scalar("p"), p.scalar("volume"), n);
+    equation_of_state::pressure(eos_, p.m, p.rho, f.p, f.volume, n);
     break;
   case StageId::momentum:
-    momentum::acceleration(grid_.grid(), kernel_, terms_, p.x, p.v, p.m, p.rho, p.scalar("volume"),
-                           p.scalar("p"), p.a, n);
+    momentum::acceleration(grid_.grid(), kernel_, terms_, p.x, p.v, p.m, p.rho, f.volume, f.p, p.a,
+                           n);
     break;
   case StageId::wall_boundary:
-    walls::extrapolate(walls_, grid_.grid(), kernel_, p.x, p.v, p.rho, p.scalar("p"),
-                       terms_.gravity, eos_.rho0, eos_.c0, eos_.gamma);
+    walls::extrapolate(walls_, grid_.grid(), kernel_, p.x, p.v, p.rho, f.p, terms_.gravity,
+                       eos_.rho0, eos_.c0, eos_.gamma);
     break;
   case StageId::wall_continuity:
-    walls::continuity(walls_, kernel_, p.x, p.v, p.rho, p.scalar("drho"), n);
+    walls::continuity(walls_, kernel_, p.x, p.v, p.rho, f.drho, n);
     break;
   case StageId::wall_momentum:
-    walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, p.scalar("volume"), p.rho,
-                    p.scalar("p"), p.a, n);
+    walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, f.volume, p.rho, f.p, p.a, n);
     break;
   case StageId::detection_analysis:
     analyse_detection(grid_.grid(), kernel_, interface_, walls_, p);
@@ -280,62 +281,51 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::interface_stage(StageId id) {
   auto& p = particles_;
+  const auto& f = fields_;
   const int n = p.n;
   const auto& grid = grid_.grid();
   const auto& m = interface_;
-  using P = Particles<Dim>;
   switch (id) {
   case StageId::colour:
-    colour::smoothed_colour(grid, kernel_, p.x, p.scalar("volume"), p.scalar("colour"), n);
+    colour::smoothed_colour(grid, kernel_, p.x, f.volume, f.colour, n);
     if (walls_.n > 0)
-      walls::colour(walls_, kernel_, p.x, p.scalar("colour"), n);
+      walls::colour(walls_, kernel_, p.x, f.colour, n);
     break;
   case StageId::detection:
-    detect_surface<Dim>(m.detection, m, grid, p.x, walls_, p.scalar("colour"),
-                        P::optional(p.indices, "candidate"), p.index("surface"),
-                        P::optional(p.vectors, "cover"), n);
+    detect_surface<Dim>(m.detection, m, grid, p.x, walls_, f.colour, f.candidate, f.surface,
+                        f.cover, n);
     break;
   case StageId::correction_matrix:
-    fallbacks_ = correction::inverse_correction_matrix(grid, kernel_, p.x, p.scalar("volume"),
-                                                       p.matrix("correction"), m.min_det, n);
+    fallbacks_ = correction::inverse_correction_matrix(grid, kernel_, p.x, f.volume, f.correction,
+                                                       m.min_det, n);
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
-    const normals::Inputs<Dim> in{p.x,
-                                  p.scalar("volume"),
-                                  p.scalar("colour"),
-                                  P::optional(p.matrices, "correction"),
-                                  P::optional(p.indices, "surface"),
-                                  P::optional(p.vectors, "cover")};
-    compute_normals(m.normals, grid, kernel_, in, m.epsilon, {p.vector("normal"), p.vector("nhat")},
-                    n);
+    const normals::Inputs<Dim> in{p.x, f.volume, f.colour, f.correction, f.surface, f.cover};
+    compute_normals(m.normals, grid, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
     break;
   }
   case StageId::band:
-    normals::band<Dim>(grid, p.x, p.vector("nhat"), P::optional(p.indices, "surface"), m.band,
-                       p.index("band"), n);
+    normals::band<Dim>(grid, p.x, f.nhat, f.surface, m.band, f.band, n);
     break;
   case StageId::curvature:
-    compute_curvature(m.curvature, grid, kernel_, p.x, p.scalar("volume"), p.vector("nhat"),
-                      p.index("band"), P::optional(p.matrices, "correction"), p.scalar("curvature"),
-                      m.min_det, n);
+    compute_curvature(m.curvature, grid, kernel_, p.x, f.volume, f.nhat, f.band, f.correction,
+                      f.curvature, m.min_det, n);
     break;
   case StageId::curvature_at_interface:
-    curvature::curvature_at_interface<Dim>(grid, p.x, p.vector("nhat"), p.index("surface"),
-                                           p.index("band"), m.dx, p.scalar("curvature"), n);
+    curvature::curvature_at_interface<Dim>(grid, p.x, f.nhat, f.surface, f.band, m.dx, f.curvature,
+                                           n);
     break;
   case StageId::surface_delta:
-    compute_delta(m.delta, grid, kernel_, p.x, p.vector("normal"),
-                  P::optional(p.indices, "surface"), m.lambda, m.dx, p.scalar("delta"), n);
+    compute_delta(m.delta, grid, kernel_, p.x, f.normal, f.surface, m.lambda, m.dx, f.delta, n);
     break;
   case StageId::surface_force:
     if (m.conserving_force)
       surface_force::add_css_acceleration(grid, kernel_, m.sigma, m.dx, m.artificial_stress, p.x,
-                                          p.vector("nhat"), p.scalar("delta"), p.index("band"), p.m,
-                                          p.scalar("volume"), p.a, n);
+                                          f.nhat, f.delta, f.band, p.m, f.volume, p.a, n);
     else
-      surface_force::add_csf_acceleration<Dim>(m.sigma, p.scalar("curvature"), p.vector("nhat"),
-                                               p.scalar("delta"), p.index("band"), p.rho, p.a, n);
+      surface_force::add_csf_acceleration<Dim>(m.sigma, f.curvature, f.nhat, f.delta, f.band, p.rho,
+                                               p.a, n);
     break;
   default:
     throw std::logic_error("stage " + std::to_string(static_cast<int>(id)) + " has no kernel");
@@ -346,8 +336,8 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::solve_viscosity() {
   auto& p = particles_;
-  viscous_system_.assemble(grid_.grid(), kernel_, scene_.mu, dt_, p.x, p.m, p.scalar("volume"),
-                           p.n);
+  const auto& f = fields_;
+  viscous_system_.assemble(grid_.grid(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.n);
   const auto report = viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
                                             static_cast<int>(scene_.viscosity_max_iterations));
   viscous_solve_ = report;
