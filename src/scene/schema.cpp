@@ -61,6 +61,18 @@ std::vector<std::string> method_names() {
   return names;
 }
 
+// detection.combined_with: the tests the combined scheme can run on its candidates, as the
+// analyses' combined variants name them (kernels/detection_table.hpp).
+std::vector<std::string> combined_tests() {
+  std::vector<std::string> names;
+  for (const auto& v : detection::analysed)
+    if (v.method == DetectionMethod::combined)
+      for (const auto& m : detection::methods)
+        if (m.method == v.combined_with)
+          names.emplace_back(m.name);
+  return names;
+}
+
 // The presets' detections, grouped: "A, B, css: kernel_summation; C: cover_vector".
 std::string preset_detections() {
   std::vector<std::pair<std::string, std::string>> groups; // detection, presets
@@ -332,7 +344,7 @@ std::vector<KeySpec> make_keys() {
               at_least(3.0), at_most(64.0)),
       with_choices(key("detection.combined_with", T::string, "", "\"cover_vector\"",
                        "The test the combined scheme runs on its candidates."),
-                   {"cover_vector", "disk_sectors"}),
+                   combined_tests()),
       bounded(key("normals.epsilon_dx", T::number, "", "0.01",
                   "Normal filter (eq. 13): keep n_i where |n_i| > epsilon_dx / dx."),
               above(0.0)),
