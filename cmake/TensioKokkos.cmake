@@ -30,3 +30,25 @@ if(_tensio_backend STREQUAL "CUDA" AND TARGET CUDA::cudart)
   # (glibc 2.34 and later hold librt, libdl and libpthread, which the static runtime needs)
   set_target_properties(CUDA::cudart PROPERTIES IMPORTED_LOCATION "${TENSIO_CUDART_STATIC}")
 endif()
+# Kokkos 4's mdspan-based View miscompiled by GCC 12.2 to 12.4: a default-constructed View is
+# not initialised, and assigning to it crashes (cmake/probes/kokkos_default_view.cpp). Refused
+# here with its fixes rather than as a segmentation fault at run time.
+if(Kokkos_VERSION VERSION_GREATER_EQUAL 4.5 AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND
+   CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12.2 AND
+   CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND NOT CMAKE_CROSSCOMPILING)
+  try_run(_tensio_view_run _tensio_view_built ${CMAKE_BINARY_DIR}/probes/kokkos_default_view
+    ${CMAKE_CURRENT_LIST_DIR}/probes/kokkos_default_view.cpp
+    LINK_LIBRARIES Kokkos::kokkos CXX_STANDARD 17 COMPILE_OUTPUT_VARIABLE _tensio_view_log)
+  if(NOT _tensio_view_built)
+    message(FATAL_ERROR "Tensio: the Kokkos probe did not compile:\n${_tensio_view_log}")
+  endif()
+  if(NOT _tensio_view_run STREQUAL "0")
+    message(FATAL_ERROR
+      "The Kokkos ${Kokkos_VERSION} at ${Kokkos_DIR}, compiled by GCC ${CMAKE_CXX_COMPILER_VERSION}, "
+      "crashes when a default-constructed View is assigned (kokkos/kokkos#7464: GCC 12.2 to 12.4 "
+      "skip the constexpr default constructor of SharedAllocationTracker in the mdspan-based View). "
+      "Rebuild Kokkos with -DKokkos_ENABLE_IMPL_VIEW_LEGACY=ON, or use a Kokkos with "
+      "kokkos/kokkos#8223, or another compiler.")
+  endif()
+  message(STATUS "Tensio: a default-constructed Kokkos View assigns safely (GCC 12 probe)")
+endif()
