@@ -4,19 +4,15 @@
 // compare: the one list read by the schema, the stages' dispatch (src/core/interface_stages.hpp),
 // the plan's analysis fields, the references and `tensio bench` (kernels/detection.hpp implements
 // them). Plain constants, no Kokkos: the scene library includes it too.
+#include "kernels/choice_table.hpp"
+
 namespace tensio {
 
 enum class DetectionMethod { kernel_summation, cover_vector, disk_sectors, combined, none };
 
 namespace detection {
 
-struct MethodEntry {
-  DetectionMethod method;
-  const char* name;
-  const char* description;
-};
-
-inline constexpr MethodEntry methods[] = {
+inline constexpr Choice<DetectionMethod> methods[] = {
     {DetectionMethod::kernel_summation, "kernel_summation",
      "surface where the colour c_i is below detection.threshold"},
     {DetectionMethod::cover_vector, "cover_vector",

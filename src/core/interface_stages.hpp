@@ -51,7 +51,7 @@ auto choice(const Entry (&table)[N], Member member, const std::string& name, con
 }
 
 inline DetectionMethod detection_method(const std::string& name) {
-  return choice(detection::methods, &detection::MethodEntry::method, name, "detection");
+  return choice(detection::methods, &Choice<DetectionMethod>::value, name, "detection");
 }
 
 inline normals::Scheme normal_scheme(const std::string& name) {
@@ -63,11 +63,11 @@ inline curvature::Formula curvature_formula(const std::string& name) {
 }
 
 inline surface_force::Delta delta_option(const std::string& name) {
-  return choice(surface_force::deltas, &surface_force::DeltaEntry::delta, name, "surface delta");
+  return choice(surface_force::deltas, &Choice<surface_force::Delta>::value, name, "surface delta");
 }
 
 inline normals::Band band_rule(const std::string& name) {
-  return choice(normals::bands, &normals::BandEntry::band, name, "band");
+  return choice(normals::bands, &Choice<normals::Band>::value, name, "band");
 }
 
 // The detection parameters of a scene (used by every run, and by the static-disk analysis).

@@ -123,9 +123,7 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
     std::vector<std::string> writes = {"surface"};
     if (t.detection == "combined")
       writes.push_back("candidate");
-    // the cover vector b_i, where the detection computes it (for the cover-vector normals)
-    if (t.detection == "cover_vector" ||
-        (t.detection == "combined" && t.combined_with == "cover_vector"))
+    if (t.computes_cover_vector())
       writes.push_back("cover");
     stages.push_back(stage(StageId::detection, "detection", d.str(), {"colour"}, writes));
   }

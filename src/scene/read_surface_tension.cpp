@@ -114,9 +114,7 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.normals == "cover_vector")
     r.fail_pair("surface_tension.normals", "surface_tension.detection",
                 "cover_vector normals need a surface set");
-  const bool computes_cover = t.detection == "cover_vector" ||
-                              (t.detection == "combined" && t.combined_with == "cover_vector");
-  if (!no_surface_set && t.normals == "cover_vector" && !computes_cover)
+  if (!no_surface_set && t.normals == "cover_vector" && !t.computes_cover_vector())
     r.fail_pair("surface_tension.normals", "surface_tension.detection",
                 "cover_vector normals are -b_i of the cover vector that detection = "
                 "\"cover_vector\" computes (or \"combined\" with detection.combined_with = "

@@ -29,13 +29,6 @@ std::string format_number(double v) {
   return s.str();
 }
 
-std::string choices_text(const KeySpec& k) {
-  std::string s;
-  for (const auto& c : k.choices)
-    s += (s.empty() ? "" : ", ") + c;
-  return s;
-}
-
 namespace {
 
 // A number node's value: a float as it is, an integer only where a double holds it exactly

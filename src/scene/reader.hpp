@@ -12,12 +12,8 @@
 
 namespace tensio {
 
-struct KeySpec;
-
 // A number as messages print it (12 significant digits).
 std::string format_number(double v);
-// A key's allowed values, comma-separated.
-std::string choices_text(const KeySpec& k);
 
 class Reader {
 public:

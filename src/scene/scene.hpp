@@ -52,6 +52,11 @@ struct SurfaceTension {
     return normals == "color_gradient_corrected" || curvature == "sirotkin";
   }
   bool needs_surface_set() const { return detection != "none"; }
+  // the detection computes the cover vector b_i (the cover-vector normals are -b_i)
+  bool computes_cover_vector() const {
+    return detection == "cover_vector" ||
+           (detection == "combined" && combined_with == "cover_vector");
+  }
 };
 
 struct Scene {

@@ -68,7 +68,7 @@ std::vector<std::string> combined_tests() {
   for (const auto& v : detection::analysed)
     if (v.method == DetectionMethod::combined)
       for (const auto& m : detection::methods)
-        if (m.method == v.combined_with)
+        if (m.value == v.combined_with)
           names.emplace_back(m.name);
   return names;
 }
@@ -423,6 +423,13 @@ std::string closest_key(const std::string& path) {
     }
   }
   return best;
+}
+
+std::string choices_text(const KeySpec& k) {
+  std::string s;
+  for (const auto& c : k.choices)
+    s += (s.empty() ? "" : ", ") + c;
+  return s;
 }
 
 std::string type_name(ValueType type) {

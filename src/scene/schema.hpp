@@ -30,6 +30,8 @@ const KeySpec* find_key(const std::string& path);
 // The closest known key to a misspelt one, or "" when none is close.
 std::string closest_key(const std::string& path);
 std::string type_name(ValueType type);
+// A key's allowed values, comma-separated.
+std::string choices_text(const KeySpec& k);
 // The Markdown table of all keys, as committed in cases/README.md.
 std::string keys_markdown();
 
