@@ -21,21 +21,21 @@ double kernel_support(const std::string& kernel) {
 } // namespace
 
 void read_fluid_and_kernel(Reader& r, Scene& s) {
-  s.rho0 = r.number_or("fluid.rho0", 1000.0);
-  s.mu = r.number_or("fluid.mu", 0.001);
-  s.sigma = r.number_or("fluid.sigma", 0.0);
+  s.rho0 = r.number("fluid.rho0");
+  s.mu = r.number("fluid.mu");
+  s.sigma = r.number("fluid.sigma");
   s.c0_from_rule = !r.has("fluid.c0");
   s.c0 = r.number_or("fluid.c0", 0.0);
-  s.gamma = r.number_or("fluid.gamma", 7.0);
-  s.negative_pressure = r.boolean_or("fluid.negative_pressure", true);
-  s.density_diffusion = r.number_or("fluid.density_diffusion", 0.0);
+  s.gamma = r.number("fluid.gamma");
+  s.negative_pressure = r.boolean("fluid.negative_pressure");
+  s.density_diffusion = r.number("fluid.density_diffusion");
   s.u_ref = r.number_or("fluid.u_ref", 0.0);
   s.l_ref = r.number_or("fluid.l_ref", 0.0);
   if (!s.c0_from_rule && (r.has("fluid.u_ref") || r.has("fluid.l_ref")))
     r.fail_pair(r.has("fluid.u_ref") ? "fluid.u_ref" : "fluid.l_ref", "fluid.c0",
                 "the reference speed and length only enter the c0 rule; c0 is given");
 
-  s.kernel = r.string_or("kernel.name", "spiky3");
+  s.kernel = r.string("kernel.name");
   const double support = kernel_support(s.kernel);
   if (r.has("kernel.support_over_dx") && r.has("kernel.h_over_dx"))
     r.fail_pair("kernel.support_over_dx", "kernel.h_over_dx", "give one of the two, not both");
@@ -43,11 +43,11 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
     s.h = r.number_or("kernel.h_over_dx", 1.0) * s.dx;
     s.support_over_dx = support * r.number_or("kernel.h_over_dx", 1.0);
   } else {
-    s.support_over_dx = r.number_or("kernel.support_over_dx", 3.0);
+    s.support_over_dx = r.number("kernel.support_over_dx");
     s.h = s.support_over_dx * s.dx / support;
   }
   s.support_radius = s.support_over_dx * s.dx;
-  s.normalise_gradient = r.boolean_or("kernel.normalise_gradient", false);
+  s.normalise_gradient = r.boolean("kernel.normalise_gradient");
   if (r.has("kernel.h_over_dx") && s.support_over_dx > max_support_over_dx)
     r.fail("kernel.h_over_dx", "gives r_c = " + format_number(s.support_over_dx) + " dx for " +
                                    s.kernel + ": at most " + format_number(max_support_over_dx) +
@@ -63,7 +63,7 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
 // Walls on the lattice: their particles continue the liquid's cell-centred lattice, so the
 // liquid's lower corner must lie a whole number of dx from the walls' inner corner.
 void read_walls(Reader& r, Scene& s) {
-  s.walls = r.string_or("walls.type", "none");
+  s.walls = r.string("walls.type");
   if (!s.has_walls()) {
     for (const char* k : {"walls.min", "walls.max", "walls.layers"})
       if (r.has(k))

@@ -39,8 +39,8 @@ void read_case_and_geometry(Reader& r, Scene& s) {
     r.fail("case.name", "must be one path component of letters, digits, '.', '_' and '-' (at "
                         "most 128; it names the results folder), got \"" +
                             s.name + "\"");
-  s.description = r.string_or("case.description", "");
-  s.reference = r.string_or("case.reference", "none");
+  s.description = r.string("case.description");
+  s.reference = r.string("case.reference");
 
   if (!r.has("geometry.shape"))
     r.fail("geometry.shape", "is required (" + choices_text(*find_key("geometry.shape")) + ")");
@@ -48,14 +48,14 @@ void read_case_and_geometry(Reader& r, Scene& s) {
     r.fail("geometry.dx", "is required (the initial particle spacing, in m)");
   s.shape = r.string_or("geometry.shape", "");
   s.dx = r.number_or("geometry.dx", 0.0);
-  s.lattice = r.string_or("geometry.lattice", "cartesian");
-  s.initial_pressure = r.string_or("geometry.initial_pressure", "zero");
-  s.center = r.vector_or("geometry.center", Vec3{});
+  s.lattice = r.string("geometry.lattice");
+  s.initial_pressure = r.string("geometry.initial_pressure");
+  s.center = r.vector("geometry.center");
   s.radius = r.number_or("geometry.radius", 0.0);
   s.size = r.vector_or("geometry.size", Vec3{});
-  s.hole_radius = r.number_or("geometry.hole_radius", 0.0);
-  s.corner_radius = r.number_or("geometry.corner_radius", 0.0);
-  s.perturbation = r.number_or("geometry.perturbation", 0.0);
+  s.hole_radius = r.number("geometry.hole_radius");
+  s.corner_radius = r.number("geometry.corner_radius");
+  s.perturbation = r.number("geometry.perturbation");
   s.wavelength = r.number_or("geometry.wavelength", 0.0);
   if (s.shape == "cylinder" && r.has("geometry.size") && s.size[1] != s.size[2])
     r.fail_pair("geometry.size", "geometry.shape",

@@ -7,10 +7,10 @@
 namespace tensio {
 
 void read_motion_and_run(Reader& r, Scene& s) {
-  s.velocity = r.string_or("initial_velocity.type", "rest");
-  s.velocity_value = r.vector_or("initial_velocity.value", Vec3{});
-  s.u0 = r.number_or("initial_velocity.u0", 2.0);
-  s.r0 = r.number_or("initial_velocity.r0", 0.05);
+  s.velocity = r.string("initial_velocity.type");
+  s.velocity_value = r.vector("initial_velocity.value");
+  s.u0 = r.number("initial_velocity.u0");
+  s.r0 = r.number("initial_velocity.r0");
   if (r.has("initial_velocity.value") && s.velocity != "uniform")
     r.fail_pair("initial_velocity.value", "initial_velocity.type",
                 "a value is only used by type = \"uniform\"");
@@ -20,9 +20,9 @@ void read_motion_and_run(Reader& r, Scene& s) {
   if (s.velocity == "oscillating_drop" && s.dimension != 2)
     r.fail_pair("initial_velocity.type", "case.dimension",
                 "the oscillating-drop field of eqs. 22-23 is two-dimensional");
-  s.gravity = r.vector_or("body_force.gravity", Vec3{});
+  s.gravity = r.vector("body_force.gravity");
 
-  s.integrate = r.boolean_or("run.integrate", true);
+  s.integrate = r.boolean("run.integrate");
   if (s.integrate && !r.has("run.t_end"))
     r.fail("run.t_end", "is required (the end time, in s, > 0)");
   if (!s.integrate) {
@@ -37,8 +37,8 @@ void read_motion_and_run(Reader& r, Scene& s) {
   s.diagnostics_interval = r.number_or("run.diagnostics_interval", s.t_end / 1000.0);
   s.checkpoint_interval = r.number_or("run.checkpoint_interval", s.output_interval);
   s.dt = r.number_or("run.dt", 0.0);
-  s.cfl = r.number_or("run.cfl", 0.25);
-  s.max_steps = r.integer_or("run.max_steps", 0);
+  s.cfl = r.number("run.cfl");
+  s.max_steps = r.integer("run.max_steps");
   s.max_particles = r.integer_or("run.max_particles", 0);
   // Every schedule advances (one output at most per step, the next time computed by index), and
   // no interval asks for more outputs over t_end than a run can sensibly write.
@@ -58,11 +58,11 @@ void read_motion_and_run(Reader& r, Scene& s) {
                                " outputs over run.t_end = " + format_number(s.t_end) +
                                " s: at most " + format_number(schedule.most) + " (an interval >= " +
                                format_number(s.t_end / schedule.most) + " s)");
-  s.max_density_ratio = r.number_or("run.max_density_ratio", 1.2);
-  s.energy_check = r.boolean_or("run.energy_check", true);
+  s.max_density_ratio = r.number("run.max_density_ratio");
+  s.energy_check = r.boolean("run.energy_check");
   if (r.has("run.dt") && r.has("run.cfl"))
     r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
-  s.snapshots = r.boolean_or("output.snapshots", true);
+  s.snapshots = r.boolean("output.snapshots");
   // every checkpoint writes the diagnostics series so far: rows x checkpoints bounds that output
   const double rows = s.t_end / s.diagnostics_interval, saves = s.t_end / s.checkpoint_interval;
   if (s.integrate && s.t_end > 0.0 && rows * saves > max_series_writes * (1.0 + 1e-9))
@@ -88,9 +88,9 @@ void read_motion_and_run(Reader& r, Scene& s) {
 }
 
 void read_shifting(Reader& r, Scene& s) {
-  s.shifting = r.string_or("shifting.method", "none");
-  s.shifting_max_over_dx = r.number_or("shifting.max_over_dx", 0.1);
-  s.shifting_coefficient = r.number_or("shifting.coefficient", 0.5);
+  s.shifting = r.string("shifting.method");
+  s.shifting_max_over_dx = r.number("shifting.max_over_dx");
+  s.shifting_coefficient = r.number("shifting.coefficient");
   if (s.shifting == "none") {
     for (const char* k : {"shifting.max_over_dx", "shifting.coefficient"})
       if (r.has(k))
@@ -106,9 +106,9 @@ void read_shifting(Reader& r, Scene& s) {
 }
 
 void read_viscosity(Reader& r, Scene& s) {
-  s.viscosity_integration = r.string_or("viscosity.integration", "explicit");
-  s.viscosity_tolerance = r.number_or("viscosity.tolerance", 1e-8);
-  s.viscosity_max_iterations = r.integer_or("viscosity.max_iterations", 500);
+  s.viscosity_integration = r.string("viscosity.integration");
+  s.viscosity_tolerance = r.number("viscosity.tolerance");
+  s.viscosity_max_iterations = r.integer("viscosity.max_iterations");
   if (!s.implicit_viscosity()) {
     for (const char* k : {"viscosity.tolerance", "viscosity.max_iterations"})
       if (r.has(k))

@@ -11,18 +11,27 @@ namespace tensio {
 
 namespace {
 
-// A preset's ingredients (src/scene/methods_table.hpp); custom and none keep the scene's.
+// A preset's ingredients (src/scene/methods_table.hpp); custom and none keep the scene's, with
+// lambda = 1 (the schema's "custom: 1").
 void apply_preset(SurfaceTension& t) {
+  t.coefficient = 1.0;
   for (const Preset& p : presets)
-    if (t.method == p.name)
-      t = {t.method, p.detection, p.normals, p.curvature, p.delta, p.band, p.coefficient, p.force};
+    if (t.method == p.name) {
+      t.detection = p.detection;
+      t.normals = p.normals;
+      t.curvature = p.curvature;
+      t.delta = p.delta;
+      t.band = p.band;
+      t.coefficient = p.coefficient;
+      t.force = p.force;
+    }
 }
 
 } // namespace
 
 void read_surface_tension(Reader& r, Scene& s) {
   SurfaceTension& t = s.surface_tension;
-  t.method = r.string_or("surface_tension.method", "none");
+  t.method = r.string("surface_tension.method");
   const char* ingredients[] = {"surface_tension.normals", "surface_tension.curvature",
                                "surface_tension.delta", "surface_tension.band"};
   if (t.method == "none") {
@@ -42,14 +51,14 @@ void read_surface_tension(Reader& r, Scene& s) {
       r.fail_pair("surface_tension.method", "run.integrate",
                   "a surface-tension force needs time integration");
   }
+  // the schema's "custom: csf" (method none has no force; a preset sets its own below)
+  t.force = r.string_or("surface_tension.force", "csf");
   apply_preset(t);
   if (t.method == "custom") {
-    t.force = r.string_or("surface_tension.force", "csf");
     for (const char* k : ingredients)
       if (!r.has(k) && (t.needs_curvature() || std::string(k) != "surface_tension.curvature"))
         r.fail_pair(k, "surface_tension.method", "is required with method = \"custom\"");
     t.detection = "kernel_summation";
-    t.coefficient = 1.0;
   } else if (t.method != "none") {
     for (const char* k : ingredients)
       if (r.has(k))
@@ -61,7 +70,7 @@ void read_surface_tension(Reader& r, Scene& s) {
                   "is set by method = \"" + t.method +
                       "\"; choose the force with method = \"custom\"");
   }
-  t.artificial_stress = r.number_or("surface_tension.artificial_stress", 0.3);
+  t.artificial_stress = r.number("surface_tension.artificial_stress");
   if (t.force != "css" && r.has("surface_tension.artificial_stress"))
     r.fail_pair("surface_tension.artificial_stress", "surface_tension.force",
                 "only the css force has an artificial stress");
@@ -80,7 +89,7 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.curvature = r.string_or("surface_tension.curvature", t.curvature);
   t.delta = r.string_or("surface_tension.delta", t.delta);
   t.band = r.string_or("surface_tension.band", t.band);
-  t.curvature_at = r.string_or("surface_tension.curvature_at", "particle");
+  t.curvature_at = r.string("surface_tension.curvature_at");
   t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
   t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", t.force == "css");
   if (t.normalise_delta && r.has("surface_tension.coefficient"))
@@ -90,14 +99,14 @@ void read_surface_tension(Reader& r, Scene& s) {
                          ? ""
                          : " (the css force normalises it unless normalise_delta = false)") +
                     ": give one or the other");
-  t.allow_correction_matrix = r.boolean_or("surface_tension.allow_correction_matrix", true);
-  t.threshold = r.number_or("detection.threshold", 0.9);
-  t.candidate_threshold = r.number_or("detection.candidate_threshold", 0.97);
-  t.cone_angle = r.number_or("detection.cone_angle", 60.0);
-  t.sector_radius_over_rc = r.number_or("detection.sector_radius_over_rc", 1.0);
-  t.sectors = static_cast<int>(r.integer_or("detection.sectors", 8));
-  t.combined_with = r.string_or("detection.combined_with", "cover_vector");
-  t.epsilon_dx = r.number_or("normals.epsilon_dx", 0.01);
+  t.allow_correction_matrix = r.boolean("surface_tension.allow_correction_matrix");
+  t.threshold = r.number("detection.threshold");
+  t.candidate_threshold = r.number("detection.candidate_threshold");
+  t.cone_angle = r.number("detection.cone_angle");
+  t.sector_radius_over_rc = r.number("detection.sector_radius_over_rc");
+  t.sectors = static_cast<int>(r.integer("detection.sectors"));
+  t.combined_with = r.string("detection.combined_with");
+  t.epsilon_dx = r.number("normals.epsilon_dx");
   if ((s.reference == "laplace" || s.reference == "oscillating_drop") && !t.active())
     r.fail_pair("case.reference", "surface_tension.method",
                 "the " + s.reference + " reference measures a surface-tension method");

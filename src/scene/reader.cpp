@@ -103,7 +103,7 @@ public:
     collect_overrides();
     if (!errors_.empty())
       throw SceneError(errors_);
-    dimension_ = integer_or("case.dimension", 2) == 3 ? 3 : 2;
+    dimension_ = integer_or("case.dimension", default_integer("case.dimension")) == 3 ? 3 : 2;
     check_values();
     if (!errors_.empty())
       throw SceneError(errors_);
@@ -364,6 +364,21 @@ const std::string& Reader::where(const std::string& path) const {
 }
 std::map<std::string, std::string> Reader::locations() const {
   return impl_->locations();
+}
+double Reader::number(const std::string& path) const {
+  return number_or(path, default_number(path));
+}
+long Reader::integer(const std::string& path) const {
+  return integer_or(path, default_integer(path));
+}
+bool Reader::boolean(const std::string& path) const {
+  return boolean_or(path, default_boolean(path));
+}
+std::string Reader::string(const std::string& path) const {
+  return string_or(path, default_string(path));
+}
+Vec3 Reader::vector(const std::string& path) const {
+  return vector_or(path, default_vector(path));
 }
 double Reader::number_or(const std::string& path, double fallback) const {
   return impl_->number_or(path, fallback);

@@ -30,7 +30,15 @@ public:
   // Where each key of the scene was written (file:line:column or --set key=value).
   std::map<std::string, std::string> locations() const;
 
-  // A checked key's value, or fallback where the scene does not give the key.
+  // A checked key's value, or the schema's default where the scene does not give the key (the
+  // default must be a literal: see default_number in schema.hpp).
+  double number(const std::string& path) const;
+  long integer(const std::string& path) const;
+  bool boolean(const std::string& path) const;
+  std::string string(const std::string& path) const;
+  Vec3 vector(const std::string& path) const;
+  // A checked key's value, or fallback where the scene does not give the key: for the defaults
+  // that follow from other keys, which the schema documents as a rule.
   double number_or(const std::string& path, double fallback) const;
   long integer_or(const std::string& path, long fallback) const;
   bool boolean_or(const std::string& path, bool fallback) const;

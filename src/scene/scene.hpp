@@ -1,6 +1,8 @@
 #pragma once
 // A validated scene: every value in SI units, every default filled in, every cross-key rule
-// checked (see schema.cpp for the keys and parse.cpp for the checks).
+// checked (see schema.cpp for the keys and parse.cpp for the checks). The reader fills in every
+// member, from the scene file or from the schema, which is the one place a default is written:
+// none is defaulted here.
 #include <array>
 #include <map>
 #include <string>
@@ -21,29 +23,29 @@ constexpr double max_series_writes = 1e9;
 // The interface model: the paper's Table 1 presets or a custom combination, resolved to its
 // ingredients (methods.md, steps 1 to 5).
 struct SurfaceTension {
-  std::string method = "none"; // none, A, B, C, css, custom
-  std::string detection;       // kernel_summation, cover_vector, disk_sectors, combined, none
+  std::string method;    // none, A, B, C, css, custom
+  std::string detection; // kernel_summation, cover_vector, disk_sectors, combined, none
   std::string normals; // color_gradient, color_gradient_corrected, russell, ordoubadi, cover_vector
-  std::string curvature;     // morris, sirotkin, adami, sirotkin_band; empty with the css force
-  std::string delta;         // gradient, inverse_dx, kernel
-  std::string band;          // transition, surface, filter
-  double coefficient = 1.0;  // lambda of the surface delta
-  std::string force = "csf"; // csf (a body force sigma kappa nhat delta), css (a surface stress)
-  double artificial_stress = 0.3; // css: Monaghan's eps, against the tensile instability
+  std::string curvature;      // morris, sirotkin, adami, sirotkin_band; empty with the css force
+  std::string delta;          // gradient, inverse_dx, kernel
+  std::string band;           // transition, surface, filter
+  double coefficient{};       // lambda of the surface delta
+  std::string force;          // csf (a body force sigma kappa nhat delta), css (a surface stress)
+  double artificial_stress{}; // css: Monaghan's eps, against the tensile instability
   // true: lambda is computed when the run starts, so that the delta integrates to one across a
   // flat free surface of the Cartesian lattice (core/delta_normalisation.hpp)
-  bool normalise_delta = false;
-  bool allow_correction_matrix = true;
-  std::string curvature_at = "particle"; // particle, interface
+  bool normalise_delta{};
+  bool allow_correction_matrix{};
+  std::string curvature_at; // particle, interface
   // [detection]
-  double threshold = 0.9;
-  double candidate_threshold = 0.97;
-  double cone_angle = 60.0; // degrees, the full angle theta of the cone
-  double sector_radius_over_rc = 1.0;
-  int sectors = 8;
-  std::string combined_with = "cover_vector";
+  double threshold{};
+  double candidate_threshold{};
+  double cone_angle{}; // degrees, the full angle theta of the cone
+  double sector_radius_over_rc{};
+  int sectors{};
+  std::string combined_with;
   // [normals]
-  double epsilon_dx = 0.01; // epsilon = epsilon_dx / dx
+  double epsilon_dx{}; // epsilon = epsilon_dx / dx
 
   bool active() const { return method != "none"; }
   // the css force is the divergence of a stress: it needs no curvature
@@ -73,60 +75,60 @@ struct Scene {
   // [case]
   std::string name;
   std::string description;
-  int dimension = 2;
-  std::string reference = "none";
+  int dimension{};
+  std::string reference;
 
   // [geometry]
   std::string shape;
-  double dx = 0.0;
-  std::string lattice = "cartesian"; // or "concentric" (rings or shells about the centre)
+  double dx{};
+  std::string lattice; // or "concentric" (rings or shells about the centre)
   // "zero", or "laplace": a disk or sphere starts at its Laplace pressure (d - 1) sigma / R
-  std::string initial_pressure = "zero";
+  std::string initial_pressure;
   Vec3 center{};
-  double radius = 0.0;
+  double radius{};
   Vec3 size{};
-  double hole_radius = 0.0;
-  double corner_radius = 0.0; // a rectangle's corners, a box's edges and corners, rounded
-  double perturbation = 0.0;  // a cylinder's radius R (1 + perturbation cos(2 pi x / wavelength))
-  double wavelength = 0.0;
+  double hole_radius{};
+  double corner_radius{}; // a rectangle's corners, a box's edges and corners, rounded
+  double perturbation{};  // a cylinder's radius R (1 + perturbation cos(2 pi x / wavelength))
+  double wavelength{};
 
   // [domain]
   Vec3 domain_min{}, domain_max{};
 
   // [fluid]
-  double rho0 = 1000.0;
-  double mu = 0.001;
-  double sigma = 0.0;
-  double c0 = 0.0; // after the rule when the scene gives none
-  bool c0_from_rule = true;
-  double gamma = 7.0;
-  bool negative_pressure = true;  // false: the EOS floors p at 0
-  double density_diffusion = 0.0; // delta of delta-SPH (0: none)
-  double u_ref = 0.0;
-  double l_ref = 0.0;
+  double rho0{};
+  double mu{};
+  double sigma{};
+  double c0{}; // after the rule when the scene gives none
+  bool c0_from_rule{};
+  double gamma{};
+  bool negative_pressure{};   // false: the EOS floors p at 0
+  double density_diffusion{}; // delta of delta-SPH (0: none)
+  double u_ref{};
+  double l_ref{};
 
   // [kernel]
-  std::string kernel = "spiky3";
-  double support_over_dx = 3.0; // r_c / dx
-  double h = 0.0;               // smoothing length
-  double support_radius = 0.0;  // r_c
+  std::string kernel;
+  double support_over_dx{}; // r_c / dx
+  double h{};               // smoothing length
+  double support_radius{};  // r_c
   // true: the gradient is scaled to be exact for a linear field on the start lattice
   // (core/gradient_normalisation.hpp)
-  bool normalise_gradient = false;
+  bool normalise_gradient{};
 
   // [initial_velocity]
-  std::string velocity = "rest";
+  std::string velocity;
   Vec3 velocity_value{};
-  double u0 = 0.0;
-  double r0 = 0.0;
+  double u0{};
+  double r0{};
 
   // [body_force]
   Vec3 gravity{};
 
   // [walls]
-  std::string walls = "none";    // none, tank (open top), box (closed)
+  std::string walls;             // none, tank (open top), box (closed)
   Vec3 walls_min{}, walls_max{}; // the inner faces of the walls
-  int wall_layers = 0;
+  int wall_layers{};
   bool has_walls() const { return walls != "none"; }
   // Half the initial body's extent along d, from its centre (a perturbed cylinder bulges out to
   // R (1 + perturbation)).
@@ -137,31 +139,31 @@ struct Scene {
   }
 
   // [run]
-  bool integrate = true;
-  double t_end = 0.0;
-  double output_interval = 0.0;
-  double diagnostics_interval = 0.0;
-  double checkpoint_interval = 0.0;
-  double dt = 0.0; // 0: adaptive
-  double cfl = 0.25;
-  long max_steps = 0;             // 0: no limit
-  long max_particles = 0;         // 0: fitted to the memory (core/budget.hpp)
-  double max_density_ratio = 1.2; // stop when rho / rho0 leaves [1 / r, r]
-  bool energy_check = true;       // stop when the kinetic energy exceeds the energy budget
+  bool integrate{};
+  double t_end{};
+  double output_interval{};
+  double diagnostics_interval{};
+  double checkpoint_interval{};
+  double dt{}; // 0: adaptive
+  double cfl{};
+  long max_steps{};           // 0: no limit
+  long max_particles{};       // 0: fitted to the memory (core/budget.hpp)
+  double max_density_ratio{}; // stop when rho / rho0 leaves [1 / r, r]
+  bool energy_check{};        // stop when the kinetic energy exceeds the energy budget
 
   // [shifting]
-  std::string shifting = "none"; // or "fickian"
-  double shifting_max_over_dx = 0.1;
-  double shifting_coefficient = 0.5; // A of D = A h |v| dt
+  std::string shifting; // or "fickian"
+  double shifting_max_over_dx{};
+  double shifting_coefficient{}; // A of D = A h |v| dt
 
   // [viscosity]
-  std::string viscosity_integration = "explicit"; // or "implicit" (backward Euler, CG)
-  double viscosity_tolerance = 1e-8;              // CG's relative residual
-  long viscosity_max_iterations = 500;
+  std::string viscosity_integration; // or "implicit" (backward Euler, CG)
+  double viscosity_tolerance{};      // CG's relative residual
+  long viscosity_max_iterations{};
   bool implicit_viscosity() const { return viscosity_integration == "implicit"; }
 
   // [output]
-  bool snapshots = true;
+  bool snapshots{};
 
   // [surface_tension], [detection], [normals]
   SurfaceTension surface_tension;

@@ -11,7 +11,9 @@
 #include "scene/scene.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <sstream>
+#include <stdexcept>
 
 namespace tensio {
 namespace {
@@ -410,6 +412,64 @@ const KeySpec* find_key(const std::string& path) {
     if (k.path == path)
       return &k;
   return nullptr;
+}
+
+namespace {
+
+const std::string& literal_default(const std::string& path, ValueType type) {
+  const KeySpec* k = find_key(path);
+  if (k == nullptr)
+    throw std::logic_error("the schema has no key " + path);
+  if (k->type != type)
+    throw std::logic_error("the schema's " + path + " is a " + type_name(k->type) + ", not a " +
+                           type_name(type));
+  return k->default_text;
+}
+
+[[noreturn]] void not_literal(const std::string& path, const std::string& text) {
+  throw std::logic_error("the schema's default of " + path + " (" + text +
+                         ") is not a literal: its section reader computes it");
+}
+
+} // namespace
+
+double default_number(const std::string& path) {
+  const std::string& text = literal_default(path, ValueType::number);
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0')
+    not_literal(path, text);
+  return v;
+}
+
+long default_integer(const std::string& path) {
+  const std::string& text = literal_default(path, ValueType::integer);
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0')
+    not_literal(path, text);
+  return v;
+}
+
+bool default_boolean(const std::string& path) {
+  const std::string& text = literal_default(path, ValueType::boolean);
+  if (text != "true" && text != "false")
+    not_literal(path, text);
+  return text == "true";
+}
+
+std::string default_string(const std::string& path) {
+  const std::string& text = literal_default(path, ValueType::string);
+  if (text.size() < 2 || text.front() != '"' || text.back() != '"')
+    not_literal(path, text);
+  return text.substr(1, text.size() - 2);
+}
+
+std::array<double, 3> default_vector(const std::string& path) {
+  const std::string& text = literal_default(path, ValueType::vector);
+  if (text != "zero" && text != "origin")
+    not_literal(path, text);
+  return {};
 }
 
 std::string closest_key(const std::string& path) {

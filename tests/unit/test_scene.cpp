@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace {
 
@@ -88,6 +89,92 @@ TEST(Scene, SchemaDefaultsAreWhatTheReaderFillsIn) {
       }
   }
   EXPECT_GT(compared, 20);
+}
+
+// The schema is the one place a default is written: each literal default (number, integer,
+// boolean, quoted string, the zero vector) reads back as the typed value the reader fills in; a
+// default that follows from other keys, or a required key, has none, and asking for one is an
+// error of the program, not a value.
+TEST(Scene, LiteralDefaultsComeFromTheSchema) {
+  int literal = 0, computed = 0;
+  for (const KeySpec& k : scene_keys()) {
+    const std::string& text = k.default_text;
+    char* end = nullptr;
+    switch (k.type) {
+    case ValueType::number: {
+      const double v = std::strtod(text.c_str(), &end);
+      if (end != text.c_str() && *end == '\0') {
+        EXPECT_EQ(default_number(k.path), v) << k.path;
+        ++literal;
+      } else {
+        EXPECT_THROW(default_number(k.path), std::logic_error) << k.path;
+        ++computed;
+      }
+      break;
+    }
+    case ValueType::integer:
+      if (text.find_first_not_of("0123456789") == std::string::npos) {
+        EXPECT_EQ(default_integer(k.path), std::stol(text)) << k.path;
+        ++literal;
+      } else {
+        EXPECT_THROW(default_integer(k.path), std::logic_error) << k.path;
+        ++computed;
+      }
+      break;
+    case ValueType::boolean:
+      if (text == "true" || text == "false") {
+        EXPECT_EQ(default_boolean(k.path), text == "true") << k.path;
+        ++literal;
+      } else {
+        EXPECT_THROW(default_boolean(k.path), std::logic_error) << k.path;
+        ++computed;
+      }
+      break;
+    case ValueType::string:
+      if (text.size() >= 2 && text.front() == '"') {
+        EXPECT_EQ('"' + default_string(k.path) + '"', text) << k.path;
+        ++literal;
+      } else {
+        EXPECT_THROW(default_string(k.path), std::logic_error) << k.path;
+        ++computed;
+      }
+      break;
+    case ValueType::vector:
+      if (text == "zero" || text == "origin") {
+        EXPECT_EQ(default_vector(k.path), (Vec3{0.0, 0.0, 0.0})) << k.path;
+        ++literal;
+      } else {
+        EXPECT_THROW(default_vector(k.path), std::logic_error) << k.path;
+        ++computed;
+      }
+      break;
+    }
+  }
+  EXPECT_GT(literal, 40);
+  EXPECT_GT(computed, 10);
+  EXPECT_THROW(default_number("fluid.no_such_key"), std::logic_error);
+  EXPECT_THROW(default_string("fluid.mu"), std::logic_error); // a number, not a string
+
+  // the strings and booleans the reader fills in are the schema's, as the resolved scene shows
+  const ResolvedKeys resolved = state_keys(scene_from_text("defaults", disk));
+  int compared = 0;
+  for (const auto& [path, value] : resolved) {
+    const KeySpec* k = find_key(path);
+    if (k == nullptr || disk.find(path.substr(path.find('.') + 1) + " =") != std::string::npos)
+      continue;
+    if (k->type == ValueType::boolean &&
+        (k->default_text == "true" || k->default_text == "false")) {
+      EXPECT_EQ(value, k->default_text) << path;
+      ++compared;
+    }
+    if (k->type == ValueType::string && k->default_text.size() >= 2 &&
+        k->default_text.front() == '"') {
+      EXPECT_TRUE(value == k->default_text || value == default_string(path))
+          << path << ": " << value;
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 8);
 }
 
 TEST(Scene, LatticeParticleCounts) {
