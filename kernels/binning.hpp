@@ -5,6 +5,7 @@
 // placement order they give is then made canonical by ordering each cell by previous index, so no
 // result depends on thread timing. The physics stages contain no atomics.
 #include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 
 namespace tensio::binning {
 
@@ -56,36 +57,39 @@ void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& 
       });
 }
 
-// The neighbour list of the binned particles: list_start (n + 1 offsets, by a scan of the counts)
-// and the neighbours of each particle in cell order. Returns the number of entries, so that the
-// caller can grow `list` and call again when it is too small (then nothing is written to it).
-template <int Dim>
+// The neighbour list (neighbor_list.hpp) of n query points among the particles binned on grid
+// (positions x): offsets by a scan of the counts, then the neighbours of each query in the cells'
+// order. With Pairs::same_set the queries are those particles themselves. Returns the number of
+// entries, so that the caller can grow list.index and call again when it is too small (then
+// nothing is written to it).
+template <Pairs P, int Dim>
 int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
-                   const IndexField& list_start, const IndexField& list, int n) {
+                   const VectorField<Dim>& queries, const NeighborList& list, int n) {
+  const IndexField offsets = list.offsets;
+  const IndexField index = list.index;
   Kokkos::parallel_for(
       "tensio::binning::count_neighbours", each_particle(n), KOKKOS_LAMBDA(const int i) {
         int count = 0;
-        for_each_cell_neighbor(grid, x, i, load<Dim>(x, i),
-                               [&](const int, const Vec<Dim>&, double) { ++count; });
-        list_start(i) = count;
+        for_each_cell_neighbor<P>(grid, x, i, load<Dim>(queries, i), [&](const int) { ++count; });
+        offsets(i) = count;
       });
   int entries = 0;
   Kokkos::parallel_scan(
       "tensio::binning::list_offsets", Kokkos::RangePolicy<ExecSpace>(0, n + 1),
       KOKKOS_LAMBDA(const int i, int& offset, const bool final) {
-        const int count = i < n ? list_start(i) : 0;
+        const int count = i < n ? offsets(i) : 0;
         if (final)
-          list_start(i) = offset;
+          offsets(i) = offset;
         offset += count;
       },
       entries);
-  if (entries > static_cast<int>(list.extent(0)))
+  if (entries > static_cast<int>(index.extent(0)))
     return entries;
   Kokkos::parallel_for(
       "tensio::binning::fill_list", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        int k = list_start(i);
-        for_each_cell_neighbor(grid, x, i, load<Dim>(x, i),
-                               [&](const int j, const Vec<Dim>&, double) { list(k++) = j; });
+        int k = offsets(i);
+        for_each_cell_neighbor<P>(grid, x, i, load<Dim>(queries, i),
+                                  [&](const int j) { index(k++) = j; });
       });
   return entries;
 }

@@ -1,10 +1,9 @@
 #pragma once
-// The neighbour search: a uniform grid of cells of size >= r_c over the domain and, for the
-// particles binned on it, a neighbour list. Particles are sorted by cell (see binning.hpp), so
-// the particles of one cell, and of a row of adjacent cells, are contiguous: a search visits
-// 3^(Dim-1) contiguous ranges. The list (built once per binning, in that same order) keeps, for
-// each particle, the neighbours within r_c, so that the many neighbour loops of a step do not
-// each test the two in three candidates of the cells that lie outside the support.
+// The neighbour search: a uniform grid of cells of size >= r_c over the domain. Particles are
+// sorted by cell (see binning.hpp), so the particles of one cell, and of a row of adjacent cells,
+// are contiguous: a search visits 3^(Dim-1) contiguous ranges. Only the binning stage searches
+// cells, to build the neighbour lists (neighbor_list.hpp) that the many neighbour loops of a step
+// read, so that none of them tests the two in three candidates that lie outside the support.
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -16,10 +15,8 @@ struct CellGrid {
   Vec<Dim> inv_cell{};         // per dimension: cells[d] / extent[d], at most 1 / r_c
   double cutoff_squared = 0.0; // r_c^2
   int cells[Dim] = {};
-  int total = 0;         // 0: an empty grid (no walls)
+  int total = 0;
   IndexField cell_start; // total + 1 offsets into the sorted particle order
-  IndexField list_start; // n + 1 offsets into list, or empty: search the cells
-  IndexField list;       // the neighbours of particle i at list_start(i) .. list_start(i + 1)
 
   // The cell coordinate of position x along d, clamped into the grid (the state check stops a
   // run whose particles leave the domain, so clamping never hides a lost particle).
@@ -35,10 +32,15 @@ struct CellGrid {
   }
 };
 
-// Calls f(j, r_ij, |r_ij|) for every particle j != i within the cells adjacent to xi with
-// |xi - r_j| < r_c, in a fixed order (cell by cell, then by sorted index). i = -1 for a point that
-// is not one of the grid's particles (a wall particle looking for liquid neighbours).
-template <int Dim, class X, class F>
+// Whether a search is for the particles of the grid's own set (which leaves out the particle
+// itself) or for points of another set (wall particles looking for liquid, or the reverse).
+enum class Pairs { same_set, other_set };
+
+// Calls f(j) for every particle j of the grid within the cells adjacent to xi with
+// |xi - r_j| < r_c, in a fixed order (cell by cell, then by sorted index); with Pairs::same_set,
+// xi is the grid's particle i, which is left out. The neighbour lists are built from it (the
+// loops that read them compute the distances they need).
+template <Pairs P, int Dim, class X, class F>
 KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
                                                    const Vec<Dim>& xi, F&& f) {
   int c[Dim];
@@ -46,56 +48,36 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, co
     c[d] = grid.coordinate(xi[d], d);
   const int x_lo = c[0] > 0 ? c[0] - 1 : 0;
   const int x_hi = c[0] + 1 < grid.cells[0] ? c[0] + 1 : grid.cells[0] - 1;
+  // locals, which the stores of the callback cannot alias
+  const double cutoff_squared = grid.cutoff_squared;
+  const int cells_x = grid.cells[0], cells_y = grid.cells[1];
+  const int cells_z = Dim == 3 ? grid.cells[Dim - 1] : 1;
   constexpr int rows = Dim == 2 ? 3 : 9;
   for (int row = 0; row < rows; ++row) {
     const int cy = c[1] + row % 3 - 1;
-    if (cy < 0 || cy >= grid.cells[1])
+    if (cy < 0 || cy >= cells_y)
       continue;
     int base = cy;
     if constexpr (Dim == 3) {
-      const int cz = c[2] + row / 3 - 1;
-      if (cz < 0 || cz >= grid.cells[2])
+      const int cz = c[Dim - 1] + row / 3 - 1;
+      if (cz < 0 || cz >= cells_z)
         continue;
-      base = cz * grid.cells[1] + cy;
+      base = cz * cells_y + cy;
     }
-    base *= grid.cells[0];
+    base *= cells_x;
     const int begin = grid.cell_start(base + x_lo);
     const int end = grid.cell_start(base + x_hi + 1);
     for (int j = begin; j < end; ++j) {
-      if (j == i)
+      if (P == Pairs::same_set && j == i)
         continue;
-      Vec<Dim> rij;
       double r2 = 0.0;
       for (int d = 0; d < Dim; ++d) {
-        rij[d] = xi[d] - x(j, d);
-        r2 += rij[d] * rij[d];
+        const double r = xi[d] - x(j, d);
+        r2 += r * r;
       }
-      if (r2 < grid.cutoff_squared)
-        f(j, rij, compat::sqrt(r2));
+      if (r2 < cutoff_squared)
+        f(j);
     }
-  }
-}
-
-// Calls f(j, r_ij, |r_ij|) for every neighbour j != i of particle i (or of the point xi when
-// i = -1) with |r_i - r_j| < r_c, in a fixed order: the list's, which is the cells' order. A
-// gather, so each i sums its terms in the same order on every backend and for every thread count.
-template <int Dim, class X, class F>
-KOKKOS_INLINE_FUNCTION void for_each_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
-                                              const Vec<Dim>& xi, F&& f) {
-  if (i < 0 || grid.list_start.data() == nullptr) {
-    for_each_cell_neighbor(grid, x, i, xi, f);
-    return;
-  }
-  const int end = grid.list_start(i + 1);
-  for (int k = grid.list_start(i); k < end; ++k) {
-    const int j = grid.list(k);
-    Vec<Dim> rij;
-    double r2 = 0.0;
-    for (int d = 0; d < Dim; ++d) {
-      rij[d] = xi[d] - x(j, d);
-      r2 += rij[d] * rij[d];
-    }
-    f(j, rij, compat::sqrt(r2));
   }
 }
 

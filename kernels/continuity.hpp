@@ -6,14 +6,14 @@
 //   + delta h c0 sum_j psi_ij . grad W_ij V_j,   psi_ij = 2 (rho_j - rho_i) (r_j - r_i) / |r_ij|^2,
 // a Laplacian of the density that damps the acoustic noise of weakly compressible SPH. Its pair
 // terms are antisymmetric, so it moves mass between particles and creates none.
-#include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::continuity {
 
 template <int Dim, class Shape, bool Diffusion>
-void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                        double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
                        const ScalarField& volume, const ScalarField& rho, const ScalarField& drho,
                        int n) {
@@ -26,29 +26,30 @@ void density_rate_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
         const double rho_i = rho(i);
         [[maybe_unused]] const double coefficient = diffusion; // captured outside if constexpr
         double divergence = 0.0, laplacian = 0.0;
-        for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
-          const double volume_j = volume(j);
-          const Vec<Dim> grad = kernel.gradient(rij, r);
-          divergence += pair_terms::divergence(volume_j, vi - load<Dim>(v, j), grad);
-          if constexpr (Diffusion) {
-            // psi_ij . grad W_ij with r_j - r_i = -r_ij
-            laplacian -= volume_j * 2.0 * (rho(j) - rho_i) * dot(rij, grad) / (r * r);
-          }
-        });
+        for_each_neighbor(
+            neighbors, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
+              const double volume_j = volume(j);
+              const Vec<Dim> grad = kernel.gradient(rij, r);
+              divergence += pair_terms::divergence(volume_j, vi - load<Dim>(v, j), grad);
+              if constexpr (Diffusion) {
+                // psi_ij . grad W_ij with r_j - r_i = -r_ij
+                laplacian -= volume_j * 2.0 * (rho(j) - rho_i) * dot(rij, grad) / (r * r);
+              }
+            });
         drho(i) = rho_i * divergence + coefficient * laplacian;
       });
 }
 
 // diffusion = delta h c0 (0: none)
 template <int Dim, class Shape>
-void density_rate(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void density_rate(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                   double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
                   const ScalarField& volume, const ScalarField& rho, const ScalarField& drho,
                   int n) {
   if (diffusion > 0.0)
-    density_rate_impl<Dim, Shape, true>(grid, kernel, diffusion, x, v, volume, rho, drho, n);
+    density_rate_impl<Dim, Shape, true>(neighbors, kernel, diffusion, x, v, volume, rho, drho, n);
   else
-    density_rate_impl<Dim, Shape, false>(grid, kernel, 0.0, x, v, volume, rho, drho, n);
+    density_rate_impl<Dim, Shape, false>(neighbors, kernel, 0.0, x, v, volume, rho, drho, n);
 }
 
 } // namespace tensio::continuity

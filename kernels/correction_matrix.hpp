@@ -4,14 +4,14 @@
 // so that sum_j V_j (f_j - f_i) grad~W_ij is exact for a linear f at any particle. The inverse
 // is stored; where |det L_i| < min_det (an isolated particle) it falls back to the identity and
 // the particle is counted.
-#include "kernels/cell_grid.hpp"
 #include "kernels/matrix.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::correction {
 
 template <int Dim, class Shape>
-int inverse_correction_matrix(const CellGrid<Dim>& grid,
+int inverse_correction_matrix(const NeighborList& neighbors,
                               const smoothing::Kernel<Shape, Dim>& kernel,
                               const VectorField<Dim>& x, const ScalarField& volume,
                               const MatrixField<Dim>& inverse, double min_det, int n) {
@@ -20,7 +20,7 @@ int inverse_correction_matrix(const CellGrid<Dim>& grid,
       "tensio::correction::inverse_correction_matrix", each_particle(n),
       KOKKOS_LAMBDA(const int i, int& count) {
         Mat<Dim> L = Mat<Dim>::zero();
-        for_each_neighbor(grid, x, i, load<Dim>(x, i),
+        for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
                           [&](const int j, const Vec<Dim>& rij, const double r) {
                             L.add_outer(volume(j) * kernel.gradient(rij, r), -1.0 * rij);
                           });

@@ -22,16 +22,16 @@
 // curvature (d - 1) / r_i > (d - 1) / R, so the force of the band, a few spacings deep, is first
 // order too strong without it. Left unchanged where |kappa_i| s_i / (d - 1) >= 1/2, a feature
 // the band does not resolve.
-#include "kernels/cell_grid.hpp"
 #include "kernels/curvature_table.hpp"
 #include "kernels/matrix.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::curvature {
 
 template <Formula F, int Dim, class Shape>
 struct CurvatureFunctor {
-  CellGrid<Dim> grid;
+  NeighborList neighbors;
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x;
   ScalarField volume;
@@ -53,25 +53,26 @@ struct CurvatureFunctor {
     double numerator = 0.0;
     double denominator = F == Formula::morris ? volume(i) * kernel.value(0.0) : 0.0;
     Mat<Dim> L_band = Mat<Dim>::zero(), dn_grad = Mat<Dim>::zero(); // sirotkin_band
-    for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
-      if (in_band(j) == 0)
-        return;
-      const double volume_j = volume(j);
-      const Vec<Dim> grad = kernel.gradient(rij, r);
-      const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
-      if constexpr (F == Formula::sirotkin) {
-        numerator += volume_j * dot(dn, L_inv * grad);
-      } else if constexpr (F == Formula::sirotkin_band) {
-        L_band.add_outer(volume_j * grad, -1.0 * rij);
-        dn_grad.add_outer(volume_j * grad, dn);
-      } else {
-        numerator += volume_j * dot(dn, grad);
-        if constexpr (F == Formula::morris)
-          denominator += volume_j * kernel.value(r);
-        else
-          denominator -= volume_j * dot(rij, grad); // (r_j - r_i) . grad W_ij
-      }
-    });
+    for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
+                      [&](const int j, const Vec<Dim>& rij, double r) {
+                        if (in_band(j) == 0)
+                          return;
+                        const double volume_j = volume(j);
+                        const Vec<Dim> grad = kernel.gradient(rij, r);
+                        const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
+                        if constexpr (F == Formula::sirotkin) {
+                          numerator += volume_j * dot(dn, L_inv * grad);
+                        } else if constexpr (F == Formula::sirotkin_band) {
+                          L_band.add_outer(volume_j * grad, -1.0 * rij);
+                          dn_grad.add_outer(volume_j * grad, dn);
+                        } else {
+                          numerator += volume_j * dot(dn, grad);
+                          if constexpr (F == Formula::morris)
+                            denominator += volume_j * kernel.value(r);
+                          else
+                            denominator -= volume_j * dot(rij, grad); // (r_j - r_i) . grad W_ij
+                        }
+                      });
     if constexpr (F == Formula::sirotkin) {
       kappa(i) = numerator;
     } else if constexpr (F == Formula::sirotkin_band) {
@@ -92,7 +93,7 @@ struct CurvatureFunctor {
 
 template <int Dim>
 struct InterfaceCurvatureFunctor {
-  CellGrid<Dim> grid;
+  NeighborList neighbors;
   VectorField<Dim> x;
   VectorField<Dim> nhat;
   IndexField surface;
@@ -105,11 +106,12 @@ struct InterfaceCurvatureFunctor {
       return;
     const Vec<Dim> n_i = load<Dim>(nhat, i);
     double depth = 0.0; // i itself when it is a surface particle
-    for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double) {
-      const double along = -dot(n_i, rij); // nhat_i . (r_j - r_i)
-      if (surface(j) != 0 && along > depth)
-        depth = along;
-    });
+    for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
+                      [&](const int j, const Vec<Dim>& rij, double) {
+                        const double along = -dot(n_i, rij); // nhat_i . (r_j - r_i)
+                        if (surface(j) != 0 && along > depth)
+                          depth = along;
+                      });
     const double s = 0.5 * dx + depth;
     const double shift = kappa(i) * s / (Dim - 1);
     if (compat::fabs(shift) < 0.5)
@@ -118,24 +120,25 @@ struct InterfaceCurvatureFunctor {
 };
 
 template <Formula F, int Dim, class Shape>
-void curvature(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void curvature(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                const VectorField<Dim>& x, const ScalarField& volume, const VectorField<Dim>& nhat,
                const IndexField& in_band, const MatrixField<Dim>& inverse, const ScalarField& kappa,
                double min_det, int n) {
   const char* labels[] = {"tensio::curvature::morris", "tensio::curvature::sirotkin",
                           "tensio::curvature::adami", "tensio::curvature::sirotkin_band"};
   Kokkos::parallel_for(labels[static_cast<int>(F)], each_particle(n),
-                       CurvatureFunctor<F, Dim, Shape>{grid, kernel, x, volume, nhat, in_band,
+                       CurvatureFunctor<F, Dim, Shape>{neighbors, kernel, x, volume, nhat, in_band,
                                                        inverse, kappa, min_det});
 }
 
 // kappa_i of the band moved to the interface (in place: each particle reads its own kappa only).
 template <int Dim>
-void curvature_at_interface(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+void curvature_at_interface(const NeighborList& neighbors, const VectorField<Dim>& x,
                             const VectorField<Dim>& nhat, const IndexField& surface,
                             const IndexField& in_band, double dx, const ScalarField& kappa, int n) {
-  Kokkos::parallel_for("tensio::curvature::at_interface", each_particle(n),
-                       InterfaceCurvatureFunctor<Dim>{grid, x, nhat, surface, in_band, dx, kappa});
+  Kokkos::parallel_for(
+      "tensio::curvature::at_interface", each_particle(n),
+      InterfaceCurvatureFunctor<Dim>{neighbors, x, nhat, surface, in_band, dx, kappa});
 }
 
 } // namespace tensio::curvature

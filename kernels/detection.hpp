@@ -3,7 +3,7 @@
 // surface(i) = 1 for a free-surface particle, 0 otherwise. A candidate mask (1: test this
 // particle) restricts the geometric tests to the candidates of the combined scheme; particles
 // that are not candidates are not surface particles.
-#include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 #include "kernels/walls.hpp"
 
@@ -21,10 +21,10 @@ inline void kernel_summation(const ScalarField& c, double threshold, const Index
 // of the liquid; i is a surface particle if no neighbour j lies in the cone of half-angle
 // half_angle about b_i. The cover vector is stored for the cover-vector normals.
 template <int Dim>
-void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+void cover_vector(const NeighborList& neighbors, const VectorField<Dim>& x,
                   const walls::WallSet<Dim>& walls, double half_angle, const IndexField& candidate,
                   const IndexField& surface, const VectorField<Dim>& cover, int n) {
-  const auto wall_grid = walls.grid;
+  const auto wall_neighbors = walls.wall_neighbors;
   const auto wall_x = walls.x;
   const bool with_walls = walls.n > 0;
   const double cos_half = compat::cos(half_angle);
@@ -40,9 +40,9 @@ void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
           ++neighbours;
         };
         if (tested) {
-          for_each_neighbor(grid, x, i, xi, add);
+          for_each_neighbor(neighbors, x, i, xi, add);
           if (with_walls)
-            for_each_neighbor(wall_grid, wall_x, -1, xi, add);
+            for_each_neighbor(wall_neighbors, wall_x, i, xi, add);
         }
         store<Dim>(cover, i, b);
         const double b_norm = norm(b);
@@ -54,9 +54,9 @@ void cover_vector(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
             covered = 1;
         };
         if (tested && b_norm > 0.0) {
-          for_each_neighbor(grid, x, i, xi, cone);
+          for_each_neighbor(neighbors, x, i, xi, cone);
           if (with_walls)
-            for_each_neighbor(wall_grid, wall_x, -1, xi, cone);
+            for_each_neighbor(wall_neighbors, wall_x, i, xi, cone);
         }
         surface(i) = tested && !covered ? 1 : 0;
       });
@@ -98,13 +98,13 @@ KOKKOS_INLINE_FUNCTION int sector_of(const Vec<Dim>& u, double r, int count) {
 }
 
 template <int Dim>
-void disk_sectors(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+void disk_sectors(const NeighborList& neighbors, const VectorField<Dim>& x,
                   const walls::WallSet<Dim>& walls, double radius, int sectors,
                   const IndexField& candidate, const IndexField& surface, int n) {
   const double radius_squared = radius * radius;
   const bool all = candidate.data() == nullptr;
   const int count = Dim == 2 ? sectors : 26;
-  const auto wall_grid = walls.grid;
+  const auto wall_neighbors = walls.wall_neighbors;
   const auto wall_x = walls.x;
   const bool with_walls = walls.n > 0;
   Kokkos::parallel_for(
@@ -119,9 +119,9 @@ void disk_sectors(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
             occupied |= 1ull << sector_of<Dim>(-1.0 * rij, r, count);
         };
         const Vec<Dim> xi = load<Dim>(x, i);
-        for_each_neighbor(grid, x, i, xi, occupy);
+        for_each_neighbor(neighbors, x, i, xi, occupy);
         if (with_walls)
-          for_each_neighbor(wall_grid, wall_x, -1, xi, occupy);
+          for_each_neighbor(wall_neighbors, wall_x, i, xi, occupy);
         const unsigned long long full = count == 64 ? ~0ull : (1ull << count) - 1ull;
         surface(i) = occupied == full ? 0 : 1;
       });

@@ -3,8 +3,8 @@
 // largest speed, the centre of mass and the extent of the liquid. Sums depend on the order of
 // the partial sums, so these values (never the particle state) may differ in the last bits
 // between thread counts.
-#include "kernels/cell_grid.hpp"
 #include "kernels/fields.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/vec.hpp"
 
 namespace tensio::diagnostics {
@@ -80,14 +80,14 @@ Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const S
 }
 
 // The number of (i, j) neighbour pairs, j != i within r_c: the work of one neighbour loop.
-template <int Dim, class Grid>
-double neighbour_pairs(const Grid& grid, const VectorField<Dim>& x, int n) {
+template <int Dim>
+double neighbour_pairs(const NeighborList& neighbors, const VectorField<Dim>& x, int n) {
   double pairs = 0.0;
   Kokkos::parallel_reduce(
       "tensio::diagnostics::neighbour_pairs", each_particle(n),
       KOKKOS_LAMBDA(const int i, double& s) {
         int count = 0;
-        for_each_neighbor(grid, x, i, load<Dim>(x, i),
+        for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
                           [&](const int, const Vec<Dim>&, double) { ++count; });
         s += count;
       },

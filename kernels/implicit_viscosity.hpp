@@ -12,7 +12,7 @@
 // The dot products are ours, not KokkosBlas::dot: a parallel_reduce sums in an order that depends
 // on the thread count, and a run must be bitwise identical for any; here each block of a fixed
 // size is summed in order, then the block sums in order.
-#include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 #include <KokkosBlas1_axpby.hpp>
@@ -21,7 +21,6 @@
 #include <KokkosSparse_spmv.hpp>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace tensio::implicit_viscosity {
 
@@ -103,20 +102,18 @@ template <int Dim, class Shape>
 class ViscousSystem {
 public:
   // Row i: the diagonal m_i + dt sum_j k_ij first, then -dt k_ij for each neighbour j, in the
-  // neighbour list's order (the grid must carry the list, as a binning leaves it).
-  void assemble(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel, double eta,
-                double dt, const VectorField<Dim>& x, const ScalarField& m,
+  // neighbour list's order.
+  void assemble(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
+                double eta, double dt, const VectorField<Dim>& x, const ScalarField& m,
                 const ScalarField& volume, int n) {
     // the rows are the neighbour list's, each with the diagonal in front
-    if (static_cast<int>(grid.list_start.extent(0)) != n + 1)
-      throw std::logic_error("implicit viscosity needs the neighbour list of the binning");
     if (static_cast<int>(row_map_.extent(0)) != n + 1)
       row_map_ = allocate<IndexField>("tensio::implicit_viscosity::row_map", n + 1);
     const auto row_map = row_map_;
-    const auto list_start = grid.list_start;
+    const auto offsets = neighbors.offsets;
     Kokkos::parallel_for(
         "tensio::implicit_viscosity::row_map", each_particle(n + 1),
-        KOKKOS_LAMBDA(const int i) { row_map(i) = list_start(i) + i; });
+        KOKKOS_LAMBDA(const int i) { row_map(i) = offsets(i) + i; });
     int nnz = 0;
     Kokkos::deep_copy(nnz, Kokkos::subview(row_map_, n));
     if (static_cast<int>(entries_.extent(0)) < nnz) {
@@ -132,7 +129,7 @@ public:
           const int first = row_map(i);
           int k = first + 1;
           double diagonal = m(i);
-          for_each_neighbor(grid, x, i, load<Dim>(x, i),
+          for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
                             [&](const int j, const Vec<Dim>&, const double r) {
                               const double volume_j = volume(j);
                               const double k_ij = (volume_i * volume_i + volume_j * volume_j) *

@@ -5,7 +5,7 @@
 // with p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j), eta~_ij = 2 eta_i eta_j / (eta_i + eta_j)
 // (= eta for one liquid), v_ij = v_i - v_j. Each pair term is antisymmetric in i and j, so the
 // internal forces sum to zero.
-#include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
@@ -18,7 +18,7 @@ struct Terms {
 };
 
 template <int Dim, class Shape, bool Viscous>
-void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                        const Terms<Dim>& terms, const VectorField<Dim>& x,
                        const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
                        const ScalarField& volume, const ScalarField& p, const VectorField<Dim>& a,
@@ -35,28 +35,29 @@ void acceleration_impl(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
         const double p_i = p(i);
         const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
-        for_each_neighbor(grid, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
-          const double rho_j = rho(j);
-          const double volume_j = volume(j);
-          const double volumes = volume_i * volume_i + volume_j * volume_j;
-          const double dwdr = kernel.derivative(r);
-          force += pair_terms::pressure(volumes, rho_i, rho_j, p_i, p(j), dwdr, r) * rij;
-          if constexpr (Viscous)
-            force += pair_terms::viscous(volumes, eta_ij, dwdr, r) * (vi - load<Dim>(v, j));
-        });
+        for_each_neighbor(
+            neighbors, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
+              const double rho_j = rho(j);
+              const double volume_j = volume(j);
+              const double volumes = volume_i * volume_i + volume_j * volume_j;
+              const double dwdr = kernel.derivative(r);
+              force += pair_terms::pressure(volumes, rho_i, rho_j, p_i, p(j), dwdr, r) * rij;
+              if constexpr (Viscous)
+                force += pair_terms::viscous(volumes, eta_ij, dwdr, r) * (vi - load<Dim>(v, j));
+            });
         store<Dim>(a, i, (1.0 / m(i)) * force + gravity);
       });
 }
 
 template <int Dim, class Shape>
-void acceleration(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void acceleration(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                   const Terms<Dim>& terms, const VectorField<Dim>& x, const VectorField<Dim>& v,
                   const ScalarField& m, const ScalarField& rho, const ScalarField& volume,
                   const ScalarField& p, const VectorField<Dim>& a, int n) {
   if (terms.eta > 0.0)
-    acceleration_impl<Dim, Shape, true>(grid, kernel, terms, x, v, m, rho, volume, p, a, n);
+    acceleration_impl<Dim, Shape, true>(neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
   else
-    acceleration_impl<Dim, Shape, false>(grid, kernel, terms, x, v, m, rho, volume, p, a, n);
+    acceleration_impl<Dim, Shape, false>(neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
 }
 
 } // namespace tensio::momentum

@@ -4,8 +4,8 @@
 // The filter of eq. 13 keeps n_i where |n_i| > epsilon (0.01 / dx in the paper) and sets both
 // n_i and nhat_i to zero elsewhere: a zero nhat means "no reliable normal".
 #include "kernels/band_table.hpp"
-#include "kernels/cell_grid.hpp"
 #include "kernels/matrix.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/normals_table.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
@@ -41,7 +41,7 @@ struct Outputs {
 // gradient; the disk test checks this for every scheme.
 template <Scheme S, int Dim, class Shape>
 struct NormalsFunctor {
-  CellGrid<Dim> grid;
+  NeighborList neighbors;
   smoothing::Kernel<Shape, Dim> kernel;
   Inputs<Dim> in;
   Outputs<Dim> out;
@@ -76,36 +76,37 @@ struct NormalsFunctor {
     if constexpr (S == Scheme::ordoubadi)
       surface_i = in.surface(i) != 0;
     Vec<Dim> sum = Vec<Dim>::zero();
-    for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
-      const double volume_j = volume(j);
-      const Vec<Dim> grad = kernel.gradient(rij, r);
-      if constexpr (S == Scheme::russell) {
-        sum += (volume_j * (1.0 / c_i + 1.0 / c(j))) * grad;
-      } else if constexpr (S == Scheme::color_gradient_corrected) {
-        sum += (volume_j * (c(j) - c_i)) * (L_inv * grad);
-      } else {
-        sum += (volume_j * (c(j) - c_i)) * grad;
-      }
-      if constexpr (S == Scheme::ordoubadi) {
-        const bool surface_j = in.surface(j) != 0;
-        if (surface_i && !surface_j) {
-          // image of j through i: r_i - r_j' = -r_ij, at the same distance
-          sum += (image_volume * (0.0 - c_i)) * kernel.gradient(-1.0 * rij, r);
-        } else if (!surface_i && surface_j && 4.0 * r * r < grid.cutoff_squared) {
-          // image of i through j: r_i - r_j' = 2 r_ij
-          sum += (image_volume * (0.0 - c_i)) * kernel.gradient(2.0 * rij, 2.0 * r);
-        }
-      }
-    });
+    for_each_neighbor(
+        neighbors, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
+          const double volume_j = volume(j);
+          const Vec<Dim> grad = kernel.gradient(rij, r);
+          if constexpr (S == Scheme::russell) {
+            sum += (volume_j * (1.0 / c_i + 1.0 / c(j))) * grad;
+          } else if constexpr (S == Scheme::color_gradient_corrected) {
+            sum += (volume_j * (c(j) - c_i)) * (L_inv * grad);
+          } else {
+            sum += (volume_j * (c(j) - c_i)) * grad;
+          }
+          if constexpr (S == Scheme::ordoubadi) {
+            const bool surface_j = in.surface(j) != 0;
+            if (surface_i && !surface_j) {
+              // image of j through i: r_i - r_j' = -r_ij, at the same distance
+              sum += (image_volume * (0.0 - c_i)) * kernel.gradient(-1.0 * rij, r);
+            } else if (!surface_i && surface_j && 2.0 * r < kernel.support_radius) {
+              // image of i through j: r_i - r_j' = 2 r_ij
+              sum += (image_volume * (0.0 - c_i)) * kernel.gradient(2.0 * rij, 2.0 * r);
+            }
+          }
+        });
     return sum;
   }
 };
 
 template <Scheme S, int Dim, class Shape>
-void interface_normals(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void interface_normals(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                        const Inputs<Dim>& in, double epsilon, const Outputs<Dim>& out, int n) {
   Kokkos::parallel_for(schemes[static_cast<int>(S)].label, each_particle(n),
-                       NormalsFunctor<S, Dim, Shape>{grid, kernel, in, out, epsilon});
+                       NormalsFunctor<S, Dim, Shape>{neighbors, kernel, in, out, epsilon});
 }
 
 // The particles that carry curvature and force (the paper's transition band):
@@ -114,7 +115,7 @@ void interface_normals(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape,
 //   surface:    the detected surface particles with a kept normal ("no smoothing");
 //   filter:     every particle with a kept normal (eq. 13 alone).
 template <int Dim>
-void band(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const VectorField<Dim>& nhat,
+void band(const NeighborList& neighbors, const VectorField<Dim>& x, const VectorField<Dim>& nhat,
           const IndexField& surface, Band rule, const IndexField& in_band, int n) {
   Kokkos::parallel_for(
       "tensio::normals::band", each_particle(n), KOKKOS_LAMBDA(const int i) {
@@ -126,9 +127,9 @@ void band(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const VectorFiel
           member = kept && surface(i) != 0;
         } else if (rule == Band::transition && kept && surface(i) == 0) {
           bool near = false;
-          for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>&, double) {
-            near = near || surface(j) != 0;
-          });
+          for_each_neighbor(
+              neighbors, x, i, load<Dim>(x, i),
+              [&](const int j, const Vec<Dim>&, double) { near = near || surface(j) != 0; });
           member = near;
         }
         in_band(i) = member ? 1 : 0;

@@ -11,14 +11,14 @@
 // the particle has no reliable normal, so no particle is pushed through the surface. |dr_i| is
 // capped at max_shift (a guard against a step that would reorder neighbours). Positions only:
 // the velocity is not corrected for the shift.
-#include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::shifting {
 
 template <int Dim, class Shape>
 struct Displacement {
-  CellGrid<Dim> grid;
+  NeighborList neighbors;
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x, v;
   ScalarField volume;
@@ -32,12 +32,13 @@ struct Displacement {
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     Vec<Dim> sum = Vec<Dim>::zero();
     bool near_surface = surface(i) != 0;
-    for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
-      const double ratio = kernel.value(r) / w_dx;
-      const double tensile = 1.0 + 0.2 * ratio * ratio * ratio * ratio;
-      sum += (tensile * volume(j)) * kernel.gradient(rij, r);
-      near_surface = near_surface || surface(j) != 0;
-    });
+    for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
+                      [&](const int j, const Vec<Dim>& rij, double r) {
+                        const double ratio = kernel.value(r) / w_dx;
+                        const double tensile = 1.0 + 0.2 * ratio * ratio * ratio * ratio;
+                        sum += (tensile * volume(j)) * kernel.gradient(rij, r);
+                        near_surface = near_surface || surface(j) != 0;
+                      });
     Vec<Dim> dr = (-scale * norm(load<Dim>(v, i))) * sum;
     if (near_surface) {
       const Vec<Dim> n = load<Dim>(nhat, i); // zero: no reliable normal, no shift
@@ -52,13 +53,13 @@ struct Displacement {
 
 // Computes every particle's shift (a gather on the current positions), then moves them.
 template <int Dim, class Shape>
-void shift_particles(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void shift_particles(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                      const VectorField<Dim>& x, const VectorField<Dim>& v,
                      const ScalarField& volume, const IndexField& surface,
                      const VectorField<Dim>& nhat, const VectorField<Dim>& shift, double scale,
                      double dx, double max_shift, int n) {
   const Displacement<Dim, Shape> displacement{
-      grid, kernel, x, v, volume, surface, nhat, shift, scale, kernel.value(dx), max_shift};
+      neighbors, kernel, x, v, volume, surface, nhat, shift, scale, kernel.value(dx), max_shift};
   Kokkos::parallel_for("tensio::shifting::displacement", each_particle(n), displacement);
   Kokkos::parallel_for(
       "tensio::shifting::move", each_particle(n), KOKKOS_LAMBDA(const int i) {

@@ -20,15 +20,15 @@
 // projects out. What the truncated support does change is the tension the stress carries: lambda is
 // set so that a flat surface pulls as hard as a pressure sigma per unit length pushes through the
 // bulk (core/delta_normalisation.hpp).
-#include "kernels/cell_grid.hpp"
 #include "kernels/delta_table.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::surface_force {
 
 template <Delta D, int Dim, class Shape>
 struct DeltaFunctor {
-  CellGrid<Dim> grid;
+  NeighborList neighbors;
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x;
   VectorField<Dim> normal;
@@ -46,17 +46,18 @@ struct DeltaFunctor {
       if constexpr (Dim == 3)
         area *= dx;
       double sum = surface(i) != 0 ? kernel.value(0.0) : 0.0;
-      for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>&, double r) {
-        if (surface(j) != 0)
-          sum += kernel.value(r);
-      });
+      for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
+                        [&](const int j, const Vec<Dim>&, double r) {
+                          if (surface(j) != 0)
+                            sum += kernel.value(r);
+                        });
       delta(i) = lambda * area * sum;
     }
   }
 };
 
 template <Delta D, int Dim, class Shape>
-void surface_delta(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void surface_delta(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                    const VectorField<Dim>& x, const VectorField<Dim>& normal,
                    const IndexField& surface, double lambda, double dx, const ScalarField& delta,
                    int n) {
@@ -64,7 +65,7 @@ void surface_delta(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim
                           "tensio::surface_delta::kernel"};
   Kokkos::parallel_for(
       labels[static_cast<int>(D)], each_particle(n),
-      DeltaFunctor<D, Dim, Shape>{grid, kernel, x, normal, surface, lambda, dx, delta});
+      DeltaFunctor<D, Dim, Shape>{neighbors, kernel, x, normal, surface, lambda, dx, delta});
 }
 
 // a_i += f_s,i / rho_i on band particles.
@@ -103,10 +104,11 @@ KOKKOS_INLINE_FUNCTION Vec<Dim> css_pair(double volume_i, double tension_i, cons
 
 // a_i += (1 / m_i) sum_j css_pair(i, j): the CSS above.
 template <int Dim, class Shape>
-void add_css_acceleration(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
-                          double sigma, double dx, double artificial_stress,
-                          const VectorField<Dim>& x, const VectorField<Dim>& nhat,
-                          const ScalarField& delta, const IndexField& in_band, const ScalarField& m,
+void add_css_acceleration(const NeighborList& neighbors,
+                          const smoothing::Kernel<Shape, Dim>& kernel, double sigma, double dx,
+                          double artificial_stress, const VectorField<Dim>& x,
+                          const VectorField<Dim>& nhat, const ScalarField& delta,
+                          const IndexField& in_band, const ScalarField& m,
                           const ScalarField& volume, const VectorField<Dim>& a, int n) {
   const double inverse_w_dx = 1.0 / kernel.value(dx);
   Kokkos::parallel_for(
@@ -115,7 +117,7 @@ void add_css_acceleration(const CellGrid<Dim>& grid, const smoothing::Kernel<Sha
         const double tension_i = in_band(i) != 0 ? sigma * delta(i) : 0.0;
         const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
-        for_each_neighbor(grid, x, i, load<Dim>(x, i),
+        for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
                           [&](const int j, const Vec<Dim>& rij, const double r) {
                             const double tension_j = in_band(j) != 0 ? sigma * delta(j) : 0.0;
                             if (tension_i == 0.0 && tension_j == 0.0)

@@ -10,16 +10,18 @@
 // particle without liquid neighbours keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the
 // wall particles as neighbours in the continuity equation (with v_w, see continuity()), the
 // momentum equation (with p_w, rho_w and the no-slip v_w), the colour and the detection.
-#include "kernels/cell_grid.hpp"
+#include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::walls {
 
-// The wall particles and the grid they are binned on (once: they do not move).
+// The wall particles (sorted by cell once: they do not move) and the lists between them and the
+// liquid, which the binning stage rebuilds as the liquid moves.
 template <int Dim>
 struct WallSet {
-  CellGrid<Dim> grid;
+  NeighborList wall_neighbors;   // for each liquid particle, the wall particles within r_c
+  NeighborList liquid_neighbors; // for each wall particle, the liquid particles within r_c
   VectorField<Dim> x;
   VectorField<Dim> v;      // extrapolated no-slip velocity
   VectorField<Dim> mirror; // extrapolated velocity with its normal component mirrored
@@ -30,10 +32,11 @@ struct WallSet {
 };
 
 template <int Dim, class Shape>
-void extrapolate(const WallSet<Dim>& w, const CellGrid<Dim>& fluid_grid,
-                 const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
-                 const VectorField<Dim>& v, const ScalarField& rho, const ScalarField& p,
-                 const Vec<Dim>& gravity, double rho0, double c0, double gamma) {
+void extrapolate(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel,
+                 const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& rho,
+                 const ScalarField& p, const Vec<Dim>& gravity, double rho0, double c0,
+                 double gamma) {
+  const auto liquid = w.liquid_neighbors;
   const auto wx = w.x;
   const auto wv = w.v;
   const auto wmirror = w.mirror;
@@ -45,7 +48,7 @@ void extrapolate(const WallSet<Dim>& w, const CellGrid<Dim>& fluid_grid,
       "tensio::walls::extrapolate", each_particle(w.n), KOKKOS_LAMBDA(const int k) {
         double weight = 0.0, pressure = 0.0, hydrostatic = 0.0;
         Vec<Dim> velocity = Vec<Dim>::zero();
-        for_each_neighbor(fluid_grid, x, -1, load<Dim>(wx, k),
+        for_each_neighbor(liquid, x, k, load<Dim>(wx, k),
                           [&](const int f, const Vec<Dim>& r_wf, const double r) {
                             const double W = kernel.value(r);
                             weight += W;
@@ -80,7 +83,7 @@ template <int Dim, class Shape>
 void continuity(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel,
                 const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& rho,
                 const ScalarField& drho, int n) {
-  const auto wgrid = w.grid;
+  const auto walls = w.wall_neighbors;
   const auto wx = w.x;
   const auto wrho = w.rho;
   const auto wv = w.mirror;
@@ -89,7 +92,7 @@ void continuity(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kern
       "tensio::walls::continuity", each_particle(n), KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> vi = load<Dim>(v, i);
         double sum = 0.0;
-        for_each_neighbor(wgrid, wx, -1, load<Dim>(x, i),
+        for_each_neighbor(walls, wx, i, load<Dim>(x, i),
                           [&](const int k, const Vec<Dim>& rij, const double r) {
                             sum += pair_terms::divergence(mass / wrho(k), vi - load<Dim>(wv, k),
                                                           kernel.gradient(rij, r));
@@ -105,7 +108,7 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
               const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
               const ScalarField& volume, const ScalarField& rho, const ScalarField& p,
               const VectorField<Dim>& a, int n) {
-  const auto wgrid = w.grid;
+  const auto walls = w.wall_neighbors;
   const auto wx = w.x;
   const auto wv = w.v;
   const auto wp = w.p;
@@ -118,7 +121,7 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
         const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
         for_each_neighbor(
-            wgrid, wx, -1, load<Dim>(x, i), [&](const int k, const Vec<Dim>& rij, const double r) {
+            walls, wx, i, load<Dim>(x, i), [&](const int k, const Vec<Dim>& rij, const double r) {
               const double rho_k = wrho(k);
               const double volume_k = mass / rho_k;
               const double volumes = volume_i * volume_i + volume_k * volume_k;
@@ -135,14 +138,14 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
 template <int Dim, class Shape>
 void colour(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel,
             const VectorField<Dim>& x, const ScalarField& c, int n) {
-  const auto wgrid = w.grid;
+  const auto walls = w.wall_neighbors;
   const auto wx = w.x;
   const auto wrho = w.rho;
   const double mass = w.mass;
   Kokkos::parallel_for(
       "tensio::walls::colour", each_particle(n), KOKKOS_LAMBDA(const int i) {
         double sum = 0.0;
-        for_each_neighbor(wgrid, wx, -1, load<Dim>(x, i),
+        for_each_neighbor(walls, wx, i, load<Dim>(x, i),
                           [&](const int k, const Vec<Dim>&, const double r) {
                             sum += mass / wrho(k) * kernel.value(r);
                           });

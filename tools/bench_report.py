@@ -7,6 +7,9 @@ machine's measured memory bandwidth, into OUT/performance.json and OUT/performan
 Usage: /usr/bin/python3 tools/bench_report.py --out bench/results/cpu
            --config Serial:build/serial/src/tensio:1 --config OpenMP:build/openmp/src/tensio:1
            --config OpenMP:build/openmp/src/tensio:2 [--steps 10] [--breakdown OpenMP:...:2]
+Each --config is LABEL:BINARY:THREADS; the label names the build in the tables and the raw
+files, so that an old build measured beside a new one (--config old:/path/to/old/tensio:2
+--config new:build/openmp/src/tensio:2) gives one table of both.
 A GPU build is one more --config (CUDA:build/cuda/src/tensio:0)."""
 import argparse
 import json
@@ -35,6 +38,15 @@ def bench(binary, threads, case, counts, steps, out):
         return json.load(f)
 
 
+def fastest(kept, result):
+    """Per particle count, the run with the most particle-steps/s of kept and result."""
+    if kept is None:
+        return result
+    merged = dict(kept, results=[max(a, b, key=lambda r: r["particle_steps_per_second"])
+                                 for a, b in zip(kept["results"], result["results"])])
+    return merged
+
+
 def triad_bandwidth(n=20_000_000, repeats=5):
     """STREAM triad a = b + s c in numpy (one thread): bytes moved per second, best of repeats."""
     b, c, a = np.ones(n), np.ones(n), np.empty(n)
@@ -59,16 +71,30 @@ def main():
     parser.add_argument("--config", action="append", required=True, type=parse_config)
     parser.add_argument("--breakdown", type=parse_config)
     parser.add_argument("--steps", type=int, default=10)
+    parser.add_argument("--repeat", type=int, default=1,
+                        help="rounds over every config in turn; each count keeps its fastest run")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
-    report = {"date": time.strftime("%Y-%m-%d %H:%M"), "configs": [], "breakdown": None}
-    for label, binary, threads in args.config:
-        for case, counts in CASES:
-            name = f"{label}_{threads}t_{os.path.basename(case)[:-5]}"
-            result = bench(binary, threads, case, counts, args.steps,
-                           os.path.join(args.out, f"raw_{name}.json"))
-            report["configs"].append({"label": label, "threads": threads, "case": case,
-                                      "result": result})
+    report = {"date": time.strftime("%Y-%m-%d %H:%M"), "repeat": args.repeat, "configs": [],
+              "breakdown": None}
+    best = {}
+    for _ in range(args.repeat):
+        for label, binary, threads in args.config:
+            for case, counts in CASES:
+                name = f"{label}_{threads}t_{os.path.basename(case)[:-5]}"
+                result = bench(binary, threads, case, counts, args.steps,
+                               os.path.join(args.out, f"raw_{name}.json"))
+                best[name] = fastest(best.get(name), result)
+                if len(report["configs"]) < len(args.config) * len(CASES):
+                    report["configs"].append({"label": label, "threads": threads, "case": case,
+                                              "name": name})
+    for c in report["configs"]:
+        c["result"] = best.pop(c["name"])
+        raw = os.path.join(args.out, f"raw_{c.pop('name')}")
+        with open(raw + ".json", "w") as f:
+            json.dump(c["result"], f, indent=1)
+        if os.path.exists(raw + ".md"):  # tensio bench's table of the last round, not the kept one
+            os.remove(raw + ".md")
     if args.breakdown:
         label, binary, threads = args.breakdown
         result = bench(binary, threads, BREAKDOWN[0], BREAKDOWN[1], args.steps,
@@ -88,13 +114,15 @@ def markdown(report):
     lines = ["# Performance: whole step and every stage", "",
              f"Measured {report['date']} on {first['device']}, Kokkos {first['kokkos_version']}; "
              f"`tensio bench` with the case's own plan (method A), steps timed after one warm-up "
-             f"step. Shared machine: compare ratios within this table, not with other runs.", "",
+             f"step; {report.get('repeat', 1)} round(s) over the builds in turn, each count keeping "
+             f"its fastest run. Shared machine: compare ratios within this table, not with other "
+             f"runs.", "",
              "## Whole step", "",
-             "| backend | threads | case | dim | particles | neighbours | particle-steps/s | "
-             "pair interactions/s | step (ms) |", "|---|---|---|---|---|---|---|---|---|"]
+             "| build | backend | threads | case | dim | particles | neighbours | particle-steps/s | "
+             "pair interactions/s | step (ms) |", "|---|---|---|---|---|---|---|---|---|---|"]
     for c in report["configs"]:
         for r in c["result"]["results"]:
-            lines.append(f"| {c['result']['backend']} | {c['threads'] or '-'} | "
+            lines.append(f"| {c['label']} | {c['result']['backend']} | {c['threads'] or '-'} | "
                          f"{os.path.basename(c['case'])[:-5]} | {r['dimension']} | "
                          f"{r['particles']} | {r['neighbours_per_particle']:.1f} | "
                          f"{r['particle_steps_per_second']:.3g} | "
@@ -102,7 +130,7 @@ def markdown(report):
     lines += ["", "## Every stage (particles/s; pair interactions/s for neighbour loops)", ""]
     for c in report["configs"]:
         for r in c["result"]["results"]:
-            lines.append(f"**{c['result']['backend']}, {c['threads'] or '-'} threads, "
+            lines.append(f"**{c['label']} ({c['result']['backend']}), {c['threads'] or '-'} threads, "
                          f"{os.path.basename(c['case'])[:-5]}, {r['particles']} particles**")
             lines += ["", "| stage | particles/s | pair interactions/s |", "|---|---|---|"]
             for stage, s in sorted(r["stages"].items()):

@@ -22,7 +22,7 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double pairs =
-      diagnostics::neighbour_pairs<Dim>(sim.grid(), sim.particles().x, sim.count());
+      diagnostics::neighbour_pairs<Dim>(sim.neighbors(), sim.particles().x, sim.count());
   const double n = sim.count();
   nlohmann::json stages = nlohmann::json::object();
   for (const auto& [name, total] : sim.stage_times().entries()) {
@@ -71,27 +71,22 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
     Kokkos::fence();
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
   };
-  const auto& colour = sim.fields().colour;
-  equation_of_state::volumes(p.m, p.rho, sim.fields().volume, n);
-  const auto& candidate = sim.fields().candidate;
-  const auto& cover = sim.fields().cover;
-  const auto detect = [&](DetectionMethod method, DetectionMethod with, const char* field) {
-    InterfaceModel m = model;
-    m.combined_with = with;
-    return time([&] {
-      detect_surface<Dim>(method, m, sim.grid(), p.x, no_walls, colour, candidate, p.index(field),
-                          cover, n);
-    });
-  };
+  const auto& f = sim.analysis_fields().detection;
+  equation_of_state::volumes(p.m, p.rho, f.volume, n);
   // kernel summation and the combined scheme need the colour: their costs include that pass
-  const double colour_seconds = time(
-      [&] { colour::smoothed_colour(sim.grid(), kernel, p.x, sim.fields().volume, colour, n); });
+  const double colour_seconds =
+      time([&] { colour::smoothed_colour(sim.neighbors(), kernel, p.x, f.volume, f.colour, n); });
   nlohmann::json seconds;
-  for (const auto& d : detection::analysed) {
+  for (std::size_t k = 0; k < std::size(detection::analysed); ++k) {
+    const auto& d = detection::analysed[k];
+    InterfaceModel m = model;
+    m.combined_with = d.combined_with;
     const bool uses_colour =
         d.method == DetectionMethod::kernel_summation || d.method == DetectionMethod::combined;
-    seconds[d.name] = (uses_colour ? colour_seconds : 0.0) +
-                      detect(d.method, d.combined_with, (std::string("surface_") + d.name).c_str());
+    seconds[d.name] = (uses_colour ? colour_seconds : 0.0) + time([&] {
+                        detect_surface<Dim>(d.method, m, sim.neighbors(), p.x, no_walls, f.colour,
+                                            f.candidate, f.surface[k], f.cover, n);
+                      });
   }
   return {{"dimension", Dim}, {"particles", n}, {"repetitions", steps}, {"seconds", seconds}};
 }

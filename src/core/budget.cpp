@@ -133,9 +133,16 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
   per += 12.0 + 8.0 * dim + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
   if (s.implicit_viscosity())
     per += 12.0 * (b.neighbours + 1.0) + 8.0 * 8.0 * dim;
+  // a wall particle: x, normal, mirror velocity, v, p, rho, its binning and its host copy, and the
+  // lists between the walls and the liquid: its offsets in the list of its liquid neighbours,
+  // and the entries of both lists (the pairs of one are the pairs of the other, at most a full
+  // support's for each wall particle, a quarter spare), with each liquid particle's offsets
+  double per_wall = 8.0 * 4 * dim + 16.0 + 12.0 + 16.0 * dim;
+  if (s.has_walls()) {
+    per_wall += 4.0 + 2.0 * 4.0 * 1.25 * b.neighbours;
+    per += 4.0;
+  }
   b.bytes_per_particle = per;
-  // a wall particle: x, normal, mirror velocity, v, p, rho, its binning and its host copy
-  const double per_wall = 8.0 * 4 * dim + 16.0 + 12.0 + 16.0 * dim;
   const double grids = s.has_walls() ? 2.0 : 1.0;
   b.bytes = b.particles * per + b.wall_particles * per_wall + grids * 8.0 * b.grid_cells;
   b.snapshot_bytes = b.particles * snapshot;

@@ -1,41 +1,36 @@
 #pragma once
-// Every detection method on the same particles, each into a field of its own name
+// Every detection method on the same particles, each into a field of its own
 // (surface_<method>): the static-disk analysis and the dam break's snapshots use it to compare
 // the methods (the paper's figures 1 and 3). The colour includes the walls where there are any.
+#include "core/analysis_fields.hpp"
 #include "core/interface_stages.hpp"
-#include "core/particles.hpp"
-#include "core/plan.hpp"
 #include "kernels/equation_of_state.hpp"
 #include "kernels/walls.hpp"
 
 namespace tensio {
 
 template <int Dim, class Shape>
-void analyse_detection(const CellGrid<Dim>& grid, const smoothing::Kernel<Shape, Dim>& kernel,
+void analyse_detection(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                        const InterfaceModel& model, const walls::WallSet<Dim>& walls,
-                       Particles<Dim>& p) {
+                       const Particles<Dim>& p, const DetectionAnalysisFields<Dim>& f) {
   const int n = p.n;
-  const auto& colour = p.scalar("colour");
-  const auto& volume = p.scalar("volume");
-  equation_of_state::volumes(p.m, p.rho, volume, n);
-  colour::smoothed_colour(grid, kernel, p.x, volume, colour, n);
+  equation_of_state::volumes(p.m, p.rho, f.volume, n);
+  colour::smoothed_colour(neighbors, kernel, p.x, f.volume, f.colour, n);
   if (walls.n > 0)
-    walls::colour(walls, kernel, p.x, colour, n);
-  const auto& cover = p.vector("cover");
-  const auto& candidate = p.index("candidate");
-  const auto detect = [&](DetectionMethod method, DetectionMethod with, const char* name) {
+    walls::colour(walls, kernel, p.x, f.colour, n);
+  const auto detect = [&](std::size_t k) {
     InterfaceModel m = model;
-    m.combined_with = with;
-    detect_surface<Dim>(method, m, grid, p.x, walls, colour, candidate,
-                        p.index(std::string("surface_") + name), cover, n);
+    m.combined_with = detection::analysed[k].combined_with;
+    detect_surface<Dim>(detection::analysed[k].method, m, neighbors, p.x, walls, f.colour,
+                        f.candidate, f.surface[k], f.cover, n);
   };
   // the cover vector last, so that cover holds b_i of every particle for its normals
-  for (const auto& d : detection::analysed)
-    if (d.method != DetectionMethod::cover_vector)
-      detect(d.method, d.combined_with, d.name);
-  for (const auto& d : detection::analysed)
-    if (d.method == DetectionMethod::cover_vector)
-      detect(d.method, d.combined_with, d.name);
+  for (std::size_t k = 0; k < std::size(detection::analysed); ++k)
+    if (detection::analysed[k].method != DetectionMethod::cover_vector)
+      detect(k);
+  for (std::size_t k = 0; k < std::size(detection::analysed); ++k)
+    if (detection::analysed[k].method == DetectionMethod::cover_vector)
+      detect(k);
 }
 
 } // namespace tensio

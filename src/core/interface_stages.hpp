@@ -106,7 +106,7 @@ inline InterfaceModel resolve_interface_model(const Scene& s) {
 
 // Surface flags by one method. cover receives b_i where the cover vector is computed.
 template <int Dim>
-void detect_surface(DetectionMethod method, const InterfaceModel& m, const CellGrid<Dim>& grid,
+void detect_surface(DetectionMethod method, const InterfaceModel& m, const NeighborList& neighbors,
                     const VectorField<Dim>& x, const walls::WallSet<Dim>& walls,
                     const ScalarField& colour, const IndexField& candidate,
                     const IndexField& surface, const VectorField<Dim>& cover, int n) {
@@ -115,19 +115,20 @@ void detect_surface(DetectionMethod method, const InterfaceModel& m, const CellG
     detection::kernel_summation(colour, m.threshold, surface, n);
     break;
   case DetectionMethod::cover_vector:
-    detection::cover_vector<Dim>(grid, x, walls, m.half_angle, IndexField(), surface, cover, n);
+    detection::cover_vector<Dim>(neighbors, x, walls, m.half_angle, IndexField(), surface, cover,
+                                 n);
     break;
   case DetectionMethod::disk_sectors:
-    detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, IndexField(), surface,
-                                 n);
+    detection::disk_sectors<Dim>(neighbors, x, walls, m.sector_radius, m.sectors, IndexField(),
+                                 surface, n);
     break;
   case DetectionMethod::combined:
     detection::kernel_summation(colour, m.candidate_threshold, candidate, n);
     if (m.combined_with == DetectionMethod::disk_sectors)
-      detection::disk_sectors<Dim>(grid, x, walls, m.sector_radius, m.sectors, candidate, surface,
-                                   n);
+      detection::disk_sectors<Dim>(neighbors, x, walls, m.sector_radius, m.sectors, candidate,
+                                   surface, n);
     else
-      detection::cover_vector<Dim>(grid, x, walls, m.half_angle, candidate, surface, cover, n);
+      detection::cover_vector<Dim>(neighbors, x, walls, m.half_angle, candidate, surface, cover, n);
     break;
   case DetectionMethod::none:
     break;
@@ -135,39 +136,39 @@ void detect_surface(DetectionMethod method, const InterfaceModel& m, const CellG
 }
 
 template <int Dim, class Shape>
-void compute_normals(normals::Scheme scheme, const CellGrid<Dim>& grid,
+void compute_normals(normals::Scheme scheme, const NeighborList& neighbors,
                      const smoothing::Kernel<Shape, Dim>& kernel, const normals::Inputs<Dim>& in,
                      double epsilon, const normals::Outputs<Dim>& out, int n) {
   using S = normals::Scheme;
   switch (scheme) {
   case S::color_gradient:
-    normals::interface_normals<S::color_gradient>(grid, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::color_gradient>(neighbors, kernel, in, epsilon, out, n);
     break;
   case S::color_gradient_corrected:
-    normals::interface_normals<S::color_gradient_corrected>(grid, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::color_gradient_corrected>(neighbors, kernel, in, epsilon, out, n);
     break;
   case S::russell:
-    normals::interface_normals<S::russell>(grid, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::russell>(neighbors, kernel, in, epsilon, out, n);
     break;
   case S::ordoubadi:
-    normals::interface_normals<S::ordoubadi>(grid, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::ordoubadi>(neighbors, kernel, in, epsilon, out, n);
     break;
   case S::cover_vector:
-    normals::interface_normals<S::cover_vector>(grid, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::cover_vector>(neighbors, kernel, in, epsilon, out, n);
     break;
   }
 }
 
 template <int Dim, class Shape>
-void compute_curvature(curvature::Formula formula, const CellGrid<Dim>& grid,
+void compute_curvature(curvature::Formula formula, const NeighborList& neighbors,
                        const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
                        const ScalarField& volume, const VectorField<Dim>& nhat,
                        const IndexField& in_band, const MatrixField<Dim>& inverse,
                        const ScalarField& kappa, double min_det, int n) {
   using F = curvature::Formula;
   const auto run = [&](auto formula_constant) {
-    curvature::curvature<decltype(formula_constant)::value>(grid, kernel, x, volume, nhat, in_band,
-                                                            inverse, kappa, min_det, n);
+    curvature::curvature<decltype(formula_constant)::value>(neighbors, kernel, x, volume, nhat,
+                                                            in_band, inverse, kappa, min_det, n);
   };
   switch (formula) {
   case F::morris:
@@ -182,22 +183,23 @@ void compute_curvature(curvature::Formula formula, const CellGrid<Dim>& grid,
 }
 
 template <int Dim, class Shape>
-void compute_delta(surface_force::Delta option, const CellGrid<Dim>& grid,
+void compute_delta(surface_force::Delta option, const NeighborList& neighbors,
                    const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
                    const VectorField<Dim>& normal, const IndexField& surface, double lambda,
                    double dx, const ScalarField& delta, int n) {
   using D = surface_force::Delta;
   switch (option) {
   case D::gradient:
-    surface_force::surface_delta<D::gradient>(grid, kernel, x, normal, surface, lambda, dx, delta,
-                                              n);
+    surface_force::surface_delta<D::gradient>(neighbors, kernel, x, normal, surface, lambda, dx,
+                                              delta, n);
     break;
   case D::inverse_dx:
-    surface_force::surface_delta<D::inverse_dx>(grid, kernel, x, normal, surface, lambda, dx, delta,
-                                                n);
+    surface_force::surface_delta<D::inverse_dx>(neighbors, kernel, x, normal, surface, lambda, dx,
+                                                delta, n);
     break;
   case D::kernel:
-    surface_force::surface_delta<D::kernel>(grid, kernel, x, normal, surface, lambda, dx, delta, n);
+    surface_force::surface_delta<D::kernel>(neighbors, kernel, x, normal, surface, lambda, dx,
+                                            delta, n);
     break;
   }
 }

@@ -1,10 +1,10 @@
 #pragma once
 // The binning stage on the host side: owns the cell grid over the domain and the index buffers,
-// sorts the particles by cell (permuting every state field), and hands the grid to the
-// neighbour loops.
+// sorts the particles by cell (permuting every state field) and builds their neighbour list,
+// which the neighbour loops read.
 #include "core/grid_size.hpp"
+#include "core/neighbor_list_storage.hpp"
 #include "core/particles.hpp"
-#include "kernels/binning.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -44,19 +44,11 @@ public:
     if (static_cast<int>(key_.extent(0)) != n) {
       key_ = allocate<IndexField>("tensio::binning::key", n);
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
-      list_start_ = allocate<IndexField>("tensio::binning::list_start", n + 1);
     }
     binning::cell_keys(grid_, particles.x, key_, n);
     binning::sort_by_cell(grid_, key_, count_, perm_, n);
     particles.permute_state(perm_);
-    const int entries = binning::neighbour_list(grid_, particles.x, list_start_, list_, n);
-    if (entries > static_cast<int>(list_.extent(0))) {
-      // room for a quarter more, so that the list is not grown at every step
-      list_ = allocate<IndexField>("tensio::binning::list", entries + entries / 4 + 1);
-      binning::neighbour_list(grid_, particles.x, list_start_, list_, n);
-    }
-    grid_.list_start = list_start_;
-    grid_.list = list_;
+    list_.template build<Pairs::same_set>(grid_, particles.x, particles.x, n);
   }
 
   // Sorts a set of positions by cell (particles with nothing but a position, such as walls).
@@ -73,12 +65,15 @@ public:
   }
 
   const CellGrid<Dim>& grid() const { return grid_; }
+  // The neighbours of each particle, as the last bin(particles) left them.
+  const NeighborList& neighbors() const { return list_.list(); }
   // perm(k): the index before the last bin() of the particle now at k.
   const IndexField& permutation() const { return perm_; }
 
 private:
   CellGrid<Dim> grid_;
-  IndexField key_, count_, perm_, list_start_, list_;
+  IndexField key_, count_, perm_;
+  NeighborListStorage<Dim> list_{"neighbours"};
 };
 
 } // namespace tensio

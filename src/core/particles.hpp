@@ -54,9 +54,10 @@ struct Particles {
   const VectorField<Dim>& vector(const std::string& name) const { return find(vectors, name); }
   const MatrixField<Dim>& matrix(const std::string& name) const { return find(matrices, name); }
   const IndexField& index(const std::string& name) const { return find(indices, name); }
-  // The field, or an empty View when the plan has none of that name.
+  // The field of that name and View type, or an empty View when the plan has none.
   template <class View>
-  static View optional(const std::map<std::string, View>& fields, const std::string& name) {
+  View optional(const std::string& name) const {
+    const auto& fields = fields_of(static_cast<const View*>(nullptr));
     const auto it = fields.find(name);
     return it == fields.end() ? View() : it->second;
   }
@@ -120,6 +121,15 @@ private:
       throw std::logic_error("the plan has no field '" + name + "'");
     return it->second;
   }
+
+  const std::map<std::string, ScalarField>& fields_of(const ScalarField*) const { return scalars; }
+  const std::map<std::string, VectorField<Dim>>& fields_of(const VectorField<Dim>*) const {
+    return vectors;
+  }
+  const std::map<std::string, MatrixField<Dim>>& fields_of(const MatrixField<Dim>*) const {
+    return matrices;
+  }
+  const std::map<std::string, IndexField>& fields_of(const IndexField*) const { return indices; }
 
   IndexField spare_index;
   VectorField<Dim> spare_vector;

@@ -13,28 +13,18 @@ namespace tensio {
 
 namespace {
 
-// The derived fields of the step stages: kind, and whether snapshots hold them.
-const FieldSpec& step_field(const std::string& name) {
-  using K = FieldKind;
-  static const FieldSpec fields[] = {{"p", K::scalar},           {"volume", K::scalar, false},
-                                     {"drho", K::scalar, false}, {"colour", K::scalar},
-                                     {"surface", K::index},      {"candidate", K::index, false},
-                                     {"cover", K::vector},       {"correction", K::matrix, false},
-                                     {"normal", K::vector},      {"nhat", K::vector},
-                                     {"band", K::index},         {"curvature", K::scalar},
-                                     {"delta", K::scalar},       {"shift", K::vector, false}};
-  for (const FieldSpec& f : fields)
-    if (f.name == name)
-      return f;
-  throw std::logic_error("no step field '" + name + "'");
-}
+using F = StepField;
 
-// A stage with the step fields it reads and writes.
-Stage stage(StageId id, std::string name, std::string detail, std::vector<std::string> reads = {},
-            const std::vector<std::string>& writes = {}) {
-  Stage s{id, std::move(name), std::move(detail), std::move(reads), {}};
-  for (const auto& w : writes)
-    s.writes.push_back(step_field(w));
+// A stage with the step fields it reads and writes (step_field_table.hpp).
+Stage stage(StageId id, std::string name, std::string detail, const std::vector<F>& reads = {},
+            const std::vector<F>& writes = {}) {
+  Stage s{id, std::move(name), std::move(detail), {}, {}};
+  for (const F r : reads)
+    s.reads.push_back(step_field_entry(r).name);
+  for (const F w : writes) {
+    const StepFieldEntry& e = step_field_entry(w);
+    s.writes.push_back({e.name, e.kind, e.output});
+  }
   return s;
 }
 
@@ -47,7 +37,8 @@ bool Plan::has_field(const std::string& name) const {
 
 bool Plan::has_stage(StageId id) const {
   const auto is = [id](const Stage& s) { return s.id == id; };
-  return std::any_of(setup.begin(), setup.end(), is) || std::any_of(step.begin(), step.end(), is);
+  return std::any_of(setup.begin(), setup.end(), is) || std::any_of(step.begin(), step.end(), is) ||
+         std::any_of(output.begin(), output.end(), is);
 }
 
 std::string Plan::describe() const {
@@ -71,34 +62,56 @@ std::string Plan::describe() const {
   return out.str();
 }
 
+std::string surface_field(const char* method) {
+  return std::string("surface_") + method;
+}
+std::string normal_field(const char* scheme) {
+  return std::string("normal_") + scheme;
+}
+std::string nhat_field(const char* scheme) {
+  return std::string("nhat_") + scheme;
+}
+std::string curvature_field(const char* formula, bool prescribed_normals) {
+  return std::string(prescribed_normals ? "curvature_prescribed_" : "curvature_") + formula;
+}
+std::string delta_field(const char* delta) {
+  return std::string("delta_") + delta;
+}
+
+namespace {
+
+FieldSpec spec(StepField f) {
+  const StepFieldEntry& e = step_field_entry(f);
+  return {e.name, e.kind, e.output};
+}
+
+} // namespace
+
 std::vector<FieldSpec> detection_analysis_fields() {
   using K = FieldKind;
-  std::vector<FieldSpec> f = {{"volume", K::scalar, false},
-                              {"colour", K::scalar},
-                              {"cover", K::vector},
-                              {"candidate", K::index, false}};
+  std::vector<FieldSpec> f = {spec(F::volume), spec(F::colour), spec(F::cover), spec(F::candidate)};
   for (const auto& d : detection::analysed)
-    f.push_back({std::string("surface_") + d.name, K::index});
+    f.push_back({surface_field(d.name), K::index});
   return f;
 }
 
 std::vector<FieldSpec> interface_analysis_fields() {
   using K = FieldKind;
   std::vector<FieldSpec> f = detection_analysis_fields();
-  f.push_back({"correction", K::matrix, false});
+  f.push_back(spec(F::correction));
   for (const auto& s : normals::schemes) {
-    f.push_back({std::string("normal_") + s.name, K::vector});
-    f.push_back({std::string("nhat_") + s.name, K::vector});
+    f.push_back({normal_field(s.name), K::vector});
+    f.push_back({nhat_field(s.name), K::vector});
   }
-  f.push_back({"nhat_prescribed", K::vector});
-  f.push_back({"band_all", K::index, false});
-  f.push_back({"band", K::index});
+  f.push_back({nhat_field("prescribed"), K::vector});
+  f.push_back({band_all_field, K::index, false});
+  f.push_back(spec(F::band));
   for (const auto& c : curvature::formulas) {
-    f.push_back({std::string("curvature_prescribed_") + c.name, K::scalar});
-    f.push_back({std::string("curvature_") + c.name, K::scalar});
+    f.push_back({curvature_field(c.name, true), K::scalar});
+    f.push_back({curvature_field(c.name, false), K::scalar});
   }
   for (const auto& d : surface_force::deltas)
-    f.push_back({std::string("delta_") + d.name, K::scalar});
+    f.push_back({delta_field(d.name), K::scalar});
   return f;
 }
 
@@ -108,7 +121,7 @@ namespace {
 void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
   const SurfaceTension& t = s.surface_tension;
   stages.push_back(
-      stage(StageId::colour, "colour", "c_i = sum_j V_j W_ij", {"volume"}, {"colour"}));
+      stage(StageId::colour, "colour", "c_i = sum_j V_j W_ij", {F::volume}, {F::colour}));
   if (t.needs_surface_set()) {
     std::ostringstream d;
     if (t.detection == "kernel_summation")
@@ -120,53 +133,54 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
         << " sectors, radius " << t.sector_radius_over_rc << " r_c";
     else
       d << "combined: c < " << t.candidate_threshold << ", then " << t.combined_with;
-    std::vector<std::string> writes = {"surface"};
+    std::vector<F> writes = {F::surface};
     if (t.detection == "combined")
-      writes.push_back("candidate");
+      writes.push_back(F::candidate);
     if (t.computes_cover_vector())
-      writes.push_back("cover");
-    stages.push_back(stage(StageId::detection, "detection", d.str(), {"colour"}, writes));
+      writes.push_back(F::cover);
+    stages.push_back(stage(StageId::detection, "detection", d.str(), {F::colour}, writes));
   }
   if (t.needs_correction_matrix())
     stages.push_back(stage(StageId::correction_matrix, "correction_matrix",
-                           "L_i^-1, identity where |det L_i| is tiny", {"volume"}, {"correction"}));
-  std::vector<std::string> normal_inputs = {"volume", "colour"};
+                           "L_i^-1, identity where |det L_i| is tiny", {F::volume},
+                           {F::correction}));
+  std::vector<F> normal_inputs = {F::volume, F::colour};
   if (t.normals == "color_gradient_corrected")
-    normal_inputs.push_back("correction");
+    normal_inputs.push_back(F::correction);
   if (t.normals == "ordoubadi" || t.normals == "cover_vector")
-    normal_inputs.push_back("surface");
+    normal_inputs.push_back(F::surface);
   if (t.normals == "cover_vector")
-    normal_inputs.push_back("cover");
+    normal_inputs.push_back(F::cover);
   std::ostringstream eps;
   eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx";
   stages.push_back(
-      stage(StageId::normals, "normals", eps.str(), normal_inputs, {"normal", "nhat"}));
-  std::vector<std::string> band_inputs = {"nhat"};
+      stage(StageId::normals, "normals", eps.str(), normal_inputs, {F::normal, F::nhat}));
+  std::vector<F> band_inputs = {F::nhat};
   if (t.band != "filter")
-    band_inputs.push_back("surface");
-  stages.push_back(stage(StageId::band, "band", t.band, band_inputs, {"band"}));
+    band_inputs.push_back(F::surface);
+  stages.push_back(stage(StageId::band, "band", t.band, band_inputs, {F::band}));
   if (t.needs_curvature()) {
-    std::vector<std::string> inputs = {"volume", "nhat", "band"};
+    std::vector<F> inputs = {F::volume, F::nhat, F::band};
     if (t.curvature == "sirotkin")
-      inputs.push_back("correction");
-    stages.push_back(stage(StageId::curvature, "curvature", t.curvature, inputs, {"curvature"}));
+      inputs.push_back(F::correction);
+    stages.push_back(stage(StageId::curvature, "curvature", t.curvature, inputs, {F::curvature}));
   }
   if (t.needs_curvature() && t.curvature_at == "interface")
     stages.push_back(
         stage(StageId::curvature_at_interface, "curvature_at_interface",
               "kappa / (1 + kappa s / (d - 1)), s the depth below the surface + dx / 2",
-              {"nhat", "surface", "band", "curvature"}, {"curvature"}));
+              {F::nhat, F::surface, F::band, F::curvature}, {F::curvature}));
   std::ostringstream delta;
   delta << t.delta << ", lambda ";
   if (t.normalise_delta)
     delta << "normalised on a flat surface";
   else
     delta << t.coefficient;
-  std::vector<std::string> delta_inputs = {"normal"};
+  std::vector<F> delta_inputs = {F::normal};
   if (t.delta != "gradient")
-    delta_inputs.push_back("surface");
+    delta_inputs.push_back(F::surface);
   stages.push_back(
-      stage(StageId::surface_delta, "surface_delta", delta.str(), delta_inputs, {"delta"}));
+      stage(StageId::surface_delta, "surface_delta", delta.str(), delta_inputs, {F::delta}));
 }
 
 Stage surface_force_stage(const SurfaceTension& t) {
@@ -175,11 +189,11 @@ Stage surface_force_stage(const SurfaceTension& t) {
     force << "CSS: tau = sigma delta (I - nhat nhat) on the band, a += sum_j (V_i^2 + V_j^2) (1 - "
           << t.artificial_stress << " f_ij^4) (tau_i + tau_j) / 2 . grad W_ij / m_i";
     return stage(StageId::surface_force, "surface_force", force.str(),
-                 {"volume", "nhat", "delta", "band"});
+                 {F::volume, F::nhat, F::delta, F::band});
   }
   force << "CSF: a += -sigma kappa nhat delta / rho on the band";
   return stage(StageId::surface_force, "surface_force", force.str(),
-               {"curvature", "nhat", "delta", "band"});
+               {F::curvature, F::nhat, F::delta, F::band});
 }
 
 void add_writes(const std::vector<Stage>& stages, std::vector<FieldSpec>& fields) {
@@ -218,8 +232,8 @@ Plan make_plan(const Scene& s) {
   std::ostringstream tait;
   tait << "Tait, gamma " << s.gamma << (s.negative_pressure ? "" : ", p >= 0");
   const Stage eos =
-      stage(StageId::equation_of_state, "equation_of_state", tait.str(), {}, {"p", "volume"});
-  const Stage momentum = stage(StageId::momentum, "momentum", terms, {"volume", "p"});
+      stage(StageId::equation_of_state, "equation_of_state", tait.str(), {}, {F::p, F::volume});
+  const Stage momentum = stage(StageId::momentum, "momentum", terms, {F::volume, F::p});
   plan.setup = {binning};
   if (!s.integrate) {
     if (s.reference == "static_disk")
@@ -234,14 +248,14 @@ Plan make_plan(const Scene& s) {
   std::vector<Stage> forces = {eos};
   if (s.has_walls())
     forces.push_back(stage(StageId::wall_boundary, "wall_boundary",
-                           "Adami 2012: wall p, rho, no-slip v from the liquid", {"p"}));
+                           "Adami 2012: wall p, rho, no-slip v from the liquid", {F::p}));
   const bool surface_tension = s.surface_tension.active();
   if (surface_tension)
     add_interface_stages(s, forces);
   forces.push_back(momentum);
   if (s.has_walls())
     forces.push_back(stage(StageId::wall_momentum, "wall_momentum",
-                           "pressure and no-slip viscous terms of the walls", {"volume", "p"}));
+                           "pressure and no-slip viscous terms of the walls", {F::volume, F::p}));
   if (surface_tension)
     forces.push_back(surface_force_stage(s.surface_tension));
   plan.setup.insert(plan.setup.end(), forces.begin(), forces.end());
@@ -256,16 +270,16 @@ Plan make_plan(const Scene& s) {
       stage(StageId::continuity_density, "continuity_density",
             s.density_diffusion > 0.0 ? "d rho/dt from the velocity divergence, density diffusion"
                                       : "d rho/dt from the velocity divergence",
-            {"volume"}, {"drho"}),
+            {F::volume}, {F::drho}),
   };
   if (s.has_walls())
     plan.step.push_back(stage(StageId::wall_continuity, "wall_continuity",
-                              "the walls' share of d rho/dt", {"drho"}, {"drho"}));
-  plan.step.push_back(stage(StageId::drift, "drift", "x += dt v, rho += dt d rho/dt", {"drho"}));
+                              "the walls' share of d rho/dt", {F::drho}, {F::drho}));
+  plan.step.push_back(stage(StageId::drift, "drift", "x += dt v, rho += dt d rho/dt", {F::drho}));
   if (s.shifting != "none")
     plan.step.push_back(stage(StageId::shifting, "shifting",
                               "Lind 2012 / Sun 2017: full in the bulk, tangential at the surface",
-                              {"volume", "surface", "nhat"}, {"shift"}));
+                              {F::volume, F::surface, F::nhat}, {F::shift}));
   plan.step.push_back(check);
   plan.step.push_back(binning);
   plan.step.insert(plan.step.end(), forces.begin(), forces.end());
@@ -273,7 +287,7 @@ Plan make_plan(const Scene& s) {
   if (s.implicit_viscosity())
     plan.step.push_back(stage(StageId::implicit_viscosity, "implicit_viscosity",
                               "backward Euler (M + dt K) v = M v*, Jacobi-CG per component",
-                              {"volume"}));
+                              {F::volume}));
   plan.step.push_back(check);
   if (s.reference == "dam_break")
     plan.output.push_back({StageId::detection_analysis,

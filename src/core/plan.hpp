@@ -2,6 +2,7 @@
 // The plan: from a validated scene, the ordered stages it needs and the fields they use.
 // A scene without time integration has no step stages; a scene without surface tension has no
 // colour, detection, normal, curvature or force stage; method C has no correction matrix.
+#include "core/step_field_table.hpp"
 #include "scene/scene.hpp"
 
 #include <string>
@@ -35,8 +36,6 @@ enum class StageId {
   shifting,
   implicit_viscosity,
 };
-
-enum class FieldKind { scalar, vector, matrix, index };
 
 struct FieldSpec {
   std::string name;
@@ -74,6 +73,13 @@ void derive_fields(Plan& plan);
 
 // The fields that the static-disk analysis writes: every detection, normal, curvature and delta.
 std::vector<FieldSpec> interface_analysis_fields();
+// Their names, which the analysis binds its Views by (analysis_fields.hpp).
+std::string surface_field(const char* method);
+std::string normal_field(const char* scheme);
+std::string nhat_field(const char* scheme);
+std::string curvature_field(const char* formula, bool prescribed_normals);
+std::string delta_field(const char* delta);
+inline constexpr const char* band_all_field = "band_all"; // every particle in the band
 // The fields of every detection method (surface_<method>), with the colour.
 std::vector<FieldSpec> detection_analysis_fields();
 

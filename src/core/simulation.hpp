@@ -2,6 +2,7 @@
 // The stepper: runs the plan's stages on the particles, stage by stage, with a timer per stage.
 // One instance per (dimension, kernel) pair, made once when the run starts; inside the stages
 // nothing is virtual.
+#include "core/analysis_fields.hpp"
 #include "core/host_fields.hpp"
 #include "core/interface_stages.hpp"
 #include "core/neighbor_grid.hpp"
@@ -98,12 +99,17 @@ public:
   Particles<Dim>& particles() { return particles_; }
   // The plan's derived fields, typed (bound when the particles are loaded).
   const StepFields<Dim>& fields() const { return fields_; }
-  const CellGrid<Dim>& grid() const { return grid_.grid(); }
+  // The analysis stages' fields (bound when the plan has the stage; empty Views otherwise).
+  const InterfaceAnalysisFields<Dim>& analysis_fields() const { return analysis_; }
+  // The liquid's neighbour list, as the last binning left it.
+  const NeighborList& neighbors() const { return grid_.neighbors(); }
   // Wall particle positions (empty without walls).
   HostField wall_positions() const;
 
 private:
+  void bin();
   void interface_stage(StageId id);
+  void bind_fields();
   void load_walls(const InitialState& initial);
   // rho0, or the Tait density of the Laplace pressure (geometry.initial_pressure)
   double initial_density() const;
@@ -123,8 +129,12 @@ private:
   Vec<Dim> domain_lo_, domain_hi_;
   Particles<Dim> particles_;
   StepFields<Dim> fields_;
+  InterfaceAnalysisFields<Dim> analysis_;
   NeighborGrid<Dim> grid_;
   walls::WallSet<Dim> walls_;
+  CellGrid<Dim> wall_grid_; // the wall particles' cells (binned once)
+  NeighborListStorage<Dim> wall_neighbors_{"wall_neighbours"};
+  NeighborListStorage<Dim> liquid_neighbors_{"liquid_neighbours"};
   implicit_viscosity::ViscousSystem<Dim, Shape> viscous_system_;
   implicit_viscosity::Report viscous_solve_;
   long viscous_solves_ = 0;

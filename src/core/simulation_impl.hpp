@@ -98,10 +98,20 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
           a(i, d) = 0.0;
       });
   p.allocate_derived(plan_.fields);
-  fields_ = bind_step_fields(p);
+  bind_fields();
   load_walls(initial);
   time_ = 0.0;
   steps_ = 0;
+}
+
+// The typed Views of the plan's fields, bound once after they are allocated.
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::bind_fields() {
+  fields_ = bind_step_fields(particles_);
+  if (plan_.has_stage(StageId::interface_analysis))
+    analysis_ = bind_interface_analysis(particles_);
+  else if (plan_.has_stage(StageId::detection_analysis))
+    analysis_.detection = bind_detection_analysis(particles_);
 }
 
 // The wall particles (from the scene, the same for a run and its restarts), binned once.
@@ -120,7 +130,7 @@ void Simulation<Dim, Shape>::load_walls(const InitialState& initial) {
   binning::gather(walls_.normal, sorted_normal, bins.permutation(), walls_.n);
   walls_.normal = sorted_normal;
   walls_.mirror = VectorField<Dim>("wall_mirror", walls_.n);
-  walls_.grid = bins.grid();
+  wall_grid_ = bins.grid();
   walls_.v = VectorField<Dim>("wall_v", walls_.n);
   walls_.p = ScalarField("wall_p", walls_.n);
   walls_.rho = ScalarField("wall_rho", walls_.n);
@@ -143,7 +153,7 @@ void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& i
   p.for_each_state_field(
       [&](const char* name, auto& view) { from_host(*find_field(state, name), view); });
   p.allocate_derived(plan_.fields);
-  fields_ = bind_step_fields(p);
+  bind_fields();
   load_walls(initial);
   time_ = time;
   steps_ = step;
@@ -210,7 +220,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   const int n = p.n;
   switch (stage.id) {
   case StageId::binning:
-    grid_.bin(p);
+    bin();
     break;
   case StageId::time_step:
     if (scene_.dt > 0.0) {
@@ -228,16 +238,16 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     integration::kick<Dim>(p.v, p.a, 0.5 * dt_, n);
     break;
   case StageId::continuity_density:
-    continuity::density_rate(grid_.grid(), kernel_, diffusion_, p.x, p.v, f.volume, p.rho, f.drho,
-                             n);
+    continuity::density_rate(grid_.neighbors(), kernel_, diffusion_, p.x, p.v, f.volume, p.rho,
+                             f.drho, n);
     break;
   case StageId::drift:
     integration::drift<Dim>(p.x, p.v, p.rho, f.drho, dt_,
                             scene_.negative_pressure ? 0.0 : scene_.rho0, n);
     break;
   case StageId::shifting:
-    shifting::shift_particles(grid_.grid(), kernel_, p.x, p.v, f.volume, f.surface, f.nhat, f.shift,
-                              scene_.shifting_coefficient * scene_.h * dt_, scene_.dx,
+    shifting::shift_particles(grid_.neighbors(), kernel_, p.x, p.v, f.volume, f.surface, f.nhat,
+                              f.shift, scene_.shifting_coefficient * scene_.h * dt_, scene_.dx,
                               scene_.shifting_max_over_dx * scene_.dx, n);
     break;
   case StageId::state_check:
@@ -250,12 +260,12 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     equation_of_state::pressure(eos_, p.m, p.rho, f.p, f.volume, n);
     break;
   case StageId::momentum:
-    momentum::acceleration(grid_.grid(), kernel_, terms_, p.x, p.v, p.m, p.rho, f.volume, f.p, p.a,
-                           n);
+    momentum::acceleration(grid_.neighbors(), kernel_, terms_, p.x, p.v, p.m, p.rho, f.volume, f.p,
+                           p.a, n);
     break;
   case StageId::wall_boundary:
-    walls::extrapolate(walls_, grid_.grid(), kernel_, p.x, p.v, p.rho, f.p, terms_.gravity,
-                       eos_.rho0, eos_.c0, eos_.gamma);
+    walls::extrapolate(walls_, kernel_, p.x, p.v, p.rho, f.p, terms_.gravity, eos_.rho0, eos_.c0,
+                       eos_.gamma);
     break;
   case StageId::wall_continuity:
     walls::continuity(walls_, kernel_, p.x, p.v, p.rho, f.drho, n);
@@ -264,11 +274,11 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, f.volume, p.rho, f.p, p.a, n);
     break;
   case StageId::detection_analysis:
-    analyse_detection(grid_.grid(), kernel_, interface_, walls_, p);
+    analyse_detection(grid_.neighbors(), kernel_, interface_, walls_, p, analysis_.detection);
     break;
   case StageId::interface_analysis:
-    fallbacks_ =
-        analyse_interface(grid_.grid(), kernel_, interface_, detail::to_vec<Dim>(scene_.center), p);
+    fallbacks_ = analyse_interface(grid_.neighbors(), kernel_, interface_,
+                                   detail::to_vec<Dim>(scene_.center), p, analysis_);
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   default:
@@ -277,52 +287,67 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   }
 }
 
+// Sorts the liquid by cell and builds its neighbour list; with walls, also the lists from the
+// liquid to the wall particles and back, which the wall stages read.
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::bin() {
+  auto& p = particles_;
+  grid_.bin(p);
+  if (walls_.n == 0)
+    return;
+  walls_.wall_neighbors =
+      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, p.x, p.n);
+  walls_.liquid_neighbors =
+      liquid_neighbors_.template build<Pairs::other_set>(grid_.grid(), p.x, walls_.x, walls_.n);
+}
+
 // The surface-tension stages of a run (methods.md, steps 1 to 5), on the plan's fields.
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::interface_stage(StageId id) {
   auto& p = particles_;
   const auto& f = fields_;
   const int n = p.n;
-  const auto& grid = grid_.grid();
+  const auto& neighbors = grid_.neighbors();
   const auto& m = interface_;
   switch (id) {
   case StageId::colour:
-    colour::smoothed_colour(grid, kernel_, p.x, f.volume, f.colour, n);
+    colour::smoothed_colour(neighbors, kernel_, p.x, f.volume, f.colour, n);
     if (walls_.n > 0)
       walls::colour(walls_, kernel_, p.x, f.colour, n);
     break;
   case StageId::detection:
-    detect_surface<Dim>(m.detection, m, grid, p.x, walls_, f.colour, f.candidate, f.surface,
+    detect_surface<Dim>(m.detection, m, neighbors, p.x, walls_, f.colour, f.candidate, f.surface,
                         f.cover, n);
     break;
   case StageId::correction_matrix:
-    fallbacks_ = correction::inverse_correction_matrix(grid, kernel_, p.x, f.volume, f.correction,
-                                                       m.min_det, n);
+    fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
+                                                       f.correction, m.min_det, n);
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
     const normals::Inputs<Dim> in{p.x, f.volume, f.colour, f.correction, f.surface, f.cover};
-    compute_normals(m.normals, grid, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
+    compute_normals(m.normals, neighbors, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
     break;
   }
   case StageId::band:
-    normals::band<Dim>(grid, p.x, f.nhat, f.surface, m.band, f.band, n);
+    normals::band<Dim>(neighbors, p.x, f.nhat, f.surface, m.band, f.band, n);
     break;
   case StageId::curvature:
-    compute_curvature(m.curvature, grid, kernel_, p.x, f.volume, f.nhat, f.band, f.correction,
+    compute_curvature(m.curvature, neighbors, kernel_, p.x, f.volume, f.nhat, f.band, f.correction,
                       f.curvature, m.min_det, n);
     break;
   case StageId::curvature_at_interface:
-    curvature::curvature_at_interface<Dim>(grid, p.x, f.nhat, f.surface, f.band, m.dx, f.curvature,
-                                           n);
+    curvature::curvature_at_interface<Dim>(neighbors, p.x, f.nhat, f.surface, f.band, m.dx,
+                                           f.curvature, n);
     break;
   case StageId::surface_delta:
-    compute_delta(m.delta, grid, kernel_, p.x, f.normal, f.surface, m.lambda, m.dx, f.delta, n);
+    compute_delta(m.delta, neighbors, kernel_, p.x, f.normal, f.surface, m.lambda, m.dx, f.delta,
+                  n);
     break;
   case StageId::surface_force:
     if (m.conserving_force)
-      surface_force::add_css_acceleration(grid, kernel_, m.sigma, m.dx, m.artificial_stress, p.x,
-                                          f.nhat, f.delta, f.band, p.m, f.volume, p.a, n);
+      surface_force::add_css_acceleration(neighbors, kernel_, m.sigma, m.dx, m.artificial_stress,
+                                          p.x, f.nhat, f.delta, f.band, p.m, f.volume, p.a, n);
     else
       surface_force::add_csf_acceleration<Dim>(m.sigma, f.curvature, f.nhat, f.delta, f.band, p.rho,
                                                p.a, n);
@@ -337,7 +362,7 @@ template <int Dim, class Shape>
 void Simulation<Dim, Shape>::solve_viscosity() {
   auto& p = particles_;
   const auto& f = fields_;
-  viscous_system_.assemble(grid_.grid(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.n);
+  viscous_system_.assemble(grid_.neighbors(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.n);
   const auto report = viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
                                             static_cast<int>(scene_.viscosity_max_iterations));
   viscous_solve_ = report;

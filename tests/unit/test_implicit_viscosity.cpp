@@ -77,7 +77,7 @@ void shear_wave_decays_at_twenty_times_the_explicit_step(double h_over_dx) {
   implicit_viscosity::ViscousSystem<2, Shape> system;
   int most_iterations = 0;
   for (int step = 0; step < steps; ++step) {
-    system.assemble(s.grid.grid(), s.kernel, eta, dt, p.x, p.m, p.scalar("volume"), p.n);
+    system.assemble(s.grid.neighbors(), s.kernel, eta, dt, p.x, p.m, p.scalar("volume"), p.n);
     const auto report = system.solve(p.v, p.m, 1e-10, 1000);
     ASSERT_TRUE(report.converged) << "step " << step << ": residual " << report.residual;
     most_iterations = std::max(most_iterations, report.iterations);
@@ -146,7 +146,7 @@ TEST(ImplicitViscosity, ConservesMomentumAndDissipatesEnergy) {
   };
   const auto before = momentum_and_energy();
   implicit_viscosity::ViscousSystem<2, smoothing::WendlandC2> system;
-  system.assemble(s.grid.grid(), s.kernel, 1.0, 1e-4, p.x, p.m, p.scalar("volume"), p.n);
+  system.assemble(s.grid.neighbors(), s.kernel, 1.0, 1e-4, p.x, p.m, p.scalar("volume"), p.n);
   Particles<2> copy = lattice(20, 20, dx, [](double, double) { return Vec<2>{0.0, 0.0}; });
   Kokkos::deep_copy(copy.v, p.v);
   const auto cut_short = system.solve(copy.v, p.m, 1e-12, 2); // a run stops on this
@@ -163,7 +163,7 @@ TEST(ImplicitViscosity, ConservesMomentumAndDissipatesEnergy) {
 
   Particles<2> uniform = lattice(20, 20, dx, [](double, double) { return Vec<2>{0.3, -0.2}; });
   s.bin_and_volumes(uniform);
-  system.assemble(s.grid.grid(), s.kernel, 1.0, 1e-4, uniform.x, uniform.m,
+  system.assemble(s.grid.neighbors(), s.kernel, 1.0, 1e-4, uniform.x, uniform.m,
                   uniform.scalar("volume"), uniform.n);
   system.solve(uniform.v, uniform.m, 1e-12, 1000);
   const auto v = to_host("v", uniform.v).real;

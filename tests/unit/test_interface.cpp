@@ -56,21 +56,24 @@ struct Body {
                         {"curvature", FieldKind::scalar},
                         {"delta", FieldKind::scalar}});
     equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), p.n);
-    colour::smoothed_colour(grid.grid(), kernel, p.x, p.scalar("volume"), p.scalar("colour"), p.n);
+    colour::smoothed_colour(grid.neighbors(), kernel, p.x, p.scalar("volume"), p.scalar("colour"),
+                            p.n);
   }
   std::vector<double> positions() { return to_host("x", p.x).real; }
   std::vector<int> detect(DetectionMethod method) {
-    detect_surface<Dim>(method, model, grid.grid(), p.x, walls::WallSet<Dim>(), p.scalar("colour"),
-                        p.index("candidate"), p.index("surface"), p.vector("cover"), p.n);
+    detect_surface<Dim>(method, model, grid.neighbors(), p.x, walls::WallSet<Dim>(),
+                        p.scalar("colour"), p.index("candidate"), p.index("surface"),
+                        p.vector("cover"), p.n);
     return to_host("surface", p.index("surface")).integer;
   }
   void correct() {
-    EXPECT_EQ(correction::inverse_correction_matrix(grid.grid(), kernel, p.x, p.scalar("volume"),
-                                                    p.matrix("correction"), model.min_det, p.n),
+    EXPECT_EQ(correction::inverse_correction_matrix(grid.neighbors(), kernel, p.x,
+                                                    p.scalar("volume"), p.matrix("correction"),
+                                                    model.min_det, p.n),
               0);
   }
   void normals(normals::Scheme scheme, double epsilon) {
-    compute_normals(scheme, grid.grid(), kernel,
+    compute_normals(scheme, grid.neighbors(), kernel,
                     normals::Inputs<Dim>{p.x, p.scalar("volume"), p.scalar("colour"),
                                          p.matrix("correction"), p.index("surface"),
                                          p.vector("cover")},
@@ -236,8 +239,8 @@ double bulk_curvature_error(curvature::Formula formula, double support) {
         band(i) = 1;
       });
   body.correct();
-  compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.scalar("volume"), nhat, band,
-                    p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+  compute_curvature(formula, body.grid.neighbors(), body.kernel, p.x, p.scalar("volume"), nhat,
+                    band, p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
   const auto k = to_host("curvature", p.scalar("curvature")).real;
   const auto xs = body.positions();
   double worst = 0.0;
@@ -311,8 +314,8 @@ TEST(Curvature, BandCorrectionMatrixIsExactForALinearNormalUpToTheBandsEdge) {
   linear_normal_on_a_half_band(p.x, nhat, band, p.n);
   body.correct();
   const auto curvature_of = [&](curvature::Formula formula) {
-    compute_curvature(formula, body.grid.grid(), body.kernel, p.x, p.scalar("volume"), nhat, band,
-                      p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+    compute_curvature(formula, body.grid.neighbors(), body.kernel, p.x, p.scalar("volume"), nhat,
+                      band, p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
     return to_host("curvature", p.scalar("curvature")).real;
   };
   const auto band_corrected = curvature_of(curvature::Formula::sirotkin_band);
@@ -346,12 +349,12 @@ TEST(Curvature, AtTheInterfaceTheBandReadsOneOverR) {
   auto& p = body.p;
   const auto surface_flags = body.detect(DetectionMethod::kernel_summation);
   prescribe_radial_normals(p.x, p.vector("nhat"), p.vector("normal"), dx, p.n);
-  normals::band<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
+  normals::band<2>(body.grid.neighbors(), p.x, p.vector("nhat"), p.index("surface"),
                    normals::Band::transition, p.index("band"), p.n);
   const auto kappa = p.scalar("curvature");
   circle_curvature(p.x, kappa, p.n);
-  curvature::curvature_at_interface<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
-                                       p.index("band"), dx, kappa, p.n);
+  curvature::curvature_at_interface<2>(body.grid.neighbors(), p.x, p.vector("nhat"),
+                                       p.index("surface"), p.index("band"), dx, kappa, p.n);
   const auto k = to_host("curvature", kappa).real;
   const auto in_band = to_host("band", p.index("band")).integer;
   const auto xs = body.positions();
@@ -390,12 +393,12 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
     } else {
       body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
     }
-    normals::band<2>(body.grid.grid(), p.x, p.vector("nhat"), p.index("surface"),
+    normals::band<2>(body.grid.neighbors(), p.x, p.vector("nhat"), p.index("surface"),
                      normals::Band::surface, p.index("band"), p.n);
-    compute_curvature(curvature::Formula::sirotkin, body.grid.grid(), body.kernel, p.x,
+    compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.kernel, p.x,
                       p.scalar("volume"), p.vector("nhat"), p.index("band"), p.matrix("correction"),
                       p.scalar("curvature"), body.model.min_det, p.n);
-    compute_delta(surface_force::Delta::inverse_dx, body.grid.grid(), body.kernel, p.x,
+    compute_delta(surface_force::Delta::inverse_dx, body.grid.neighbors(), body.kernel, p.x,
                   p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
     Kokkos::deep_copy(p.a, 0.0);
     surface_force::add_csf_acceleration<2>(0.072, p.scalar("curvature"), p.vector("nhat"),
@@ -437,7 +440,7 @@ TEST(SurfaceDelta, KernelDeltaIntegratesToOneAcrossAFlatSurface) {
     Body<2> body(test::scene_from_text("slab", slab_scene(support)));
     auto& p = body.p;
     body.detect(DetectionMethod::cover_vector);
-    compute_delta(surface_force::Delta::kernel, body.grid.grid(), body.kernel, p.x,
+    compute_delta(surface_force::Delta::kernel, body.grid.neighbors(), body.kernel, p.x,
                   p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
     const auto delta = to_host("delta", p.scalar("delta")).real;
     const auto colour = to_host("colour", p.scalar("colour")).real;
@@ -530,7 +533,7 @@ TEST(Shifting, MovesNoParticleAcrossTheSurfaceAndEvensOutTheBulk) {
   const auto refresh = [&]() {
     body.grid.bin(p);
     equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), p.n);
-    colour::smoothed_colour(body.grid.grid(), body.kernel, p.x, p.scalar("volume"),
+    colour::smoothed_colour(body.grid.neighbors(), body.kernel, p.x, p.scalar("volume"),
                             p.scalar("colour"), p.n);
     body.detect(DetectionMethod::kernel_summation);
     body.correct();
@@ -550,7 +553,7 @@ TEST(Shifting, MovesNoParticleAcrossTheSurfaceAndEvensOutTheBulk) {
   Kokkos::deep_copy(p.v, 0.1);                      // |v| = 0.14 m/s everywhere
   const double scale = 2.0 * body.scene.h * 1.6e-4; // A h dt with A = 2, dt = 0.16 ms
   for (int iteration = 0; iteration < 40; ++iteration) {
-    shifting::shift_particles(body.grid.grid(), body.kernel, p.x, p.v, p.scalar("volume"),
+    shifting::shift_particles(body.grid.neighbors(), body.kernel, p.x, p.v, p.scalar("volume"),
                               p.index("surface"), p.vector("nhat"), shift, scale, dx, 0.1 * dx,
                               p.n);
     const auto dr = to_host("shift", shift).real, n = to_host("nhat", p.vector("nhat")).real;

@@ -65,7 +65,7 @@ std::pair<Vec<Dim>, double> total_force(const Vec<Dim>& g, double eta) {
   momentum::Terms<Dim> terms;
   terms.eta = eta;
   terms.gravity = g;
-  momentum::acceleration(grid.grid(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
+  momentum::acceleration(grid.neighbors(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
                          p.scalar("p"), p.a, p.n);
   const auto a = to_host("a", p.a).real;
   const auto m = to_host("m", p.m).real;

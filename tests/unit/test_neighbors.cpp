@@ -1,5 +1,6 @@
-// The neighbour search equals brute force (random and lattice layouts, particles exactly on cell
-// faces, 2D and 3D), and binning permutes every state field consistently.
+// The neighbour lists equal brute force (random and lattice layouts, particles exactly on cell
+// faces, 2D and 3D; within one set and between two, as between the liquid and the walls), and
+// binning permutes every state field consistently.
 #include "core/host_fields.hpp"
 #include "core/neighbor_grid.hpp"
 
@@ -45,17 +46,18 @@ std::vector<std::set<int>> grid_neighbors(const NeighborGrid<Dim>& g, const Part
   constexpr int most = 512;
   Kokkos::View<int**, MemSpace> found("found", p.n, most);
   Kokkos::View<int*, MemSpace> count("count", p.n);
-  const auto grid = g.grid();
+  const auto neighbors = g.neighbors();
   const auto x = p.x;
   const auto id = p.id;
   Kokkos::parallel_for(
       "test::neighbors", each_particle(p.n), KOKKOS_LAMBDA(const int i) {
         int c = 0;
-        for_each_neighbor(grid, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>&, double) {
-          if (c < most)
-            found(i, c) = id(j);
-          ++c;
-        });
+        for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
+                          [&](const int j, const Vec<Dim>&, double) {
+                            if (c < most)
+                              found(i, c) = id(j);
+                            ++c;
+                          });
         count(i) = c;
       });
   const auto found_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), found);
@@ -144,6 +146,59 @@ TEST(NeighborSearch, PairsExactlyAtTheCutoff2D) {
 }
 TEST(NeighborSearch, PairsExactlyAtTheCutoff3D) {
   expect_brute_force<3>(lattice<3>(0.125, 12), 0.0, 2.0, 0.25);
+}
+
+// The list between two sets (queries against points binned on a grid, as the walls' lists)
+// equals brute force, in the same order.
+template <int Dim>
+void expect_brute_force_between(unsigned seed, double cutoff) {
+  const int points = 900, queries = 700;
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = 0.0;
+    hi[d] = 1.0;
+  }
+  auto x = allocate<VectorField<Dim>>("points", points);
+  from_host(HostField{"points", Dim, false, random_layout<Dim>(points, 0.0, 1.0, seed), {}}, x);
+  NeighborGrid<Dim> grid(lo, hi, cutoff);
+  grid.bin(x, points); // x is now sorted by cell
+  const std::vector<double> q = random_layout<Dim>(queries, 0.0, 1.0, seed + 1);
+  auto xq = allocate<VectorField<Dim>>("queries", queries);
+  from_host(HostField{"queries", Dim, false, q, {}}, xq);
+  NeighborListStorage<Dim> storage("between");
+  const NeighborList list = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
+  const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
+  const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
+  const std::vector<double> sorted = to_host("points", x).real;
+  long pairs = 0;
+  for (int i = 0; i < queries; ++i) {
+    std::vector<int> expected;
+    for (int j = 0; j < points; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        const double r = q[i * Dim + d] - sorted[j * Dim + d];
+        r2 += r * r;
+      }
+      if (r2 < cutoff * cutoff)
+        expected.push_back(j);
+    }
+    // the rows of cells are visited in ascending order of their first cell, and the points are
+    // sorted by cell: the list ascends in the sorted index, as brute force does
+    const std::vector<int> found(index.data() + offsets(i), index.data() + offsets(i + 1));
+    ASSERT_EQ(found, expected) << "query " << i;
+    pairs += static_cast<long>(found.size());
+  }
+  EXPECT_GT(pairs, 0);
+  // a second build over the same points reuses the storage and gives the same list
+  const NeighborList again = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
+  EXPECT_EQ(again.index.data(), list.index.data());
+}
+
+TEST(NeighborSearch, BetweenTwoSets2D) {
+  expect_brute_force_between<2>(5, 0.061);
+}
+TEST(NeighborSearch, BetweenTwoSets3D) {
+  expect_brute_force_between<3>(9, 0.17);
 }
 
 template <int Dim>

@@ -1,12 +1,17 @@
 // The plan's fields come from what its stages declare: every interface choice the scene reader
 // accepts gives a plan whose stages read only fields a stage writes, and a plan whose stage
-// reads a field no stage writes is refused when it is made.
+// reads a field no stage writes is refused when it is made. The typed Views are bound from the
+// same table: every field once, each with a View of its kind, and the analysis fields by the
+// names the plan allocated.
+#include "core/analysis_fields.hpp"
 #include "core/plan.hpp"
+#include "core/step_fields.hpp"
 #include "scene/schema.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>
 
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -129,6 +134,65 @@ TEST(Plan, AFieldReadButNeverWrittenIsRefused) {
   EXPECT_EQ(plan.fields[0].name, "p");
   EXPECT_EQ(plan.fields[1].name, "volume");
   EXPECT_EQ(plan.fields[2].name, "drho");
+}
+
+// Every entry of the step field table is bound once, to a View of its kind, and a plan with every
+// field allocated leaves none of them empty.
+TEST(StepFields, EveryFieldOfTheTableIsBoundOnceWithItsKind) {
+  StepFields<2> fields;
+  std::set<int> seen;
+  fields.for_each([&](StepField f, auto& view) {
+    using View = std::decay_t<decltype(view)>;
+    EXPECT_TRUE(seen.insert(static_cast<int>(f)).second) << step_field_entry(f).name;
+    EXPECT_EQ(kind_of_view<View>(), step_field_entry(f).kind) << step_field_entry(f).name;
+  });
+  EXPECT_EQ(seen.size(), std::size(step_field_table));
+
+  Particles<2> p;
+  p.allocate_state(3);
+  std::vector<FieldSpec> all;
+  for (const auto& e : step_field_table)
+    all.push_back({e.name, e.kind, e.output});
+  p.allocate_derived(all);
+  StepFields<2> bound = bind_step_fields(p);
+  int empty = 0;
+  bound.for_each([&](StepField, auto& view) { empty += view.data() == nullptr ? 1 : 0; });
+  EXPECT_EQ(empty, 0);
+  // a plan without a field leaves its View empty
+  Particles<2> none;
+  none.allocate_state(3);
+  EXPECT_EQ(bind_step_fields(none).colour.data(), nullptr);
+}
+
+// The analysis stages bind every field the plan allocated for them, by the plan's names, and a
+// missing one is an error when they are bound, not when a stage runs.
+TEST(AnalysisFields, BindEveryFieldThePlanAllocates) {
+  Particles<2> p;
+  p.allocate_state(3);
+  p.allocate_derived(interface_analysis_fields());
+  const InterfaceAnalysisFields<2> f = bind_interface_analysis(p);
+  for (const auto& view : f.detection.surface)
+    EXPECT_NE(view.data(), nullptr);
+  for (std::size_t k = 0; k < std::size(normals::schemes); ++k) {
+    EXPECT_NE(f.normal[k].data(), nullptr);
+    EXPECT_NE(f.nhat[k].data(), nullptr);
+  }
+  for (std::size_t k = 0; k < std::size(curvature::formulas); ++k) {
+    EXPECT_NE(f.curvature[k].data(), nullptr);
+    EXPECT_NE(f.curvature_prescribed[k].data(), nullptr);
+  }
+  for (const auto& view : f.delta)
+    EXPECT_NE(view.data(), nullptr);
+  EXPECT_NE(f.nhat_prescribed.data(), nullptr);
+  EXPECT_NE(f.band_all.data(), nullptr);
+  EXPECT_EQ(f.detection.surface_of(DetectionMethod::kernel_summation).data(),
+            p.index("surface_kernel_summation").data());
+
+  Particles<2> detection_only;
+  detection_only.allocate_state(3);
+  detection_only.allocate_derived(detection_analysis_fields());
+  EXPECT_NO_THROW(bind_detection_analysis(detection_only));
+  EXPECT_THROW(bind_interface_analysis(detection_only), std::logic_error);
 }
 
 } // namespace

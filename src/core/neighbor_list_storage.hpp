@@ -1,0 +1,40 @@
+#pragma once
+// A neighbour list's Views, rebuilt at each binning (kernels/binning.hpp): the offsets follow the
+// number of particles, and the index grows to a quarter more than the entries when they outgrow
+// it, so that it is not reallocated at every step.
+#include "kernels/binning.hpp"
+
+#include <string>
+
+namespace tensio {
+
+template <int Dim>
+class NeighborListStorage {
+public:
+  // name: the Views' labels are tensio::binning::<name>_offsets and _index
+  explicit NeighborListStorage(std::string name) : name_(std::move(name)) {}
+
+  // The neighbours among the particles binned on grid (positions x) of n query points.
+  template <Pairs P>
+  const NeighborList& build(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
+                            const VectorField<Dim>& queries, int n) {
+    if (static_cast<int>(list_.offsets.extent(0)) != n + 1)
+      list_.offsets = allocate<IndexField>(label("_offsets").c_str(), n + 1);
+    const int entries = binning::neighbour_list<P>(grid, x, queries, list_, n);
+    if (entries > static_cast<int>(list_.index.extent(0))) {
+      list_.index = allocate<IndexField>(label("_index").c_str(), entries + entries / 4 + 1);
+      binning::neighbour_list<P>(grid, x, queries, list_, n);
+    }
+    return list_;
+  }
+
+  const NeighborList& list() const { return list_; }
+
+private:
+  std::string label(const char* part) const { return "tensio::binning::" + name_ + part; }
+
+  std::string name_;
+  NeighborList list_;
+};
+
+} // namespace tensio
