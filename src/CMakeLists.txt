@@ -44,6 +44,7 @@ endforeach()
 add_library(tensio_core STATIC
   ${_instances}
   app/bench.cpp
+  app/launch_counter.cpp
   app/dispatch.cpp
   app/outputs.cpp
   app/progress.cpp

@@ -8,6 +8,7 @@ add_executable(tensio_unit_tests
   unit/test_implicit_viscosity.cpp
   unit/test_integration.cpp
   unit/test_interface.cpp
+  unit/test_launch_counter.cpp
   unit/test_neighbors.cpp
   unit/test_plan.cpp
   unit/test_reliability.cpp
@@ -107,6 +108,12 @@ foreach(scenario outputs restart kill intervals)
   set_tests_properties(cli.reliability.${scenario} PROPERTIES TIMEOUT 600
     ENVIRONMENT "OMP_PROC_BIND=false")
 endforeach()
+add_test(NAME cli.bench_counts_stages_and_device_calls
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_bench.py $<TARGET_FILE:tensio>
+    ${_out}/bench
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.bench_counts_stages_and_device_calls PROPERTIES
+  ENVIRONMENT "OMP_PROC_BIND=false")
 add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep

@@ -38,6 +38,14 @@ def bench(binary, threads, case, counts, steps, out):
         return json.load(f)
 
 
+def device_calls(result):
+    """Kernel launches a step, with the reductions among them (builds before the counter: -)."""
+    calls = result.get("device_calls_per_step")
+    if not calls:
+        return "-"
+    return f"{calls['kernel_launches']} ({calls['parallel_reduce']})"
+
+
 def fastest(kept, result):
     """Per particle count, the run with the most particle-steps/s of kept and result."""
     if kept is None:
@@ -119,14 +127,16 @@ def markdown(report):
              f"runs.", "",
              "## Whole step", "",
              "| build | backend | threads | case | dim | particles | neighbours | particle-steps/s | "
-             "pair interactions/s | step (ms) |", "|---|---|---|---|---|---|---|---|---|---|"]
+             "pair interactions/s | step (ms) | launches (reductions) a step |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in report["configs"]:
         for r in c["result"]["results"]:
             lines.append(f"| {c['label']} | {c['result']['backend']} | {c['threads'] or '-'} | "
                          f"{os.path.basename(c['case'])[:-5]} | {r['dimension']} | "
                          f"{r['particles']} | {r['neighbours_per_particle']:.1f} | "
                          f"{r['particle_steps_per_second']:.3g} | "
-                         f"{r['neighbour_pairs_per_second']:.3g} | {1e3 * r['step_seconds']:.2f} |")
+                         f"{r['neighbour_pairs_per_second']:.3g} | {1e3 * r['step_seconds']:.2f} | "
+                         f"{device_calls(r)} |")
     lines += ["", "## Every stage (particles/s; pair interactions/s for neighbour loops)", ""]
     for c in report["configs"]:
         for r in c["result"]["results"]:

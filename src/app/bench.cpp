@@ -99,6 +99,20 @@ std::string markdown(const nlohmann::json& report) {
         1e3 * r["step_seconds"].get<double>());
     md << line;
   }
+  md << "\nPer step: kernel launches (parallel_for, parallel_reduce, parallel_scan), deep copies "
+        "and fences, counted on one untimed step (fences: - where this Kokkos reports none):\n\n"
+     << "| particles | launches | parallel_for | parallel_reduce | parallel_scan | deep copies | "
+        "fences |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& r : report["results"]) {
+    const auto& c = r["device_calls_per_step"];
+    if (c.is_null())
+      continue;
+    md << "| " << r["particles"].get<int>() << " | " << c["kernel_launches"].get<long>() << " | "
+       << c["parallel_for"].get<long>() << " | " << c["parallel_reduce"].get<long>() << " | "
+       << c["parallel_scan"].get<long>() << " | " << c["deep_copy"].get<long>() << " | "
+       << (c["fence"].is_null() ? std::string("-") : std::to_string(c["fence"].get<long>()))
+       << " |\n";
+  }
   md << "\nPer stage (particles per second):\n\n";
   per_particle_count_table(md, report["results"], "stages", "%.2e",
                            [](const nlohmann::json& stages, const std::string& name) {

@@ -1,6 +1,7 @@
 #pragma once
 // Definition of bench_case; included only by the generated instantiation files.
 #include "app/bench.hpp"
+#include "app/launch_counter.hpp"
 #include "core/simulation_impl.hpp"
 
 #include <chrono>
@@ -34,6 +35,20 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
     stages[name] = {{"seconds_per_step", per_step},
                     {"particles_per_second", per_step > 0.0 ? n / per_step : 0.0}};
   }
+  // one more step, untimed, with its launches, deep copies and fences counted
+  nlohmann::json device_calls = nullptr;
+  if (LaunchCounter::available() && !sim.failure().failed) {
+    LaunchCounter counter;
+    sim.run_step();
+    Kokkos::fence();
+    const LaunchCounts c = counter.counts();
+    device_calls = {{"kernel_launches", c.launches()},
+                    {"parallel_for", c.parallel_for},
+                    {"parallel_reduce", c.parallel_reduce},
+                    {"parallel_scan", c.parallel_scan},
+                    {"deep_copy", c.deep_copy}};
+    device_calls["fence"] = c.fence >= 0 ? nlohmann::json(c.fence) : nlohmann::json(nullptr);
+  }
   return {{"dimension", Dim},
           {"particles", sim.count()},
           {"steps", steps},
@@ -43,6 +58,8 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
           {"particle_steps_per_second", n * steps / seconds},
           // one interaction = one (i, j) pair visited by one neighbour loop
           {"neighbour_pairs_per_second", pairs * steps / seconds},
+          // per step: null where a Kokkos tool is loaded (or, for fences, Kokkos 3.4)
+          {"device_calls_per_step", device_calls},
           {"stages", stages}};
 }
 
