@@ -87,6 +87,15 @@ inline int concurrency() {
 #endif
 }
 
+// A reduction functor's join takes volatile references in Kokkos 3 and plain ones in Kokkos 4
+// (which deprecates the volatile form): join(TENSIO_JOIN_VOLATILE T& dst,
+// const TENSIO_JOIN_VOLATILE T& src).
+#if KOKKOS_VERSION >= 40000
+#define TENSIO_JOIN_VOLATILE
+#else
+#define TENSIO_JOIN_VOLATILE volatile
+#endif
+
 // Opens a named Kokkos Tools region for the lifetime of the object.
 class ProfilingRegion {
 public:

@@ -2,8 +2,10 @@
 // The check that stops an unstable run: the first particle (lowest index) whose state is not
 // finite, that has left the domain or whose density ratio rho / rho0 is out of bounds; and the
 // fastest particle, for a kinetic energy past its budget. Min over indices is exact, so the answer
-// does not depend on the thread count.
-#include "kernels/diagnostics.hpp"
+// does not depend on the thread count. One pass (survey) finds the first bad particle, the kinetic
+// energy and the time step's two maxima together; the reason and the fastest particle take a
+// pass more only when a run fails.
+#include "kernels/compat.hpp"
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -43,60 +45,105 @@ struct Classify {
   }
 };
 
+// What one pass of the state check finds: the first bad particle (n: none), the kinetic energy
+// sum_i m_i |v_i|^2 / 2 (for the energy budget) and the largest |v|^2 and |a|^2, which the next
+// step's time step takes instead of two passes of its own (v and a do not change in between).
+// A min over indices and a max are exact in any order; the sum is the reduction the kinetic
+// energy always was (the same terms, partitioned and joined as before).
+struct Survey {
+  int first_bad;
+  double kinetic_energy;
+  double max_speed_squared;
+  double max_acceleration_squared;
+};
+
+template <int Dim>
+struct SurveyFunctor {
+  using value_type = Survey;
+  Classify<Dim> why;
+  VectorField<Dim> a;
+  ScalarField m;
+  int n;
+
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Survey& s) const {
+    if (i < s.first_bad && why(i) != ok)
+      s.first_bad = i;
+    const Vec<Dim> vi = load<Dim>(why.v, i);
+    const Vec<Dim> ai = load<Dim>(a, i);
+    const double v2 = dot(vi, vi), a2 = dot(ai, ai);
+    s.kinetic_energy += 0.5 * m(i) * v2;
+    if (v2 > s.max_speed_squared)
+      s.max_speed_squared = v2;
+    if (a2 > s.max_acceleration_squared)
+      s.max_acceleration_squared = a2;
+  }
+  KOKKOS_INLINE_FUNCTION void init(Survey& s) const {
+    s.first_bad = n;
+    s.kinetic_energy = 0.0;
+    s.max_speed_squared = 0.0;
+    s.max_acceleration_squared = 0.0;
+  }
+  KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE Survey& dst,
+                                   const TENSIO_JOIN_VOLATILE Survey& src) const {
+    if (src.first_bad < dst.first_bad)
+      dst.first_bad = src.first_bad;
+    dst.kinetic_energy += src.kinetic_energy;
+    if (src.max_speed_squared > dst.max_speed_squared)
+      dst.max_speed_squared = src.max_speed_squared;
+    if (src.max_acceleration_squared > dst.max_acceleration_squared)
+      dst.max_acceleration_squared = src.max_acceleration_squared;
+  }
+};
+
+// why: the particles' x, v and rho, and the bounds they must keep
+template <int Dim>
+Survey survey(const Classify<Dim>& why, const VectorField<Dim>& a, const ScalarField& m, int n) {
+  const SurveyFunctor<Dim> f{why, a, m, n};
+  Survey s{};
+  Kokkos::parallel_reduce("tensio::state_check::survey", each_particle(n), f, s);
+  return s;
+}
+
+// Why particle i is bad (the failure path only: one more pass over one particle).
+template <int Dim>
+int reason(const Classify<Dim>& why, int i) {
+  int r = ok;
+  Kokkos::parallel_reduce(
+      "tensio::state_check::reason", Kokkos::RangePolicy<ExecSpace>(i, i + 1),
+      KOKKOS_LAMBDA(const int k, int& q) { q = why(k); }, Kokkos::Max<int>(r));
+  return r;
+}
+
+// The first bad particle and why (survey's first_bad, with its reason).
 template <int Dim>
 Finding first_bad_particle(const VectorField<Dim>& x, const VectorField<Dim>& v,
-                           const ScalarField& rho, const Vec<Dim>& lo, const Vec<Dim>& hi,
-                           double rho_min, double rho_max, int n) {
+                           const VectorField<Dim>& a, const ScalarField& m, const ScalarField& rho,
+                           const Vec<Dim>& lo, const Vec<Dim>& hi, double rho_min, double rho_max,
+                           int n) {
   const Classify<Dim> why{x, v, rho, lo, hi, rho_min, rho_max};
-  int first = n;
-  Kokkos::parallel_reduce(
-      "tensio::state_check::first_bad_particle", each_particle(n),
-      KOKKOS_LAMBDA(const int i, int& m) {
-        if (i < m && why(i) != ok)
-          m = i;
-      },
-      Kokkos::Min<int>(first));
+  const Survey s = survey<Dim>(why, a, m, n);
   Finding f;
-  if (first < n) {
-    f.index = first;
-    Kokkos::parallel_reduce(
-        "tensio::state_check::reason", Kokkos::RangePolicy<ExecSpace>(first, first + 1),
-        KOKKOS_LAMBDA(const int i, int& r) { r = why(i); }, Kokkos::Max<int>(f.reason));
+  if (s.first_bad < n) {
+    f.index = s.first_bad;
+    f.reason = reason<Dim>(why, s.first_bad);
   }
   return f;
 }
 
-// Total kinetic energy and the fastest particle (the lowest index among equals: a max and then
-// a min over indices, both exact, so the answer does not depend on the thread count).
-struct Motion {
-  double kinetic_energy = 0.0;
-  int fastest = -1;
-};
-
+// The fastest particle: the lowest index whose |v|^2 is the largest (survey's, exact), for a
+// kinetic energy past its budget.
 template <int Dim>
-Motion motion(const VectorField<Dim>& v, const ScalarField& m, int n) {
-  Motion result;
-  result.kinetic_energy = diagnostics::kinetic_energy<Dim>(v, m, n);
-  double top = 0.0;
-  Kokkos::parallel_reduce(
-      "tensio::state_check::top_speed", each_particle(n),
-      KOKKOS_LAMBDA(const int i, double& s) {
-        const Vec<Dim> vi = load<Dim>(v, i);
-        if (dot(vi, vi) > s)
-          s = dot(vi, vi);
-      },
-      Kokkos::Max<double>(top));
+int fastest(const VectorField<Dim>& v, double max_speed_squared, int n) {
   int first = n;
   Kokkos::parallel_reduce(
       "tensio::state_check::fastest", each_particle(n),
       KOKKOS_LAMBDA(const int i, int& f) {
         const Vec<Dim> vi = load<Dim>(v, i);
-        if (i < f && dot(vi, vi) == top)
+        if (i < f && dot(vi, vi) == max_speed_squared)
           f = i;
       },
       Kokkos::Min<int>(first));
-  result.fastest = first < n ? first : -1;
-  return result;
+  return first < n ? first : -1;
 }
 
 } // namespace tensio::state_check

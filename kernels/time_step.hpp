@@ -2,8 +2,9 @@
 // The time step (methods.md, "Fluid model"):
 //   dt = min( C h / (c0 + |v|max), 0.125 h^2 rho0 / eta, 0.25 sqrt(rho0 h^3 / (2 pi sigma)),
 //             0.25 sqrt(h / |a|max) ),  C = 0.25 by default,
-// where |a|max is the largest of |g| and every particle's |dv/dt|. The maxima are parallel
-// reductions; a max is exact in any order, so dt is the same for every thread count.
+// where |a|max is the largest of |g| and every particle's |dv/dt|. The maxima come from the last
+// state check's pass (kernels/state_check.hpp), or from max_norm where there was none yet; a
+// max is exact in any order, so dt is the same for every thread count.
 #include "kernels/smoothing_kernels.hpp"
 
 #include <algorithm>

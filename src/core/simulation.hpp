@@ -141,6 +141,12 @@ private:
   StageTimes times_;
   Failure failure_;
   double kinetic_energy_limit_ = -1.0; // set at the first state check
+  // The last state check's largest speed and acceleration, for the next time step.
+  struct Maxima {
+    double max_speed = 0.0;
+    double max_acceleration = 0.0;
+    bool valid = false; // none yet (before the first check, and after a restart)
+  } survey_;
   double time_ = 0.0;
   double dt_ = 0.0;
   const char* dt_limit_ = "";

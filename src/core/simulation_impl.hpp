@@ -102,6 +102,7 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
   load_walls(initial);
   time_ = 0.0;
   steps_ = 0;
+  survey_ = {};
 }
 
 // The typed Views of the plan's fields, bound once after they are allocated.
@@ -157,6 +158,7 @@ void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& i
   load_walls(initial);
   time_ = time;
   steps_ = step;
+  survey_ = {};
 }
 
 template <int Dim, class Shape>
@@ -227,9 +229,14 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
       dt_ = scene_.dt;
       dt_limit_ = "fixed";
     } else {
-      const auto choice = time_step::choose(
-          limits_, time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed"),
-          time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration"));
+      // the maxima of the last state check, where v and a have not changed since (the first
+      // step, and the first after a restart, take their own passes)
+      if (!survey_.valid) {
+        survey_.max_speed = time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed");
+        survey_.max_acceleration =
+            time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration");
+      }
+      const auto choice = time_step::choose(limits_, survey_.max_speed, survey_.max_acceleration);
       dt_ = choice.dt;
       dt_limit_ = choice.limit;
     }
@@ -384,15 +391,20 @@ template <int Dim, class Shape>
 void Simulation<Dim, Shape>::check_state() {
   auto& p = particles_;
   const double ratio = scene_.max_density_ratio;
-  auto found = state_check::first_bad_particle<Dim>(p.x, p.v, p.rho, domain_lo_, domain_hi_,
-                                                    scene_.rho0 / ratio, scene_.rho0 * ratio, p.n);
+  const state_check::Classify<Dim> why{
+      p.x, p.v, p.rho, domain_lo_, domain_hi_, scene_.rho0 / ratio, scene_.rho0 * ratio};
+  const auto s = state_check::survey<Dim>(why, p.a, p.m, p.n);
+  survey_ = {std::sqrt(s.max_speed_squared), std::sqrt(s.max_acceleration_squared), true};
+  state_check::Finding found;
+  if (s.first_bad < p.n)
+    found = {s.first_bad, state_check::reason<Dim>(why, s.first_bad)};
   if (found.index < 0 && scene_.energy_check) {
-    const auto motion = state_check::motion<Dim>(p.v, p.m, p.n);
     if (kinetic_energy_limit_ < 0.0) // the first check sets the budget from the initial motion
       kinetic_energy_limit_ =
-          kinetic_energy_limit(scene_, eos_.c0, totals().mass, motion.kinetic_energy);
-    if (motion.kinetic_energy > kinetic_energy_limit_)
-      found = {motion.fastest, state_check::kinetic_energy};
+          kinetic_energy_limit(scene_, eos_.c0, totals().mass, s.kinetic_energy);
+    if (s.kinetic_energy > kinetic_energy_limit_)
+      found = {state_check::fastest<Dim>(p.v, s.max_speed_squared, p.n),
+               state_check::kinetic_energy};
   }
   if (found.index < 0)
     return;

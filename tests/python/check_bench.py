@@ -25,7 +25,7 @@ def main(tensio, out):
         assert calls["kernel_launches"] >= len(r["stages"]), calls
         assert calls["kernel_launches"] == (calls["parallel_for"] + calls["parallel_reduce"] +
                                             calls["parallel_scan"]), calls
-        assert calls["parallel_reduce"] >= 2, calls  # the time step's two largest norms
+        assert calls["parallel_reduce"] >= 2, calls  # a pass for each of the two state checks
     with open(os.path.splitext(path)[0] + ".md") as f:
         md = f.read()
     assert "| particles | launches |" in md, "no device-call table in the Markdown"
