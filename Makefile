@@ -30,7 +30,7 @@ test: build
 	ctest --preset $(PRESET) -j $(JOBS)
 
 run: build
-	build/$(PRESET)/src/tensio run $(MAIN_CASE) --out $(OUT)/main --overwrite
+	build/$(PRESET)/src/tensio run $(MAIN_CASE) --out $(OUT)/main --overwrite --set run.stage_timing=true
 	/usr/bin/python3 tools/plot_run.py $(OUT)/main --movie
 	@echo "make run: summary, report, plots and movie of $(MAIN_CASE) are in $(OUT)/main:"
 	@echo "  $(OUT)/main/summary.json  $(OUT)/main/report.md  $(OUT)/main/plots/"

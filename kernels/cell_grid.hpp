@@ -1,9 +1,9 @@
 #pragma once
-// The neighbour search: a uniform grid of cells of size >= r_c over the domain. Particles are
-// sorted by cell (see binning.hpp), so the particles of one cell, and of a row of adjacent cells,
-// are contiguous: a search visits 3^(Dim-1) contiguous ranges. Only the binning stage searches
-// cells, to build the neighbour lists (neighbor_list.hpp) that the many neighbour loops of a step
-// read, so that none of them tests the two in three candidates that lie outside the support.
+// The neighbour search: a uniform grid of cells of size >= r_c + skin over the domain. Particles
+// are sorted by cell (see binning.hpp), so the particles of one cell, and of a row of adjacent
+// cells, are contiguous: a search visits 3^(Dim-1) contiguous ranges. Only the binning stage
+// searches cells, to build the neighbour lists (neighbor_list.hpp) that the many neighbour loops of
+// a step read, so that none of them tests the two in three candidates that lie outside the support.
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -12,8 +12,9 @@ namespace tensio {
 template <int Dim>
 struct CellGrid {
   Vec<Dim> origin{};
-  Vec<Dim> inv_cell{};         // per dimension: cells[d] / extent[d], at most 1 / r_c
-  double cutoff_squared = 0.0; // r_c^2
+  Vec<Dim> inv_cell{};         // per dimension: cells[d] / extent[d], at most 1 / (r_c + skin)
+  double reach_squared = 0.0;  // (r_c + skin)^2: the search's radius, squared
+  double cutoff_squared = 0.0; // r_c^2: the radius of the pairs the lists hand to the loops
   int cells[Dim] = {};
   int total = 0;
   IndexField cell_start; // total + 1 offsets into the sorted particle order
@@ -37,9 +38,9 @@ struct CellGrid {
 enum class Pairs { same_set, other_set };
 
 // Calls f(j) for every particle j of the grid within the cells adjacent to xi with
-// |xi - r_j| < r_c, in a fixed order (cell by cell, then by sorted index); with Pairs::same_set,
-// xi is the grid's particle i, which is left out. The neighbour lists are built from it (the
-// loops that read them compute the distances they need).
+// |xi - r_j| < r_c + skin, in a fixed order (cell by cell, then by sorted index); with
+// Pairs::same_set, xi is the grid's particle i, which is left out. The neighbour lists are built
+// from it (the loops that read them compute the distances they need).
 template <Pairs P, int Dim, class X, class F>
 KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
                                                    const Vec<Dim>& xi, F&& f) {
@@ -49,7 +50,7 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, co
   const int x_lo = c[0] > 0 ? c[0] - 1 : 0;
   const int x_hi = c[0] + 1 < grid.cells[0] ? c[0] + 1 : grid.cells[0] - 1;
   // locals, which the stores of the callback cannot alias
-  const double cutoff_squared = grid.cutoff_squared;
+  const double reach_squared = grid.reach_squared;
   const int cells_x = grid.cells[0], cells_y = grid.cells[1];
   const int cells_z = Dim == 3 ? grid.cells[Dim - 1] : 1;
   constexpr int rows = Dim == 2 ? 3 : 9;
@@ -75,7 +76,7 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, co
         const double r = xi[d] - x(j, d);
         r2 += r * r;
       }
-      if (r2 < cutoff_squared)
+      if (r2 < reach_squared)
         f(j);
     }
   }

@@ -101,8 +101,8 @@ inline void apply_jacobi(const ScalarField& z, const ScalarField& inverse_diagon
 template <int Dim, class Shape>
 class ViscousSystem {
 public:
-  // Row i: the diagonal m_i + dt sum_j k_ij first, then -dt k_ij for each neighbour j, in the
-  // neighbour list's order.
+  // Row i: the diagonal m_i + dt sum_j k_ij first, then -dt k_ij for each entry j of the
+  // neighbour list's row, in its order (k_ij = 0 for an entry beyond r_c).
   void assemble(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                 double eta, double dt, const VectorField<Dim>& x, const ScalarField& m,
                 const ScalarField& volume, int n) {
@@ -129,16 +129,22 @@ public:
           const int first = row_map(i);
           int k = first + 1;
           double diagonal = m(i);
-          for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
-                            [&](const int j, const Vec<Dim>&, const double r) {
+          // every entry of the list's row, zero beyond r_c (the pairs a Verlet skin holds)
+          const double cutoff_squared = neighbors.cutoff_squared;
+          for_each_listed(neighbors, x, i, load<Dim>(x, i),
+                          [&](const int j, const Vec<Dim>&, const double r2) {
+                            double k_ij = 0.0;
+                            if (r2 < cutoff_squared) {
+                              const double r = compat::sqrt(r2);
                               const double volume_j = volume(j);
-                              const double k_ij = (volume_i * volume_i + volume_j * volume_j) *
-                                                  eta * (-kernel.derivative(r)) / r;
-                              entries(k) = j;
-                              values(k) = -dt * k_ij;
+                              k_ij = (volume_i * volume_i + volume_j * volume_j) * eta *
+                                     (-kernel.derivative(r)) / r;
                               diagonal += dt * k_ij;
-                              ++k;
-                            });
+                            }
+                            entries(k) = j;
+                            values(k) = -dt * k_ij;
+                            ++k;
+                          });
           entries(first) = i;
           values(first) = diagonal;
         });

@@ -1,11 +1,13 @@
 #pragma once
 // The neighbour list: for each particle i of one set, the particles j of a set (the same one or
-// another) with |r_i - r_j| < r_c, in compressed rows (the CSR layout of Cabana's VerletList):
-// the neighbours of i are index(offsets(i)) .. index(offsets(i + 1) - 1), in the cells' order
-// (cell by cell, then by sorted index; see cell_grid.hpp). The binning stage builds the lists
-// (binning.hpp): the liquid's own and, with walls, one from the liquid to the wall particles and
-// one from the wall particles to the liquid. Every neighbour loop of a step reads a list; none
-// searches cells.
+// another) that were within the list's reach r_c + skin of i when it was built, in compressed
+// rows (the CSR layout of Cabana's VerletList): the candidates of i are index(offsets(i)) ..
+// index(offsets(i + 1) - 1), in the cells' order (cell by cell, then by sorted index; see
+// cell_grid.hpp). The binning stage builds the lists (binning.hpp): the liquid's own and, with
+// walls, one from the liquid to the wall particles and one from the wall particles to the liquid.
+// With a Verlet skin the list is rebuilt only once a particle has moved skin / 2 since (no pair
+// can then have come within r_c unlisted); every neighbour loop of a step reads a list, which
+// hands it the pairs within r_c at the current positions, and none searches cells.
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
 
@@ -14,14 +16,17 @@ namespace tensio {
 struct NeighborList {
   IndexField offsets; // one more than the particles the list is for
   IndexField index;   // into the set of neighbours (at least offsets(n) entries)
+  // r_c^2 with a skin: the loops' pairs are those closer than r_c; without one, infinity: every
+  // entry (all within r_c at the build)
+  double cutoff_squared = 0.0;
 };
 
-// Calls f(j, r_ij, |r_ij|) for every neighbour j of particle i, at the position xi of i and the
-// positions x of the neighbours' set, r_ij = xi - x_j, in the list's order. A gather, so each i
-// sums its terms in the same order on every backend and for every thread count.
+// Calls f(j, r_ij, |r_ij|^2) for every entry j of particle i's row, whether or not within r_c,
+// at the position xi of i and the positions x of the neighbours' set, r_ij = xi - x_j, in the
+// list's order: for storage laid out like the list's rows (the implicit solve's matrix).
 template <int Dim, class X, class F>
-KOKKOS_INLINE_FUNCTION void for_each_neighbor(const NeighborList& list, const X& x, int i,
-                                              const Vec<Dim>& xi, F&& f) {
+KOKKOS_INLINE_FUNCTION void for_each_listed(const NeighborList& list, const X& x, int i,
+                                            const Vec<Dim>& xi, F&& f) {
   const int end = list.offsets(i + 1);
   for (int k = list.offsets(i); k < end; ++k) {
     const int j = list.index(k);
@@ -31,8 +36,21 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const NeighborList& list, const X&
       rij[d] = xi[d] - x(j, d);
       r2 += rij[d] * rij[d];
     }
-    f(j, rij, compat::sqrt(r2));
+    f(j, rij, r2);
   }
+}
+
+// Calls f(j, r_ij, |r_ij|) for every neighbour j of particle i within r_c, in the list's order.
+// A gather, so each i sums its terms in the same order on every backend and for every thread
+// count.
+template <int Dim, class X, class F>
+KOKKOS_INLINE_FUNCTION void for_each_neighbor(const NeighborList& list, const X& x, int i,
+                                              const Vec<Dim>& xi, F&& f) {
+  const double cutoff_squared = list.cutoff_squared;
+  for_each_listed<Dim>(list, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r2) {
+    if (r2 < cutoff_squared)
+      f(j, rij, compat::sqrt(r2));
+  });
 }
 
 } // namespace tensio

@@ -46,8 +46,10 @@ struct Classify {
 };
 
 // What one pass of the state check finds: the first bad particle (n: none), the kinetic energy
-// sum_i m_i |v_i|^2 / 2 (for the energy budget) and the largest |v|^2 and |a|^2, which the next
-// step's time step takes instead of two passes of its own (v and a do not change in between).
+// sum_i m_i |v_i|^2 / 2 (for the energy budget), the largest |v|^2 and |a|^2, which the next
+// step's time step takes instead of two passes of its own (v and a do not change in between),
+// and with a Verlet skin the largest |x - x_binned|^2, which decides whether the binning that
+// follows rebuilds the neighbour list.
 // A min over indices and a max are exact in any order; the sum is the reduction the kinetic
 // energy always was (the same terms, partitioned and joined as before).
 struct Survey {
@@ -55,6 +57,7 @@ struct Survey {
   double kinetic_energy;
   double max_speed_squared;
   double max_acceleration_squared;
+  double max_displacement_squared;
 };
 
 template <int Dim>
@@ -63,6 +66,7 @@ struct SurveyFunctor {
   Classify<Dim> why;
   VectorField<Dim> a;
   ScalarField m;
+  VectorField<Dim> x_binned; // empty: no skin, no displacement
   int n;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, Survey& s) const {
@@ -76,12 +80,19 @@ struct SurveyFunctor {
       s.max_speed_squared = v2;
     if (a2 > s.max_acceleration_squared)
       s.max_acceleration_squared = a2;
+    if (x_binned.extent(0) > 0) {
+      const Vec<Dim> moved = load<Dim>(why.x, i) - load<Dim>(x_binned, i);
+      const double moved2 = dot(moved, moved);
+      if (moved2 > s.max_displacement_squared)
+        s.max_displacement_squared = moved2;
+    }
   }
   KOKKOS_INLINE_FUNCTION void init(Survey& s) const {
     s.first_bad = n;
     s.kinetic_energy = 0.0;
     s.max_speed_squared = 0.0;
     s.max_acceleration_squared = 0.0;
+    s.max_displacement_squared = 0.0;
   }
   KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE Survey& dst,
                                    const TENSIO_JOIN_VOLATILE Survey& src) const {
@@ -92,13 +103,17 @@ struct SurveyFunctor {
       dst.max_speed_squared = src.max_speed_squared;
     if (src.max_acceleration_squared > dst.max_acceleration_squared)
       dst.max_acceleration_squared = src.max_acceleration_squared;
+    if (src.max_displacement_squared > dst.max_displacement_squared)
+      dst.max_displacement_squared = src.max_displacement_squared;
   }
 };
 
-// why: the particles' x, v and rho, and the bounds they must keep
+// why: the particles' x, v and rho, and the bounds they must keep; x_binned: the positions of the
+// last binning (empty without a skin)
 template <int Dim>
-Survey survey(const Classify<Dim>& why, const VectorField<Dim>& a, const ScalarField& m, int n) {
-  const SurveyFunctor<Dim> f{why, a, m, n};
+Survey survey(const Classify<Dim>& why, const VectorField<Dim>& a, const ScalarField& m, int n,
+              const VectorField<Dim>& x_binned = {}) {
+  const SurveyFunctor<Dim> f{why, a, m, x_binned, n};
   Survey s{};
   Kokkos::parallel_reduce("tensio::state_check::survey", each_particle(n), f, s);
   return s;

@@ -14,7 +14,8 @@ add_executable(tensio_unit_tests
   unit/test_reliability.cpp
   unit/test_scene.cpp
   unit/test_smoothing_kernels.cpp
-  unit/test_surface_stress.cpp)
+  unit/test_surface_stress.cpp
+  unit/test_verlet_skin.cpp)
 target_link_libraries(tensio_unit_tests PRIVATE tensio_core GTest::gtest)
 target_compile_definitions(tensio_unit_tests PRIVATE TENSIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 tensio_warnings(tensio_unit_tests)
@@ -79,6 +80,15 @@ add_test(NAME cli.restart_is_bitwise
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/base.toml -DOUT=${_out}/restart -DT=0.002 -DT2=0.004
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.cmake)
+# with a Verlet skin: the restart rebuilds the lists from the checkpoint's binned positions
+add_test(NAME cli.restart_is_bitwise_with_skin
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/base.toml -DOUT=${_out}/restart_skin -DT=0.002 -DT2=0.004
+    -DSET=neighbours.skin_over_dx=0.15 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.cmake)
+add_test(NAME cli.determinism_across_threads_with_skin
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/interface_shifting.toml -DOUT=${_out}/determinism_skin
+    -DSET=neighbours.skin_over_dx=0.15 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
 add_test(NAME cli.run_writes_outputs
   COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset
@@ -114,6 +124,10 @@ add_test(NAME cli.bench_counts_stages_and_device_calls
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.bench_counts_stages_and_device_calls PROPERTIES
   ENVIRONMENT "OMP_PROC_BIND=false")
+add_test(NAME cli.stage_timing_and_list_builds
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_stage_timing.py
+    $<TARGET_FILE:tensio> ${_data}/base.toml ${_out}/stage_timing)
+set_tests_properties(cli.stage_timing_and_list_builds PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep
@@ -121,6 +135,7 @@ add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
 set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads
   cli.determinism_across_threads_interface_shifting
   cli.determinism_across_threads_surface_stress cli.restart_is_bitwise
+  cli.restart_is_bitwise_with_skin cli.determinism_across_threads_with_skin
   cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
 if(NOT TENSIO_BACKEND STREQUAL "CUDA")

@@ -68,6 +68,26 @@ def triad_bandwidth(n=20_000_000, repeats=5):
     return best
 
 
+def clock_hz():
+    """This machine's CPU clock as /proc/cpuinfo reports it (None where it does not)."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("cpu MHz"):
+                    return float(line.split(":")[1]) * 1e6
+    except OSError:
+        pass
+    return None
+
+
+def cycles_per_interaction(pairs_per_second, threads, clock):
+    """Core cycles per pair interaction of a neighbour loop: the clock times the threads that run
+    it over the interactions a second (- for a GPU build, threads 0, or an unknown clock)."""
+    if not clock or not threads or not pairs_per_second:
+        return "-"
+    return f"{clock * threads / pairs_per_second:.1f}"
+
+
 def parse_config(text):
     label, binary, threads = text.split(":")
     return label, binary, int(threads)
@@ -109,6 +129,7 @@ def main():
                        os.path.join(args.out, "raw_breakdown.json"))
         report["breakdown"] = {"label": label, "threads": threads, "result": result}
     report["triad_bytes_per_second_one_thread"] = triad_bandwidth()
+    report["clock_hz"] = clock_hz()
     with open(os.path.join(args.out, "performance.json"), "w") as f:
         json.dump(report, f, indent=1)
     with open(os.path.join(args.out, "performance.md"), "w") as f:
@@ -137,16 +158,25 @@ def markdown(report):
                          f"{r['particle_steps_per_second']:.3g} | "
                          f"{r['neighbour_pairs_per_second']:.3g} | {1e3 * r['step_seconds']:.2f} | "
                          f"{device_calls(r)} |")
-    lines += ["", "## Every stage (particles/s; pair interactions/s for neighbour loops)", ""]
+    clock = report.get("clock_hz")
+    lines += ["", "## Every stage (particles/s; pair interactions/s for neighbour loops)", "",
+              "Cycles per interaction: the clock "
+              f"({clock / 1e9:.2f} GHz, /proc/cpuinfo) times the threads over the stage's pair "
+              "interactions a second (an interaction: one pair within r_c visited by the loop)."
+              if clock else "No clock known: no cycles per interaction.", ""]
     for c in report["configs"]:
         for r in c["result"]["results"]:
             lines.append(f"**{c['label']} ({c['result']['backend']}), {c['threads'] or '-'} threads, "
                          f"{os.path.basename(c['case'])[:-5]}, {r['particles']} particles**")
-            lines += ["", "| stage | particles/s | pair interactions/s |", "|---|---|---|"]
+            lines += ["", "| stage | particles/s | pair interactions/s | cycles per interaction |",
+                      "|---|---|---|---|"]
             for stage, s in sorted(r["stages"].items()):
-                pairs = (f"{s['particles_per_second'] * r['neighbours_per_particle']:.3g}"
-                         if stage in NEIGHBOUR_STAGES else "-")
-                lines.append(f"| {stage} | {s['particles_per_second']:.3g} | {pairs} |")
+                rate = s["particles_per_second"] * r["neighbours_per_particle"]
+                pairs, cycles = "-", "-"
+                if stage in NEIGHBOUR_STAGES:
+                    pairs = f"{rate:.3g}"
+                    cycles = cycles_per_interaction(rate, c["threads"], clock)
+                lines.append(f"| {stage} | {s['particles_per_second']:.3g} | {pairs} | {cycles} |")
             lines.append("")
     if report["breakdown"]:
         b = report["breakdown"]

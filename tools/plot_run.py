@@ -224,10 +224,15 @@ def report(run, plots, movie=None):
     for phase in ("setup", "step"):
         stages = ", ".join(st["stage"] for st in s["plan"][phase]) or "(none)"
         lines.append(f"- {phase}: {stages}")
-    lines += ["", "## Time per stage", "", "| stage | seconds | share |", "|---|---|---|"]
-    total = sum(s["stage_seconds"].values()) or 1.0
-    for name, seconds in sorted(s["stage_seconds"].items(), key=lambda kv: -kv[1]):
-        lines.append(f"| {name} | {seconds:.4g} | {100 * seconds / total:.1f} % |")
+    lines += ["", "## Time per stage", ""]
+    if s["stage_seconds"]:
+        lines += ["| stage | seconds | share |", "|---|---|---|"]
+        total = sum(s["stage_seconds"].values()) or 1.0
+        for name, seconds in sorted(s["stage_seconds"].items(), key=lambda kv: -kv[1]):
+            lines.append(f"| {name} | {seconds:.4g} | {100 * seconds / total:.1f} % |")
+    else:
+        lines.append("Not timed: the run's stages were not fenced (`--set run.stage_timing=true` "
+                     "times each).")
     lines += ["", "## Plots", ""]
     lines += [f"![{os.path.basename(p)}](plots/{os.path.basename(p)})" for p in plots if p]
     if movie:

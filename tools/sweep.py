@@ -177,8 +177,9 @@ def run_grids(spec_path, sweep, methods, grids, out, tensio, threads):
         summary_path = os.path.join(directory, "summary.json")
         if not os.path.exists(summary_path):
             # a directory without a summary holds a run that was cut short: it runs again
+            # the stage seconds of sweep.csv: every stage fenced and timed
             command = [tensio, "run", sweep["case"], "--out", directory, "--quiet", "--overwrite",
-                       "--threads", str(threads)]
+                       "--threads", str(threads), "--set", "run.stage_timing=true"]
             for o in sweep.get("set", []) + methods[method] + \
                     [f"{key}={value_text(v)}" for key, v in point.items()]:
                 command += ["--set", o]

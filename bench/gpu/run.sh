@@ -5,13 +5,15 @@
 #   1. runs the unit tests on the GPU,
 #   2. runs the oscillating drop with method A and checks its period against theory,
 #   3. runs `tensio bench` at 1e5 and 1e6 particles in 2D (square drop) and 1e5 in 3D (cube),
-# and writes results.json, bench_2d.json/.md, bench_3d.json/.md and run.log under OUT
-# (default bench/results/gpu). It takes under 5 minutes on an H100.
+#   4. the same 2D bench at 1e6 with the Verlet skin of 0.15 dx (neighbours.skin_over_dx),
+# and writes results.json, bench_2d.json/.md, bench_3d.json/.md, bench_2d_skin.json/.md and
+# run.log under OUT (default bench/results/gpu). It takes under 5 minutes on an H100. BUILD
+# (default build/cuda) runs it from another build, such as build/openmp, to check it here.
 set -uo pipefail
 cd "$(dirname "$0")/../.."
 out=${OUT:-bench/results/gpu}
 mkdir -p "$out"
-build=build/cuda
+build=${BUILD:-build/cuda}
 export LD_LIBRARY_PATH="$PWD/$build/runtime-libs${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 log="$out/run.log"
 : >"$log"
@@ -40,6 +42,8 @@ start=$SECONDS
   --out "$out/bench_2d.json" 2>&1 | tee -a "$log"
 "$build/src/tensio" bench cases/cube_droplet.toml --particles 1e5 --steps 20 \
   --out "$out/bench_3d.json" 2>&1 | tee -a "$log"
+"$build/src/tensio" bench cases/square_droplet.toml --particles 1e6 --steps 20 \
+  --set neighbours.skin_over_dx=0.15 --out "$out/bench_2d_skin.json" 2>&1 | tee -a "$log"
 say "bench: $((SECONDS - start)) s"
 
 python3 - "$out" "$tests_rc" "$drop_rc" <<'PY'
@@ -51,7 +55,7 @@ if os.path.exists(summary):
     s = json.load(open(summary))
     result["oscillating_droplet"] = {k: s["metrics"].get(k) for k in ("period", "period_theory", "period_error")}
     result["oscillating_droplet"].update(wall_seconds=s["wall_seconds"], backend=s["backend"])
-for name in ("bench_2d", "bench_3d"):
+for name in ("bench_2d", "bench_3d", "bench_2d_skin"):
     path = os.path.join(out, name + ".json")
     if os.path.exists(path):
         result[name] = json.load(open(path))

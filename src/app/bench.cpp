@@ -99,8 +99,11 @@ std::string markdown(const nlohmann::json& report) {
         1e3 * r["step_seconds"].get<double>());
     md << line;
   }
-  md << "\nPer step: kernel launches (parallel_for, parallel_reduce, parallel_scan), deep copies "
-        "and fences, counted on one untimed step (fences: - where this Kokkos reports none):\n\n"
+  md << "\nThe steps above run as a run takes them, without stage timing (no fence between "
+        "stages).\n\nPer step: kernel launches (parallel_for, parallel_reduce, parallel_scan), "
+        "deep "
+        "copies and fences, counted on one untimed step (fences: - where this Kokkos reports "
+        "none):\n\n"
      << "| particles | launches | parallel_for | parallel_reduce | parallel_scan | deep copies | "
         "fences |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : report["results"]) {
@@ -113,7 +116,8 @@ std::string markdown(const nlohmann::json& report) {
        << (c["fence"].is_null() ? std::string("-") : std::to_string(c["fence"].get<long>()))
        << " |\n";
   }
-  md << "\nPer stage (particles per second):\n\n";
+  md << "\nPer stage (particles per second), on as many steps again with every stage fenced and "
+        "timed (run.stage_timing):\n\n";
   per_particle_count_table(md, report["results"], "stages", "%.2e",
                            [](const nlohmann::json& stages, const std::string& name) {
                              return stages.contains(name)

@@ -15,7 +15,7 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
   sim.load(initial);
   sim.run_setup();
   sim.run_step(); // warm-up: first allocations and first touch of the memory
-  const auto before = sim.stage_times().entries();
+  // the steps as a run takes them, without stage timing (no fence between stages)
   const auto start = std::chrono::steady_clock::now();
   for (int s = 0; s < steps && !sim.failure().failed; ++s)
     sim.run_step();
@@ -25,16 +25,6 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
   const double pairs =
       diagnostics::neighbour_pairs<Dim>(sim.neighbors(), sim.particles().x, sim.count());
   const double n = sim.count();
-  nlohmann::json stages = nlohmann::json::object();
-  for (const auto& [name, total] : sim.stage_times().entries()) {
-    double earlier = 0.0;
-    for (const auto& [b, t] : before)
-      if (b == name)
-        earlier = t;
-    const double per_step = (total - earlier) / steps;
-    stages[name] = {{"seconds_per_step", per_step},
-                    {"particles_per_second", per_step > 0.0 ? n / per_step : 0.0}};
-  }
   // one more step, untimed, with its launches, deep copies and fences counted
   nlohmann::json device_calls = nullptr;
   if (LaunchCounter::available() && !sim.failure().failed) {
@@ -48,6 +38,16 @@ nlohmann::json bench_case(const Scene& scene, const Plan& plan, const InitialSta
                     {"parallel_scan", c.parallel_scan},
                     {"deep_copy", c.deep_copy}};
     device_calls["fence"] = c.fence >= 0 ? nlohmann::json(c.fence) : nlohmann::json(nullptr);
+  }
+  // as many steps again with every stage fenced and timed, for the breakdown
+  sim.time_stages();
+  for (int s = 0; s < steps && !sim.failure().failed; ++s)
+    sim.run_step();
+  nlohmann::json stages = nlohmann::json::object();
+  for (const auto& [name, total] : sim.stage_times().entries()) {
+    const double per_step = total / steps;
+    stages[name] = {{"seconds_per_step", per_step},
+                    {"particles_per_second", per_step > 0.0 ? n / per_step : 0.0}};
   }
   return {{"dimension", Dim},
           {"particles", sim.count()},

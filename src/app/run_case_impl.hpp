@@ -108,6 +108,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   record.status = failed ? "unstable" : "completed";
   record.failure = sim.failure();
   record.restarted_from = options.restart;
+  record.list_builds = sim.list_builds();
   record.stage_times = &sim.stage_times();
   HostFields final_fields;
   if (metrics.needs_fields()) {

@@ -41,6 +41,7 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
                  {"support_radius", s.support_radius},
                  {"support_over_dx", s.support_over_dx}};
   j["dx"] = s.dx;
+  j["neighbours"] = {{"skin_over_dx", s.skin_over_dx}, {"list_builds", run.list_builds}};
   j["fluid"] = {{"rho0", s.rho0}, {"mu", s.mu}, {"sigma", s.sigma}};
   j["surface_tension"] = {{"method", s.surface_tension.method}};
   const std::vector<double> centre(s.center.begin(), s.center.begin() + s.dimension);

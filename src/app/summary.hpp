@@ -22,6 +22,7 @@ struct RunRecord {
   std::string status; // "completed" or "unstable"
   Failure failure;
   std::string restarted_from;
+  long list_builds = 0; // binnings that sorted and built the neighbour lists, in this process
   const StageTimes* stage_times = nullptr;
 };
 

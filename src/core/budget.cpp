@@ -116,9 +116,10 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
       b.lattice_points *= 2.0 * (std::ceil(s.half_extent(d) / s.dx) + 1.0);
   b.grid_cells = 1.0;
   for (int d = 0; d < dim; ++d)
-    b.grid_cells *= grid_cells_along(s.domain_max[d] - s.domain_min[d], s.support_radius);
-  const double support = s.support_over_dx;
-  b.neighbours = dim == 3 ? 4.0 / 3.0 * pi * support * support * support : pi * support * support;
+    b.grid_cells *= grid_cells_along(s.domain_max[d] - s.domain_min[d], s.neighbour_reach());
+  // the list's entries: the pairs within r_c + skin
+  const double reach = s.support_over_dx + s.skin_over_dx;
+  b.neighbours = dim == 3 ? 4.0 / 3.0 * pi * reach * reach * reach : pi * reach * reach;
 
   // a liquid particle: the state (id, x, v, a, rho, m), the plan's fields, the binning's keys,
   // permutation, list offsets and sorted copy, its neighbour list (a quarter spare), the host's
@@ -131,6 +132,8 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
       snapshot += field_bytes(f.kind, f.kind == FieldKind::vector ? 3 : dim);
   }
   per += 12.0 + 8.0 * dim + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
+  if (s.skin > 0.0) // the binned positions, with their spare and host copies
+    per += 3.0 * 8.0 * dim;
   if (s.implicit_viscosity())
     per += 12.0 * (b.neighbours + 1.0) + 8.0 * 8.0 * dim;
   // a wall particle: x, normal, mirror velocity, v, p, rho, its binning and its host copy, and the
@@ -162,7 +165,7 @@ void check_budget(const Scene& s, const Budget& b) {
   if (grid_too_large) {
     const std::string key = s.locations.count("domain.min") ? "domain.min" : "geometry.dx";
     fail(key, "the domain holds " + number(b.grid_cells) +
-                  " cells of size r_c = " + number(s.support_radius) + " m (at most " +
+                  " cells of size r_c + skin = " + number(s.neighbour_reach()) + " m (at most " +
                   number(max_grid_cells) + "): make the domain smaller" +
                   (s.locations.count("domain.min")
                        ? ""

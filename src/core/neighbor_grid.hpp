@@ -1,7 +1,9 @@
 #pragma once
 // The binning stage on the host side: owns the cell grid over the domain and the index buffers,
 // sorts the particles by cell (permuting every state field) and builds their neighbour list,
-// which the neighbour loops read.
+// which the neighbour loops read. With a Verlet skin the cells and the list reach r_c + skin, and
+// both are made from the particles' binned positions (Particles::binned), the positions the list
+// holds for as long as it serves.
 #include "core/grid_size.hpp"
 #include "core/neighbor_list_storage.hpp"
 #include "core/particles.hpp"
@@ -15,21 +17,24 @@ namespace tensio {
 template <int Dim>
 class NeighborGrid {
 public:
-  // Cells of size >= cutoff covering [lo, hi]. Throws if the grid would be unreasonably large.
-  NeighborGrid(const Vec<Dim>& lo, const Vec<Dim>& hi, double cutoff) {
+  // Cells of size >= cutoff + skin covering [lo, hi], for lists of the pairs within cutoff
+  // + skin. Throws if the grid would be unreasonably large.
+  NeighborGrid(const Vec<Dim>& lo, const Vec<Dim>& hi, double cutoff, double skin = 0.0) {
+    const double reach = cutoff + skin;
     grid_.origin = lo;
+    grid_.reach_squared = reach * reach;
     grid_.cutoff_squared = cutoff * cutoff;
     double total = 1.0;
     for (int d = 0; d < Dim; ++d) {
       const double extent = hi[d] - lo[d];
-      const double cells = grid_cells_along(extent, cutoff);
+      const double cells = grid_cells_along(extent, reach);
       total *= cells;
       grid_.cells[d] = static_cast<int>(std::min(cells, 2.0e9));
       grid_.inv_cell[d] = grid_.cells[d] / extent;
     }
     if (total > max_cells)
       throw std::runtime_error("the domain holds " + std::to_string(total) +
-                               " cells of size r_c (at most " + std::to_string(max_cells) +
+                               " cells of size r_c + skin (at most " + std::to_string(max_cells) +
                                "): make the domain smaller");
     grid_.total = static_cast<int>(total);
     grid_.cell_start = allocate<IndexField>("tensio::binning::cell_start", grid_.total + 1);
@@ -38,17 +43,18 @@ public:
 
   static constexpr double max_cells = max_grid_cells;
 
-  // Sorts the particles by cell, stably, sets the cell offsets and builds the neighbour list.
+  // Sorts the particles by the cells of their binned positions, stably, sets the cell offsets
+  // and builds the neighbour list from those positions.
   void bin(Particles<Dim>& particles) {
     const int n = particles.n;
     if (static_cast<int>(key_.extent(0)) != n) {
       key_ = allocate<IndexField>("tensio::binning::key", n);
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
     }
-    binning::cell_keys(grid_, particles.x, key_, n);
+    binning::cell_keys(grid_, particles.binned(), key_, n);
     binning::sort_by_cell(grid_, key_, count_, perm_, n);
     particles.permute_state(perm_);
-    list_.template build<Pairs::same_set>(grid_, particles.x, particles.x, n);
+    list_.template build<Pairs::same_set>(grid_, particles.binned(), particles.binned(), n);
   }
 
   // Sorts a set of positions by cell (particles with nothing but a position, such as walls).

@@ -4,6 +4,7 @@
 // it, so that it is not reallocated at every step.
 #include "kernels/binning.hpp"
 
+#include <limits>
 #include <string>
 
 namespace tensio {
@@ -14,12 +15,18 @@ public:
   // name: the Views' labels are tensio::binning::<name>_offsets and _index
   explicit NeighborListStorage(std::string name) : name_(std::move(name)) {}
 
-  // The neighbours among the particles binned on grid (positions x) of n query points.
+  // The neighbours among the particles binned on grid (positions x) of n query points: those
+  // within the grid's reach r_c + skin, of which the loops take those within r_c (with a skin).
   template <Pairs P>
   const NeighborList& build(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                             const VectorField<Dim>& queries, int n) {
     if (static_cast<int>(list_.offsets.extent(0)) != n + 1)
       list_.offsets = allocate<IndexField>(label("_offsets").c_str(), n + 1);
+    // without a skin every entry was within r_c when the list was built: the loops take them
+    // all, as they did before there was a skin
+    list_.cutoff_squared = grid.reach_squared > grid.cutoff_squared
+                               ? grid.cutoff_squared
+                               : std::numeric_limits<double>::infinity();
     const int entries = binning::neighbour_list<P>(grid, x, queries, list_, n);
     if (entries > static_cast<int>(list_.index.extent(0))) {
       list_.index = allocate<IndexField>(label("_index").c_str(), entries + entries / 4 + 1);

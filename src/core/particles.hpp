@@ -23,6 +23,13 @@ struct Particles {
   IndexField id; // persistent particle number, 0..n-1 at start: follows a particle through sorts
   VectorField<Dim> x, v, a;
   ScalarField rho, m;
+  // With a Verlet skin (neighbours.skin_over_dx > 0): the positions at the last binning, which
+  // the neighbour list holds and a checkpoint keeps, so that a restart rebuilds the same list.
+  bool keeps_binned = false;
+  VectorField<Dim> x_binned;
+
+  // The positions the binning sorts by and builds the list from.
+  const VectorField<Dim>& binned() const { return keeps_binned ? x_binned : x; }
 
   // derived fields, allocated per plan (FieldSpec), by name
   std::vector<FieldSpec> derived;
@@ -65,18 +72,15 @@ struct Particles {
   // Applies f(name, view) to every state field.
   template <class F>
   void for_each_state_field(F&& f) {
-    f("id", id);
-    f("x", x);
-    f("v", v);
-    f("a", a);
-    f("rho", rho);
-    f("m", m);
+    for_each_motion_field(f);
+    if (keeps_binned)
+      f("x_binned", x_binned);
   }
-  // Applies f(name, view) to every field a snapshot holds: the state and the derived fields
-  // marked for output (each is current after the setup and after every step).
+  // Applies f(name, view) to every field a snapshot holds: the particles' motion and the derived
+  // fields marked for output (each is current after the setup and after every step).
   template <class F>
   void for_each_output_field(F&& f) {
-    for_each_state_field(f);
+    for_each_motion_field(f);
     for (const auto& spec : derived) {
       if (!spec.output)
         continue;
@@ -98,6 +102,8 @@ struct Particles {
     a = allocate<VectorField<Dim>>("a", n);
     rho = allocate<ScalarField>("rho", n);
     m = allocate<ScalarField>("m", n);
+    if (keeps_binned)
+      x_binned = allocate<VectorField<Dim>>("x_binned", n);
   }
 
   // Reorders every state field by perm: field(k) <- field(perm(k)). Each field is gathered into
@@ -114,6 +120,16 @@ struct Particles {
   }
 
 private:
+  template <class F>
+  void for_each_motion_field(F&& f) {
+    f("id", id);
+    f("x", x);
+    f("v", v);
+    f("a", a);
+    f("rho", rho);
+    f("m", m);
+  }
+
   template <class View>
   static const View& find(const std::map<std::string, View>& fields, const std::string& name) {
     const auto it = fields.find(name);

@@ -68,7 +68,10 @@ public:
   double last_dt() const { return dt_; }
   const char* last_dt_limit() const { return dt_limit_; }
   const Failure& failure() const { return failure_; }
+  // Seconds per stage, with stage timing (run.stage_timing, or time_stages); empty without.
   const StageTimes& stage_times() const { return times_; }
+  bool stages_timed() const { return timed_; }
+  void time_stages() { timed_ = true; }
   int count() const { return particles_.n; }
   double sound_speed() const { return eos_.c0; }
   // lambda of the surface delta: the scene's, or computed (surface_tension.normalise_delta)
@@ -103,6 +106,9 @@ public:
   const InterfaceAnalysisFields<Dim>& analysis_fields() const { return analysis_; }
   // The liquid's neighbour list, as the last binning left it.
   const NeighborList& neighbors() const { return grid_.neighbors(); }
+  // How many times the binning has sorted the particles and built the lists (every binning
+  // without a Verlet skin).
+  long list_builds() const { return list_builds_; }
   // Wall particle positions (empty without walls).
   HostField wall_positions() const;
 
@@ -139,14 +145,19 @@ private:
   implicit_viscosity::Report viscous_solve_;
   long viscous_solves_ = 0;
   StageTimes times_;
+  bool timed_ = false; // fence and time every stage
   Failure failure_;
   double kinetic_energy_limit_ = -1.0; // set at the first state check
-  // The last state check's largest speed and acceleration, for the next time step.
+  // The last state check's largest speed and acceleration, for the next time step, and with a
+  // Verlet skin the largest displacement since the last binning, for the next binning.
   struct Maxima {
     double max_speed = 0.0;
     double max_acceleration = 0.0;
+    double max_displacement = 0.0;
     bool valid = false; // none yet (before the first check, and after a restart)
   } survey_;
+  bool binned_restored_ = false; // the binned positions are a checkpoint's: bin from them
+  long list_builds_ = 0;
   double time_ = 0.0;
   double dt_ = 0.0;
   const char* dt_limit_ = "";

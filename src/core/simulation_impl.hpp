@@ -46,7 +46,9 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
                                                      scene.negative_pressure ? -1e300 : 0.0},
       domain_lo_(detail::to_vec<Dim>(scene.domain_min)),
       domain_hi_(detail::to_vec<Dim>(scene.domain_max)),
-      grid_(domain_lo_, domain_hi_, scene.support_radius) {
+      grid_(domain_lo_, domain_hi_, scene.support_radius, scene.skin) {
+  particles_.keeps_binned = scene.skin > 0.0;
+  timed_ = scene.stage_timing;
   interface_ = resolve_interface_model(scene);
   if (scene.surface_tension.active() && scene.surface_tension.normalise_delta)
     interface_.lambda = flat_surface_lambda<Dim, Shape>(scene);
@@ -103,6 +105,7 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
   time_ = 0.0;
   steps_ = 0;
   survey_ = {};
+  binned_restored_ = false;
 }
 
 // The typed Views of the plan's fields, bound once after they are allocated.
@@ -125,7 +128,7 @@ void Simulation<Dim, Shape>::load_walls(const InitialState& initial) {
   walls_.normal = allocate<VectorField<Dim>>("wall_normal", walls_.n);
   from_host(HostField{"wall_x", Dim, false, initial.wall_x, {}}, walls_.x);
   from_host(HostField{"wall_normal", Dim, false, initial.wall_normal, {}}, walls_.normal);
-  NeighborGrid<Dim> bins(domain_lo_, domain_hi_, scene_.support_radius);
+  NeighborGrid<Dim> bins(domain_lo_, domain_hi_, scene_.support_radius, scene_.skin);
   bins.bin(walls_.x, walls_.n);
   auto sorted_normal = allocate<VectorField<Dim>>("wall_normal", walls_.n);
   binning::gather(walls_.normal, sorted_normal, bins.permutation(), walls_.n);
@@ -159,6 +162,7 @@ void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& i
   time_ = time;
   steps_ = step;
   survey_ = {};
+  binned_restored_ = p.keeps_binned;
 }
 
 template <int Dim, class Shape>
@@ -200,6 +204,8 @@ void Simulation<Dim, Shape>::run_output_stages() {
   run_stages(plan_.output);
 }
 
+// Each stage is a profiling region; with stage timing (run.stage_timing, tensio bench) it is
+// also fenced, so that its timer measures its kernels and not their launch.
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::run_stages(const std::vector<Stage>& stages) {
   for (const auto& stage : stages) {
@@ -207,9 +213,11 @@ void Simulation<Dim, Shape>::run_stages(const std::vector<Stage>& stages) {
     {
       compat::ProfilingRegion region("tensio::" + stage.name);
       run_stage(stage);
-      Kokkos::fence(); // the stage timer measures the stage's kernels, not their launch
+      if (timed_)
+        Kokkos::fence();
     }
-    times_.add(stage.name, timer.seconds());
+    if (timed_)
+      times_.add(stage.name, timer.seconds());
     if (failure_.failed)
       return;
   }
@@ -295,17 +303,32 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
 }
 
 // Sorts the liquid by cell and builds its neighbour list; with walls, also the lists from the
-// liquid to the wall particles and back, which the wall stages read.
+// liquid to the wall particles and back, which the wall stages read. With a Verlet skin, only
+// once a particle has moved skin / 2 since the last build (the state check just before measured
+// it): until then no two particles have come within r_c of each other, nor of a wall particle,
+// that the lists do not hold. A restart rebuilds the lists from the checkpoint's binned
+// positions, which gives the lists and the order the run had.
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::bin() {
   auto& p = particles_;
+  if (p.keeps_binned) {
+    const double half_skin = 0.5 * scene_.skin;
+    if (survey_.valid && survey_.max_displacement < half_skin)
+      return;
+    if (!binned_restored_)
+      Kokkos::deep_copy(p.x_binned, p.x);
+    binned_restored_ = false;
+    survey_.max_displacement = 0.0;
+  }
+  ++list_builds_;
   grid_.bin(p);
   if (walls_.n == 0)
     return;
+  const auto& x = p.binned();
   walls_.wall_neighbors =
-      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, p.x, p.n);
+      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, x, p.n);
   walls_.liquid_neighbors =
-      liquid_neighbors_.template build<Pairs::other_set>(grid_.grid(), p.x, walls_.x, walls_.n);
+      liquid_neighbors_.template build<Pairs::other_set>(grid_.grid(), x, walls_.x, walls_.n);
 }
 
 // The surface-tension stages of a run (methods.md, steps 1 to 5), on the plan's fields.
@@ -393,8 +416,9 @@ void Simulation<Dim, Shape>::check_state() {
   const double ratio = scene_.max_density_ratio;
   const state_check::Classify<Dim> why{
       p.x, p.v, p.rho, domain_lo_, domain_hi_, scene_.rho0 / ratio, scene_.rho0 * ratio};
-  const auto s = state_check::survey<Dim>(why, p.a, p.m, p.n);
-  survey_ = {std::sqrt(s.max_speed_squared), std::sqrt(s.max_acceleration_squared), true};
+  const auto s = state_check::survey<Dim>(why, p.a, p.m, p.n, p.x_binned);
+  survey_ = {std::sqrt(s.max_speed_squared), std::sqrt(s.max_acceleration_squared),
+             std::sqrt(s.max_displacement_squared), true};
   state_check::Finding found;
   if (s.first_bad < p.n)
     found = {s.first_bad, state_check::reason<Dim>(why, s.first_bad)};

@@ -37,6 +37,7 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
                      "integrates");
   read_walls(reader, s);
   read_shifting(reader, s);
+  read_neighbours(reader, s);
   read_viscosity(reader, s);
   reader.throw_if_failed();
   return s;

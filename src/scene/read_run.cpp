@@ -1,5 +1,5 @@
-// The [initial_velocity], [body_force], [run], [output], [shifting] and [viscosity] sections: the
-// start, the schedule and the integration.
+// The [initial_velocity], [body_force], [run], [output], [shifting], [neighbours] and [viscosity]
+// sections: the start, the schedule and the integration.
 #include "scene/sections.hpp"
 
 #include <string>
@@ -60,6 +60,7 @@ void read_motion_and_run(Reader& r, Scene& s) {
                                format_number(s.t_end / schedule.most) + " s)");
   s.max_density_ratio = r.number("run.max_density_ratio");
   s.energy_check = r.boolean("run.energy_check");
+  s.stage_timing = r.boolean("run.stage_timing");
   if (r.has("run.dt") && r.has("run.cfl"))
     r.fail_pair("run.cfl", "run.dt", "a fixed time step leaves the acoustic factor unused");
   s.snapshots = r.boolean("output.snapshots");
@@ -103,6 +104,18 @@ void read_shifting(Reader& r, Scene& s) {
     r.fail_pair("shifting.method", "surface_tension.method",
                 "shifting needs the surface flags and normals of a surface-tension method with "
                 "a detection");
+}
+
+void read_neighbours(Reader& r, Scene& s) {
+  s.skin_over_dx = r.number("neighbours.skin_over_dx");
+  if (!s.integrate) {
+    if (r.has("neighbours.skin_over_dx"))
+      r.fail_pair("neighbours.skin_over_dx", "run.integrate",
+                  "the skin keeps a neighbour list over steps; a scene without time integration "
+                  "bins once");
+    s.skin_over_dx = 0.0;
+  }
+  s.skin = s.skin_over_dx * s.dx;
 }
 
 void read_viscosity(Reader& r, Scene& s) {

@@ -87,6 +87,7 @@ ResolvedKeys state_keys(const Scene& s) {
       {"shifting.method", s.shifting},
       {"shifting.coefficient", exact(s.shifting_coefficient)},
       {"shifting.max_over_dx", exact(s.shifting_max_over_dx)},
+      {"neighbours.skin_over_dx", exact(s.skin_over_dx)},
       {"viscosity.integration", s.viscosity_integration},
       {"viscosity.tolerance", exact(s.viscosity_tolerance)},
       {"viscosity.max_iterations", std::to_string(s.viscosity_max_iterations)},

@@ -15,6 +15,8 @@ using Vec3 = std::array<double, 3>; // components beyond the scene's dimension a
 // Limits of a scene that keep every run finite: the widest kernel support (r_c / dx), and the
 // most snapshots (or checkpoints) and diagnostics rows that the intervals may ask for over t_end.
 constexpr double max_support_over_dx = 20.0;
+// The largest Verlet skin, over dx (neighbours.skin_over_dx).
+constexpr double max_skin_over_dx = 3.0;
 constexpr double max_snapshots = 1e5;
 constexpr double max_diagnostics_rows = 1e7;
 // and the most diagnostics rows that all checkpoints together write (each holds the series)
@@ -116,6 +118,12 @@ struct Scene {
   // (core/gradient_normalisation.hpp)
   bool normalise_gradient{};
 
+  // [neighbours]
+  double skin_over_dx{}; // the Verlet skin over dx (0 in a scene without time integration)
+  double skin{};         // m
+  // The neighbour search's radius: r_c + skin.
+  double neighbour_reach() const { return support_radius + skin; }
+
   // [initial_velocity]
   std::string velocity;
   Vec3 velocity_value{};
@@ -150,6 +158,7 @@ struct Scene {
   long max_particles{};       // 0: fitted to the memory (core/budget.hpp)
   double max_density_ratio{}; // stop when rho / rho0 leaves [1 / r, r]
   bool energy_check{};        // stop when the kinetic energy exceeds the energy budget
+  bool stage_timing{};        // fence and time every stage
 
   // [shifting]
   std::string shifting; // or "fickian"

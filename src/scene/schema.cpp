@@ -215,6 +215,18 @@ std::vector<KeySpec> make_keys() {
           "field is exact on the Cartesian lattice of spacing dx (spiky3 at r_c = 3 dx is 3.7 % "
           "weak in 2D and 1 % in 3D, at every resolution; smooth kernels within 1 %)."),
 
+      bounded(key("neighbours.skin_over_dx", T::number, "", "0",
+                  "Verlet skin over dx: the neighbour list holds the pairs within r_c + skin and "
+                  "is rebuilt (with the sort by cell) only once a particle has moved skin / 2 "
+                  "since the last build; the loops take the pairs within r_c, so a run differs "
+                  "from one without the skin (0: a list at every step) only in the order of its "
+                  "sums. 0.15 is the fastest of 0.1 to 1 (1.18x on the 2D square and 3D cube "
+                  "drops at 1e5 particles, 1.33x on the oscillating drop, 1.5x on the dam break; "
+                  "bench/results/cpu/skin.md). 0 by default: method A's square drop at the "
+                  "paper's dx (cases/square_droplet.toml) is so close to its stability limit "
+                  "that the order of the sums decides whether it completes."),
+              at_least(0.0), at_most(max_skin_over_dx)),
+
       with_choices(key("initial_velocity.type", T::string, "", "\"rest\"",
                        "`rest`, `uniform` (value) or `oscillating_drop` (eqs. 22-23 with u0, r0)."),
                    {"rest", "uniform", "oscillating_drop"}),
@@ -272,6 +284,12 @@ std::vector<KeySpec> make_keys() {
           "Stop as unstable when the kinetic energy exceeds twice the energy available to it "
           "(initial kinetic energy, the surface energy the initial shape can release, the "
           "gravitational energy across the domain) plus that of the whole liquid at 0.1 c0."),
+
+      key("run.stage_timing", T::boolean, "", "false",
+          "true waits for each stage's kernels to finish (a fence) and times it: the summary's "
+          "stage_seconds and the report's time per stage. false leaves the stages unfenced, so "
+          "that a GPU queues one stage behind another; each stage is still a Kokkos profiling "
+          "region (tensio::<stage>) that Kokkos Tools can time. `tensio bench` always times."),
 
       key("output.snapshots", T::boolean, "", "true", "Write HDF5 snapshots and the XDMF index."),
 

@@ -18,8 +18,9 @@ void read_motion_and_run(Reader& r, Scene& s);
 void read_surface_tension(Reader& r, Scene& s);
 // [walls], after the surface tension (read_fluid.cpp)
 void read_walls(Reader& r, Scene& s);
-// [shifting], [viscosity] (read_run.cpp)
+// [shifting], [neighbours], [viscosity] (read_run.cpp)
 void read_shifting(Reader& r, Scene& s);
+void read_neighbours(Reader& r, Scene& s);
 void read_viscosity(Reader& r, Scene& s);
 
 } // namespace tensio

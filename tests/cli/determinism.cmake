@@ -1,10 +1,14 @@
 # The same run with OMP_NUM_THREADS=1 and 2 writes bitwise identical snapshots and checkpoint
 # states.
-# -DTENSIO=<program> -DCOMPARE=<h5compare> -DSCENE=<file> -DOUT=<dir>
+# -DTENSIO=<program> -DCOMPARE=<h5compare> -DSCENE=<file> -DOUT=<dir> [-DSET=<key=value>]
 file(REMOVE_RECURSE "${OUT}")
+set(extra)
+if(DEFINED SET)
+  set(extra --set "${SET}")
+endif()
 foreach(threads 1 2)
   execute_process(COMMAND ${CMAKE_COMMAND} -E env OMP_NUM_THREADS=${threads}
-                          "${TENSIO}" run "${SCENE}" --out "${OUT}/t${threads}" --quiet
+                          "${TENSIO}" run "${SCENE}" --out "${OUT}/t${threads}" --quiet ${extra}
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "run with ${threads} threads failed (${rc}):\n${err}")

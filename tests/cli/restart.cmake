@@ -1,8 +1,12 @@
 # Run to t, restart from its checkpoint to 2t: the state at 2t equals a straight run's, bitwise.
-# -DTENSIO=<program> -DCOMPARE=<h5compare> -DSCENE=<file> -DOUT=<dir> -DT=<t>
+# -DTENSIO=<program> -DCOMPARE=<h5compare> -DSCENE=<file> -DOUT=<dir> -DT=<t> [-DSET=<key=value>]
 file(REMOVE_RECURSE "${OUT}")
+set(extra)
+if(DEFINED SET)
+  set(extra --set "${SET}")
+endif()
 function(run_tensio)
-  execute_process(COMMAND "${TENSIO}" run "${SCENE}" --quiet ${ARGN} RESULT_VARIABLE rc
+  execute_process(COMMAND "${TENSIO}" run "${SCENE}" --quiet ${extra} ${ARGN} RESULT_VARIABLE rc
                   ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "tensio run ${ARGN} failed (${rc}):\n${err}")

@@ -21,8 +21,9 @@ def main(tensio, out):
             assert stage in r["stages"], f"stage {stage} missing"
         calls = r["device_calls_per_step"]
         assert calls is not None, "no device calls counted"
-        # method A: every stage of the plan launches at least one kernel
-        assert calls["kernel_launches"] >= len(r["stages"]), calls
+        # method A: every stage of the plan launches at least one kernel, but for the time step
+        # (the last state check's maxima) and the binning (a Verlet skin's list still holds)
+        assert calls["kernel_launches"] >= len(r["stages"]) - 2, calls
         assert calls["kernel_launches"] == (calls["parallel_for"] + calls["parallel_reduce"] +
                                             calls["parallel_scan"]), calls
         assert calls["parallel_reduce"] >= 2, calls  # a pass for each of the two state checks

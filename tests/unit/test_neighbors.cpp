@@ -1,6 +1,7 @@
 // The neighbour lists equal brute force (random and lattice layouts, particles exactly on cell
-// faces, 2D and 3D; within one set and between two, as between the liquid and the walls), and
-// binning permutes every state field consistently.
+// faces, 2D and 3D; within one set and between two, as between the liquid and the walls; with a
+// Verlet skin, after the particles have moved), and binning permutes every state field
+// consistently.
 #include "core/host_fields.hpp"
 #include "core/neighbor_grid.hpp"
 
@@ -199,6 +200,86 @@ TEST(NeighborSearch, BetweenTwoSets2D) {
 }
 TEST(NeighborSearch, BetweenTwoSets3D) {
   expect_brute_force_between<3>(9, 0.17);
+}
+
+// With a Verlet skin the list holds every pair within r_c + skin at the binned positions; after
+// every particle has moved by just under skin / 2 (no rebuild), the loops get exactly the pairs
+// within r_c at the new positions, as brute force finds them.
+template <int Dim>
+void expect_skin_keeps_every_pair(unsigned seed, double cutoff, double skin) {
+  const int n = 1500;
+  const std::vector<double> start = random_layout<Dim>(n, 0.1, 0.9, seed);
+  Particles<Dim> p;
+  p.keeps_binned = true;
+  p.allocate_state(n);
+  from_host(HostField{"x", Dim, false, start, {}}, p.x);
+  Kokkos::deep_copy(p.x_binned, p.x);
+  const auto id = p.id;
+  Kokkos::parallel_for(
+      "test::ids", each_particle(n), KOKKOS_LAMBDA(const int i) { id(i) = i; });
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = 0.0;
+    hi[d] = 1.0;
+  }
+  NeighborGrid<Dim> grid(lo, hi, cutoff, skin);
+  grid.bin(p);
+
+  const auto brute_force = [&](const std::vector<double>& x, double radius) {
+    std::vector<std::set<int>> pairs(n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d)
+          r2 += (x[i * Dim + d] - x[j * Dim + d]) * (x[i * Dim + d] - x[j * Dim + d]);
+        if (j != i && r2 < radius * radius)
+          pairs[i].insert(j);
+      }
+    return pairs;
+  };
+  // the list's rows, by id: the pairs within the reach at the binned positions
+  const auto offsets =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.neighbors().offsets);
+  const auto index =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.neighbors().index);
+  const auto ids = to_host("id", p.id).integer;
+  std::vector<std::set<int>> listed(n);
+  for (int k = 0; k < n; ++k)
+    for (int e = offsets(k); e < offsets(k + 1); ++e)
+      listed[ids[k]].insert(ids[index(e)]);
+  EXPECT_EQ(listed, brute_force(start, cutoff + skin));
+
+  // every particle moves 0.49 skin in a random direction; the list is not rebuilt
+  std::mt19937 gen(seed + 7);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  std::vector<double> x = to_host("x", p.x).real, moved(start.size());
+  for (int k = 0; k < n; ++k) {
+    Vec<Dim> dir;
+    for (int d = 0; d < Dim; ++d)
+      dir[d] = normal(gen);
+    const double length = norm(dir);
+    for (int d = 0; d < Dim; ++d) {
+      const std::size_t c = static_cast<std::size_t>(k) * Dim + d;
+      x[c] += 0.49 * skin * dir[d] / length;
+      moved[static_cast<std::size_t>(ids[k]) * Dim + d] = x[c];
+    }
+  }
+  from_host(HostField{"x", Dim, false, x, {}}, p.x);
+  const auto found = grid_neighbors(grid, p);
+  const auto expected = brute_force(moved, cutoff);
+  long pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(found[i], expected[i]) << "particle " << i;
+    pairs += static_cast<long>(expected[i].size());
+  }
+  EXPECT_GT(pairs, 0);
+}
+
+TEST(NeighborSearch, SkinKeepsEveryPairWithinTheCutoff2D) {
+  expect_skin_keeps_every_pair<2>(13, 0.061, 0.02);
+}
+TEST(NeighborSearch, SkinKeepsEveryPairWithinTheCutoff3D) {
+  expect_skin_keeps_every_pair<3>(17, 0.17, 0.05);
 }
 
 template <int Dim>
