@@ -101,9 +101,8 @@ std::string markdown(const nlohmann::json& report) {
   }
   md << "\nThe steps above run as a run takes them, without stage timing (no fence between "
         "stages).\n\nPer step: kernel launches (parallel_for, parallel_reduce, parallel_scan), "
-        "deep "
-        "copies and fences, counted on one untimed step (fences: - where this Kokkos reports "
-        "none):\n\n"
+        "deep copies and fences, counted on one untimed step (fences: - where this Kokkos "
+        "reports none):\n\n"
      << "| particles | launches | parallel_for | parallel_reduce | parallel_scan | deep copies | "
         "fences |\n|---|---|---|---|---|---|---|\n";
   for (const auto& r : report["results"]) {

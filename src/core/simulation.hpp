@@ -70,7 +70,6 @@ public:
   const Failure& failure() const { return failure_; }
   // Seconds per stage, with stage timing (run.stage_timing, or time_stages); empty without.
   const StageTimes& stage_times() const { return times_; }
-  bool stages_timed() const { return timed_; }
   void time_stages() { timed_ = true; }
   int count() const { return particles_.n; }
   double sound_speed() const { return eos_.c0; }

@@ -209,15 +209,18 @@ void Simulation<Dim, Shape>::run_output_stages() {
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::run_stages(const std::vector<Stage>& stages) {
   for (const auto& stage : stages) {
-    Kokkos::Timer timer;
-    {
+    if (timed_) {
+      Kokkos::Timer timer;
+      {
+        compat::ProfilingRegion region("tensio::" + stage.name);
+        run_stage(stage);
+        Kokkos::fence();
+      }
+      times_.add(stage.name, timer.seconds());
+    } else {
       compat::ProfilingRegion region("tensio::" + stage.name);
       run_stage(stage);
-      if (timed_)
-        Kokkos::fence();
     }
-    if (timed_)
-      times_.add(stage.name, timer.seconds());
     if (failure_.failed)
       return;
   }
@@ -318,7 +321,6 @@ void Simulation<Dim, Shape>::bin() {
     if (!binned_restored_)
       Kokkos::deep_copy(p.x_binned, p.x);
     binned_restored_ = false;
-    survey_.max_displacement = 0.0;
   }
   ++list_builds_;
   grid_.bin(p);
