@@ -6,10 +6,13 @@
 //   rho_w = rho0 (1 + gamma p_w / (rho0 c0^2))^(1/gamma)                       (inverse Tait)
 //   v_w   = 2 v_wall - v~,  v~ = sum_f v_f W_wf / sum_f W_wf   (no slip, in the viscous term)
 //   v_w*  = v~ - 2 (v~ . n_w) n_w                  (the mirror image, in the continuity equation)
-// The walls are at rest (v_wall = a_w = 0); n_w is the wall's unit normal into the liquid. A wall
-// particle without liquid neighbours keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the
-// wall particles as neighbours in the continuity equation (with v_w, see continuity()), the
-// momentum equation (with p_w, rho_w and the no-slip v_w), the colour and the detection.
+// v_w* is extrapolated where the continuity equation reads it, from the same velocities (the
+// half-step's); p_w, rho_w and v_w where the momentum equation does. A step thus reads no wall
+// value of the step before, and a restart continues bitwise. The walls are at rest (v_wall = a_w =
+// 0); n_w is the wall's unit normal into the liquid. A wall particle without liquid neighbours
+// keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the wall particles as neighbours in the
+// continuity equation (with v_w, see continuity()), the momentum equation (with p_w, rho_w and the
+// no-slip v_w), the colour and the detection.
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
@@ -39,8 +42,6 @@ void extrapolate(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& ker
   const auto liquid = w.liquid_neighbors;
   const auto wx = w.x;
   const auto wv = w.v;
-  const auto wmirror = w.mirror;
-  const auto wnormal = w.normal;
   const auto wp = w.p;
   const auto wrho = w.rho;
   const double stiffness = rho0 * c0 * c0 / gamma;
@@ -61,16 +62,36 @@ void extrapolate(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& ker
           const double ratio = 1.0 + p_w / stiffness;
           wp(k) = p_w;
           wrho(k) = rho0 * compat::pow(ratio > 1e-3 ? ratio : 1e-3, 1.0 / gamma);
-          const Vec<Dim> average = (1.0 / weight) * velocity;
-          const Vec<Dim> n_w = load<Dim>(wnormal, k);
-          store<Dim>(wv, k, -1.0 * average);
-          store<Dim>(wmirror, k, average - (2.0 * dot(average, n_w)) * n_w);
+          store<Dim>(wv, k, (-1.0 / weight) * velocity);
         } else {
           wp(k) = 0.0;
           wrho(k) = rho0;
           store<Dim>(wv, k, Vec<Dim>::zero());
-          store<Dim>(wmirror, k, Vec<Dim>::zero());
         }
+      });
+}
+
+// v_w* = v~ - 2 (v~ . n_w) n_w, v~ the Shepard average of the liquid's velocity (above).
+template <int Dim, class Shape>
+void mirror_velocity(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel,
+                     const VectorField<Dim>& x, const VectorField<Dim>& v) {
+  const auto liquid = w.liquid_neighbors;
+  const auto wx = w.x;
+  const auto wmirror = w.mirror;
+  const auto wnormal = w.normal;
+  Kokkos::parallel_for(
+      "tensio::walls::mirror_velocity", each_particle(w.n), KOKKOS_LAMBDA(const int k) {
+        double weight = 0.0;
+        Vec<Dim> velocity = Vec<Dim>::zero();
+        for_each_neighbor(liquid, x, k, load<Dim>(wx, k),
+                          [&](const int f, const Vec<Dim>&, const double r) {
+                            const double W = kernel.value(r);
+                            weight += W;
+                            velocity += W * load<Dim>(v, f);
+                          });
+        const Vec<Dim> average = weight > 0.0 ? (1.0 / weight) * velocity : Vec<Dim>::zero();
+        const Vec<Dim> n_w = load<Dim>(wnormal, k);
+        store<Dim>(wmirror, k, average - (2.0 * dot(average, n_w)) * n_w);
       });
 }
 

@@ -58,6 +58,7 @@ add_library(tensio_core STATIC
   references/oscillation.cpp
   references/rayleigh_plateau.cpp
   references/reference.cpp
+  references/sessile_drop.cpp
   references/static_disk.cpp
   core/stage_times.cpp
   io/checkpoint.cpp

@@ -159,6 +159,13 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
   if (t.band != "filter")
     band_inputs.push_back(F::surface);
   stages.push_back(stage(StageId::band, "band", t.band, band_inputs, {F::band}));
+  if (s.has_walls()) {
+    std::ostringstream adhesion;
+    adhesion << "contact angle " << s.contact_angle
+             << " deg: nhat -> n_w cos(theta) + t_w sin(theta) within r_c of a wall";
+    stages.push_back(stage(StageId::wall_adhesion, "wall_adhesion", adhesion.str(),
+                           {F::band, F::normal, F::nhat}, {F::normal, F::nhat, F::wall_contact}));
+  }
   if (t.needs_curvature()) {
     std::vector<F> inputs = {F::volume, F::nhat, F::band};
     if (t.curvature == "sirotkin")
@@ -194,6 +201,12 @@ Stage surface_force_stage(const SurfaceTension& t) {
   force << "CSF: a += -sigma kappa nhat delta / rho on the band";
   return stage(StageId::surface_force, "surface_force", force.str(),
                {F::curvature, F::nhat, F::delta, F::band});
+}
+
+// The stages that add to the acceleration a, marked so (Stage::accelerates).
+Stage accelerating(Stage s) {
+  s.accelerates = true;
+  return s;
 }
 
 void add_writes(const std::vector<Stage>& stages, std::vector<FieldSpec>& fields) {
@@ -233,7 +246,8 @@ Plan make_plan(const Scene& s) {
   tait << "Tait, gamma " << s.gamma << (s.negative_pressure ? "" : ", p >= 0");
   const Stage eos =
       stage(StageId::equation_of_state, "equation_of_state", tait.str(), {}, {F::p, F::volume});
-  const Stage momentum = stage(StageId::momentum, "momentum", terms, {F::volume, F::p});
+  const Stage momentum =
+      accelerating(stage(StageId::momentum, "momentum", terms, {F::volume, F::p}));
   plan.setup = {binning};
   if (!s.integrate) {
     if (s.reference == "static_disk")
@@ -254,10 +268,17 @@ Plan make_plan(const Scene& s) {
     add_interface_stages(s, forces);
   forces.push_back(momentum);
   if (s.has_walls())
-    forces.push_back(stage(StageId::wall_momentum, "wall_momentum",
-                           "pressure and no-slip viscous terms of the walls", {F::volume, F::p}));
+    forces.push_back(
+        accelerating(stage(StageId::wall_momentum, "wall_momentum",
+                           "pressure and no-slip viscous terms of the walls", {F::volume, F::p})));
   if (surface_tension)
-    forces.push_back(surface_force_stage(s.surface_tension));
+    forces.push_back(accelerating(surface_force_stage(s.surface_tension)));
+  if (surface_tension && s.has_walls())
+    forces.push_back(
+        accelerating(stage(StageId::contact_force, "contact_force",
+                           "Young: the wall takes the CSF force's wall-normal part, "
+                           "a -= w (f . n_w) n_w",
+                           {F::wall_contact, F::curvature, F::nhat, F::delta, F::band})));
   plan.setup.insert(plan.setup.end(), forces.begin(), forces.end());
   const Stage check = stage(StageId::state_check, "state_check", "finite, inside the domain");
   const Stage kick = stage(StageId::kick, "kick", "v += dt/2 a");
@@ -274,7 +295,8 @@ Plan make_plan(const Scene& s) {
   };
   if (s.has_walls())
     plan.step.push_back(stage(StageId::wall_continuity, "wall_continuity",
-                              "the walls' share of d rho/dt", {F::drho}, {F::drho}));
+                              "the walls' share of d rho/dt, with the mirrored velocity", {F::drho},
+                              {F::drho}));
   plan.step.push_back(stage(StageId::drift, "drift", "x += dt v, rho += dt d rho/dt", {F::drho}));
   if (s.shifting != "none")
     plan.step.push_back(stage(StageId::shifting, "shifting",

@@ -32,6 +32,8 @@ enum class StageId {
   wall_boundary,
   wall_continuity,
   wall_momentum,
+  wall_adhesion,
+  contact_force,
   detection_analysis,
   shifting,
   implicit_viscosity,
@@ -51,6 +53,8 @@ struct Stage {
   std::string detail; // the model or the terms it evaluates
   std::vector<std::string> reads = {};
   std::vector<FieldSpec> writes = {};
+  // adds to the acceleration a: a restart, whose checkpoint holds a, leaves it out of the setup
+  bool accelerates = false;
 };
 
 struct Plan {

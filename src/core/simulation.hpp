@@ -19,6 +19,7 @@
 #include "kernels/state_check.hpp"
 #include "kernels/time_step.hpp"
 #include "kernels/walls.hpp"
+#include "kernels/wetting.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/scene.hpp"
 
@@ -57,7 +58,8 @@ public:
   void load(const InitialState& initial);
   // Restores a checkpoint's state fields; time and step come with them.
   void load(const HostFields& state, const InitialState& initial, double time, long step);
-  // The setup stages; a restart skips the initial acceleration, which the checkpoint holds.
+  // The setup stages; a restart skips those that add to the acceleration (Stage::accelerates),
+  // which the checkpoint holds.
   void run_setup(bool restarted = false);
   void run_step();
   // The stages that prepare a snapshot (the plan's output list).
@@ -130,7 +132,8 @@ private:
   momentum::Terms<Dim> terms_;
   time_step::Limits limits_;
   InterfaceModel interface_;
-  double diffusion_ = 0.0; // delta h c0 of the density diffusion
+  wetting::ContactAngle contact_angle_; // walls.contact_angle, for the wall adhesion
+  double diffusion_ = 0.0;              // delta h c0 of the density diffusion
   Vec<Dim> domain_lo_, domain_hi_;
   Particles<Dim> particles_;
   StepFields<Dim> fields_;

@@ -62,6 +62,8 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
   limits_.sigma = scene.sigma;
   limits_.gravity = norm(terms_.gravity);
   limits_.cfl = scene.cfl;
+  const double theta = scene.contact_angle * pi / 180.0;
+  contact_angle_ = {std::cos(theta), std::sin(theta), scene.dx, scene.support_radius};
 }
 
 // The Tait equation solved for the density of p = (d - 1) sigma / R, the Laplace pressure of a
@@ -185,7 +187,7 @@ template <int Dim, class Shape>
 void Simulation<Dim, Shape>::run_setup(bool restarted) {
   std::vector<Stage> stages;
   for (const auto& s : plan_.setup)
-    if (!(restarted && (s.id == StageId::momentum || s.id == StageId::surface_force)))
+    if (!(restarted && s.accelerates))
       stages.push_back(s);
   run_stages(stages);
 }
@@ -286,6 +288,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
                        eos_.gamma);
     break;
   case StageId::wall_continuity:
+    walls::mirror_velocity(walls_, kernel_, p.x, p.v);
     walls::continuity(walls_, kernel_, p.x, p.v, p.rho, f.drho, n);
     break;
   case StageId::wall_momentum:
@@ -375,6 +378,14 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   case StageId::surface_delta:
     compute_delta(m.delta, neighbors, kernel_, p.x, f.normal, f.surface, m.lambda, m.dx, f.delta,
                   n);
+    break;
+  case StageId::wall_adhesion:
+    wetting::contact_normals(walls_, contact_angle_, p.x, f.band, f.normal, f.nhat, f.wall_contact,
+                             n);
+    break;
+  case StageId::contact_force:
+    wetting::contact_force(m.sigma, f.wall_contact, f.curvature, f.nhat, f.delta, f.band, p.rho,
+                           p.a, n);
     break;
   case StageId::surface_force:
     if (m.conserving_force)

@@ -21,7 +21,8 @@ enum class StepField {
   band,
   curvature,
   delta,
-  shift
+  shift,
+  wall_contact
 };
 
 struct StepFieldEntry {
@@ -45,7 +46,8 @@ inline constexpr StepFieldEntry step_field_table[] = {
     {StepField::band, "band", FieldKind::index, true},
     {StepField::curvature, "curvature", FieldKind::scalar, true},
     {StepField::delta, "delta", FieldKind::scalar, true},
-    {StepField::shift, "shift", FieldKind::vector, false}};
+    {StepField::shift, "shift", FieldKind::vector, false},
+    {StepField::wall_contact, "wall_contact", FieldKind::vector, true}};
 
 // The entry of a field: the table is in the enum's order (checked below).
 constexpr const StepFieldEntry& step_field_entry(StepField f) {

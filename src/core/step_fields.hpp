@@ -13,7 +13,7 @@ template <int Dim>
 struct StepFields {
   ScalarField p, volume, drho, colour, curvature, delta;
   IndexField surface, candidate, band;
-  VectorField<Dim> cover, normal, nhat, shift;
+  VectorField<Dim> cover, normal, nhat, shift, wall_contact;
   MatrixField<Dim> correction;
 
   // Calls f(field, view) for each member: the binding, and the test that every field of the table
@@ -35,6 +35,7 @@ struct StepFields {
     f(S::curvature, curvature);
     f(S::delta, delta);
     f(S::shift, shift);
+    f(S::wall_contact, wall_contact);
   }
 };
 

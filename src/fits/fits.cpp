@@ -147,4 +147,49 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
   return fit;
 }
 
+SphereFit fit_sphere(const std::vector<double>& points, int dimension) {
+  SphereFit fit;
+  const Index n = static_cast<Index>(points.size()) / dimension;
+  if (n < dimension + 2)
+    return fit;
+  MatrixXd a(n, dimension + 1);
+  VectorXd b(n);
+  for (Index i = 0; i < n; ++i) {
+    double r2 = 0.0;
+    for (int d = 0; d < dimension; ++d) {
+      const double u = points[static_cast<std::size_t>(i * dimension + d)];
+      a(i, d) = 2.0 * u;
+      r2 += u * u;
+    }
+    a(i, dimension) = 1.0;
+    b[i] = r2;
+  }
+  const Eigen::ColPivHouseholderQR<MatrixXd> qr(a);
+  if (qr.rank() < dimension + 1)
+    return fit;
+  const VectorXd solution = qr.solve(b);
+  double c2 = 0.0;
+  for (int d = 0; d < dimension; ++d) {
+    fit.center[static_cast<std::size_t>(d)] = solution[d];
+    c2 += solution[d] * solution[d];
+  }
+  const double r2 = solution[dimension] + c2;
+  if (!(r2 > 0.0))
+    return fit;
+  fit.radius = std::sqrt(r2);
+  double sum = 0.0;
+  for (Index i = 0; i < n; ++i) {
+    double distance2 = 0.0;
+    for (int d = 0; d < dimension; ++d) {
+      const double u = points[static_cast<std::size_t>(i * dimension + d)] - solution[d];
+      distance2 += u * u;
+    }
+    const double residual = std::sqrt(distance2) - fit.radius;
+    sum += residual * residual;
+  }
+  fit.rms_residual = std::sqrt(sum / static_cast<double>(n));
+  fit.valid = true;
+  return fit;
+}
+
 } // namespace tensio

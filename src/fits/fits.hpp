@@ -1,5 +1,6 @@
 #pragma once
-// Least-squares fits of the references' time series, on the host with Eigen.
+// Least-squares fits of the references' time series and shapes, on the host with Eigen.
+#include <array>
 #include <vector>
 
 namespace tensio {
@@ -29,5 +30,17 @@ struct DampedCosine {
 };
 DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<double>& y,
                                double angular_frequency_guess);
+
+// The circle (dimension 2) or sphere (3) through points (x, y[, z] of each, packed), by Kasa's
+// algebraic least squares: |p|^2 = 2 c . p + (r^2 - |c|^2) is linear in c and r^2 - |c|^2,
+// solved by QR. Exact for points on a circle; for noisy points it is the geometric fit to
+// first order in the noise over the radius.
+struct SphereFit {
+  std::array<double, 3> center{};
+  double radius = 0.0;
+  double rms_residual = 0.0; // of |p - c| - r
+  bool valid = false;        // at least dimension + 2 points, not all on a line (plane)
+};
+SphereFit fit_sphere(const std::vector<double>& points, int dimension);
 
 } // namespace tensio

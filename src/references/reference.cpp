@@ -6,6 +6,7 @@
 #include "references/laplace.hpp"
 #include "references/oscillation.hpp"
 #include "references/rayleigh_plateau.hpp"
+#include "references/sessile_drop.hpp"
 #include "references/static_disk.hpp"
 
 #include <algorithm>
@@ -26,6 +27,8 @@ std::unique_ptr<CaseReference> make_reference(const Scene& s) {
     return std::make_unique<DamBreak>(s);
   if (s.reference == "rayleigh_plateau")
     return std::make_unique<RayleighPlateau>(s);
+  if (s.reference == "sessile_drop")
+    return std::make_unique<SessileDrop>(s);
   return std::make_unique<CaseReference>(s); // "none" and "rest": the generic metrics only
 }
 

@@ -9,7 +9,7 @@
 namespace tensio {
 namespace {
 
-bool inside(const Scene& s, const Vec3& p) {
+bool inside_shape(const Scene& s, const Vec3& p) {
   if (s.shape == "disk" || s.shape == "sphere") {
     double r2 = 0.0;
     for (int d = 0; d < s.dimension; ++d)
@@ -38,6 +38,15 @@ bool inside(const Scene& s, const Vec3& p) {
     outside2 += beyond > 0.0 ? beyond * beyond : 0.0;
   }
   return s.corner_radius == 0.0 || outside2 < s.corner_radius * s.corner_radius;
+}
+
+// Inside the shape and, with walls, inside their inner box (a drop on the floor is cut by it).
+bool inside(const Scene& s, const Vec3& p) {
+  if (s.has_walls())
+    for (int d = 0; d < s.dimension; ++d)
+      if (p[d] < s.walls_min[d] || p[d] > s.walls_max[d])
+        return false;
+  return inside_shape(s, p);
 }
 
 // Eqs. 22-23 of the paper, with x, y measured from the drop's centre.

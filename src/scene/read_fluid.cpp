@@ -18,6 +18,57 @@ double kernel_support(const std::string& kernel) {
   throw std::logic_error("no kernel " + kernel + " (the schema lists the choices)");
 }
 
+// A disk or sphere may start cut by the walls (a drop sitting on the floor): its centre inside
+// them, a whole number of dx from walls.min along the cut axis so that its cell-centred lattice
+// continues the walls', and not through a tank's open top.
+bool wall_cut_allowed(Reader& r, const Scene& s, int d) {
+  const double offset = (s.center[d] - s.walls_min[d]) / s.dx;
+  if (s.center[d] < s.walls_min[d] || s.center[d] > s.walls_max[d]) {
+    r.fail_pair("geometry.center", "walls.min",
+                "the centre of a body cut by the walls must lie inside them");
+    return false;
+  }
+  if (s.walls == "tank" && d == s.dimension - 1 && s.center[d] + s.radius > s.walls_max[d]) {
+    r.fail_pair("geometry.center", "walls.max", "the body would reach through the tank's open top");
+    return false;
+  }
+  if (s.lattice != "cartesian") {
+    r.fail_pair("geometry.lattice", "walls.min",
+                "a body cut by the walls needs the cartesian lattice, which continues the walls'");
+    return false;
+  }
+  if (std::fabs(offset - std::round(offset)) > 1e-6) {
+    r.fail_pair("geometry.center", "walls.min",
+                "the centre of a body cut by the walls must lie a whole number of dx from "
+                "walls.min, so that its lattice continues the walls'");
+    return false;
+  }
+  return true;
+}
+
+// walls.contact_angle: required with surface tension at walls, which it is the condition of.
+void read_contact_angle(Reader& r, Scene& s) {
+  const SurfaceTension& t = s.surface_tension;
+  if (!t.active()) {
+    if (r.has("walls.contact_angle"))
+      r.fail_pair("walls.contact_angle", "surface_tension.method",
+                  "has no effect without surface tension");
+    return;
+  }
+  if (!r.has("walls.contact_angle")) {
+    r.fail("walls.contact_angle",
+           "is required with surface tension at walls (90 for a neutral wall)");
+    return;
+  }
+  if (!s.integrate)
+    r.fail_pair("walls.contact_angle", "run.integrate",
+                "the contact angle acts on a run that integrates");
+  if (t.force == "css")
+    r.fail_pair("walls.contact_angle", "surface_tension.force",
+                "the wall adhesion acts on the csf force; the css stress has none");
+  s.contact_angle = r.number_or("walls.contact_angle", 0.0);
+}
+
 } // namespace
 
 void read_fluid_and_kernel(Reader& r, Scene& s) {
@@ -65,7 +116,7 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
 void read_walls(Reader& r, Scene& s) {
   s.walls = r.string("walls.type");
   if (!s.has_walls()) {
-    for (const char* k : {"walls.min", "walls.max", "walls.layers"})
+    for (const char* k : {"walls.min", "walls.max", "walls.layers", "walls.contact_angle"})
       if (r.has(k))
         r.fail_pair(k, "walls.type", "has no effect without walls");
     return;
@@ -92,11 +143,14 @@ void read_walls(Reader& r, Scene& s) {
       r.fail_pair("walls.max", "geometry.dx", "the walls must be a whole number of dx apart");
       break;
     }
-    if (s.center[d] - half < s.walls_min[d] - 1e-9 * s.dx ||
-        s.center[d] + half > s.walls_max[d] + 1e-9 * s.dx) {
+    const bool cut = s.center[d] - half < s.walls_min[d] - 1e-9 * s.dx ||
+                     s.center[d] + half > s.walls_max[d] + 1e-9 * s.dx;
+    if (cut && !round) {
       r.fail_pair("geometry.center", "walls.min", "the liquid must start inside the walls");
       break;
     }
+    if (cut && !wall_cut_allowed(r, s, d))
+      break;
     if (!round && std::fabs(offset - std::round(offset)) > 1e-6) {
       r.fail_pair("geometry.center", "walls.min",
                   "the liquid's lower corner must lie a whole number of dx from walls.min, so "
@@ -122,9 +176,39 @@ void read_walls(Reader& r, Scene& s) {
       r.fail_pair("domain.min", "walls.min", "the domain must contain the walls and their layers");
       break;
     }
-  if (s.surface_tension.active())
-    r.fail_pair("walls.type", "surface_tension.method",
-                "surface tension at walls (contact lines) is not modelled");
+  read_contact_angle(r, s);
+}
+
+void check_sessile_drop(Reader& r, const Scene& s) {
+  if (s.reference != "sessile_drop")
+    return;
+  if (!s.has_walls()) {
+    r.fail_pair("case.reference", "walls.type", "the sessile drop sits on the floor of walls");
+    return;
+  }
+  if (!s.surface_tension.active())
+    r.fail_pair("case.reference", "surface_tension.method",
+                "the sessile drop's cap is shaped by surface tension");
+  else if (!s.surface_tension.needs_surface_set())
+    r.fail_pair("case.reference", "surface_tension.detection",
+                "the sessile drop's cap is fitted to the surface particles, which a detection "
+                "flags");
+  if (s.shape != "disk" && s.shape != "sphere") {
+    r.fail_pair("case.reference", "geometry.shape",
+                "the sessile drop starts as a disk or sphere on the floor");
+    return;
+  }
+  const int up = s.dimension - 1;
+  if (s.center[up] - s.radius >= s.walls_min[up])
+    r.fail_pair("case.reference", "geometry.center",
+                "the sessile drop must start on the floor: its centre less than its radius above "
+                "walls.min");
+  for (double g : s.gravity)
+    if (g != 0.0) {
+      r.fail_pair("case.reference", "body_force.gravity",
+                  "the reference's cap is the shape without gravity (a puddle's is not measured)");
+      break;
+    }
 }
 
 } // namespace tensio

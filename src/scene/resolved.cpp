@@ -65,6 +65,7 @@ ResolvedKeys state_keys(const Scene& s) {
       {"walls.min", exact(s.walls_min, dim)},
       {"walls.max", exact(s.walls_max, dim)},
       {"walls.layers", std::to_string(s.wall_layers)},
+      {"walls.contact_angle", exact(s.contact_angle)},
       {"surface_tension.method", t.method},
       {"surface_tension.detection", t.detection},
       {"surface_tension.normals", t.normals},

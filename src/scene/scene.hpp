@@ -137,6 +137,7 @@ struct Scene {
   std::string walls;             // none, tank (open top), box (closed)
   Vec3 walls_min{}, walls_max{}; // the inner faces of the walls
   int wall_layers{};
+  double contact_angle{}; // degrees through the liquid; 0 without surface tension at walls
   bool has_walls() const { return walls != "none"; }
   // Half the initial body's extent along d, from its centre (a perturbed cylinder bulges out to
   // R (1 + perturbation)).

@@ -27,6 +27,9 @@ Bound at_least(double v) {
 Bound at_most(double v) {
   return {v, true, true};
 }
+Bound below(double v) {
+  return {v, false, true};
+}
 
 KeySpec key(std::string path, ValueType type, std::string unit, std::string def, std::string doc) {
   KeySpec k;
@@ -122,9 +125,12 @@ std::vector<KeySpec> make_keys() {
               "integration), `dam_break` (every detection method in each snapshot, and "
               "their false positives deep inside the liquid), `rayleigh_plateau` (a "
               "perturbed cylinder: growth rate of the perturbation against Rayleigh's "
-              "dispersion relation, the neck radius, pinch-off and the pieces)."),
+              "dispersion relation, the neck radius, pinch-off and the pieces), `sessile_drop` (a "
+              "drop on "
+              "the floor of walls: the contact angle, height and base of a circle or sphere "
+              "fitted to its surface, against the cap of its volume at walls.contact_angle)."),
           {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk", "dam_break",
-           "rayleigh_plateau"}),
+           "rayleigh_plateau", "sessile_drop"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere`, `box` or "
@@ -246,6 +252,11 @@ std::vector<KeySpec> make_keys() {
       bounded(key("walls.layers", T::integer, "", "ceil(r_c / dx)",
                   "Layers of wall particles (at least enough to fill r_c)."),
               at_least(1.0), at_most(100.0)),
+      bounded(key("walls.contact_angle", T::number, "deg", "required with surface tension",
+                  "Static contact angle through the liquid (90 neutral, below 90 wetting): the "
+                  "normals of the band near a wall turn to n_w cos(theta) + t_w sin(theta) and "
+                  "the wall takes the force's wall-normal part (kernels/wetting.hpp)."),
+              above(0.0), below(180.0)),
 
       key("run.integrate", T::boolean, "", "true",
           "false: a geometry-only scene (the plan has no time integration)."),

@@ -81,4 +81,39 @@ TEST(Fits, OscillatingDropTheory) {
   EXPECT_NEAR(o3.decay_rate_theory(), 5.0 * 1e-6 / (r3 * r3), 1e-12 * o3.decay_rate_theory());
 }
 
+// Kasa's fit: exact through points of a circle and of a sphere, close through noisy points of an
+// arc, and not valid through too few points or points on a line.
+TEST(Fits, SphereThroughNoisyPoints) {
+  std::vector<double> circle, arc, sphere, line;
+  std::mt19937 gen(5);
+  std::normal_distribution<double> noise(0.0, 1e-3);
+  for (int k = 0; k < 60; ++k) {
+    const double phi = 2.0 * pi * k / 60.0;
+    circle.insert(circle.end(), {0.3 + 2.0 * std::cos(phi), -0.1 + 2.0 * std::sin(phi)});
+    const double psi = pi * k / 59.0; // the upper half
+    arc.insert(arc.end(),
+               {2.0 * std::cos(psi) + noise(gen), 1.0 + 2.0 * std::sin(psi) + noise(gen)});
+    const double z = 1.0 - 2.0 * (k + 0.5) / 60.0, rho = std::sqrt(1.0 - z * z);
+    sphere.insert(sphere.end(), {rho * std::cos(2.4 * k), rho * std::sin(2.4 * k), 0.5 + z});
+    line.insert(line.end(), {1.0 * k, 2.0 * k});
+  }
+  const SphereFit c = fit_sphere(circle, 2);
+  ASSERT_TRUE(c.valid);
+  EXPECT_NEAR(c.center[0], 0.3, 1e-12);
+  EXPECT_NEAR(c.center[1], -0.1, 1e-12);
+  EXPECT_NEAR(c.radius, 2.0, 1e-12);
+  EXPECT_LT(c.rms_residual, 1e-12);
+  const SphereFit a = fit_sphere(arc, 2);
+  ASSERT_TRUE(a.valid);
+  EXPECT_NEAR(a.radius, 2.0, 5e-3);
+  EXPECT_NEAR(a.center[1], 1.0, 5e-3);
+  EXPECT_NEAR(a.rms_residual, 1e-3, 5e-4);
+  const SphereFit s = fit_sphere(sphere, 3);
+  ASSERT_TRUE(s.valid);
+  EXPECT_NEAR(s.center[2], 0.5, 1e-12);
+  EXPECT_NEAR(s.radius, 1.0, 1e-12);
+  EXPECT_FALSE(fit_sphere(line, 2).valid);
+  EXPECT_FALSE(fit_sphere({0.0, 1.0, 1.0, 0.0, -1.0, 0.0}, 2).valid);
+}
+
 } // namespace
