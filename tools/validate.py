@@ -335,6 +335,18 @@ def findings(results, bench):
     return lines
 
 
+def wetting_section(out):
+    """cases/WETTING.md (tools/wetting.py) as the report's wetting section, its headings one
+    level down: the sessile drop's measured against prescribed angle and its shapes."""
+    path = os.path.join(out, "WETTING.md")
+    if not os.path.exists(path):
+        return []
+    with open(path) as f:
+        text = f.read().splitlines()
+    return ["", "#" + text[0]] + [("#" + line if line.startswith("#") else line)
+                                  for line in text[1:]]
+
+
 def report(results, plots, out, tensio, bench):
     first = results[0][2].summary
     lines = ["# Validation against the paper", "",
@@ -355,6 +367,7 @@ def report(results, plots, out, tensio, bench):
                      f"{s['particle_steps_per_second']:.3g} |")
     lines += [""] + findings(results, bench) + ["", "## Figures", ""]
     lines += [f"![{os.path.basename(p)}](validation/{os.path.basename(p)})" for p in plots]
+    lines += wetting_section(out)
     path = os.path.join(out, "VALIDATION.md")
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
