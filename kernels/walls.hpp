@@ -7,11 +7,13 @@
 //   v_w   = 2 v_wall - v~,  v~ = sum_f v_f W_wf / sum_f W_wf   (no slip, in the viscous term)
 //   v_w*  = v~ - 2 (v~ . n_w) n_w                  (the mirror image, in the continuity equation)
 // v_w* is extrapolated where the continuity equation reads it, from the same velocities (the
-// half-step's); p_w, rho_w and v_w where the momentum equation does. A step thus reads no wall
-// value of the step before, and a restart continues bitwise. The walls are at rest (v_wall = a_w =
+// half-step's); p_w, rho_w and v_w where the momentum equation does. The continuity equation's
+// rho_w comes from the last force evaluation, whose inputs (positions, pressures, densities) a
+// checkpoint holds, so a restart's setup recomputes it exactly and the restart is bitwise. The
+// walls are at rest (v_wall = a_w =
 // 0); n_w is the wall's unit normal into the liquid. A wall particle without liquid neighbours
 // keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the wall particles as neighbours in the
-// continuity equation (with v_w, see continuity()), the momentum equation (with p_w, rho_w and the
+// continuity equation (with v_w*, see continuity()), the momentum equation (with p_w, rho_w and the
 // no-slip v_w), the colour and the detection.
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"

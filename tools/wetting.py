@@ -44,7 +44,7 @@ RUNS = ([(f"angle_{a}", CASE_2D, 2, a, 5.0e-5, 0.01, "angle", []) for a in ANGLE
 
 COLUMNS = ["run", "what", "dimension", "angle", "R0_over_dx", "mu", "status", "stop", "steps",
            "wall_seconds", "contact_angle", "contact_angle_error", "cap_height_error",
-           "base_radius_error", "max_velocity"]
+           "base_radius_error", "speed_end"]
 
 # What the numbers say, written after reading them (update it when the results change).
 READING = """\
@@ -109,7 +109,7 @@ def row_of(work, spec):
             "contact_angle_error": m.get("contact_angle_error", float("nan")),
             "cap_height_error": m.get("cap_height_error", float("nan")),
             "base_radius_error": m.get("base_radius_error", float("nan")),
-            "max_velocity": m.get("max_velocity", float("nan"))}
+            "speed_end": m.get("speed_end", float("nan"))}
 
 
 def write_csv(rows, path):

@@ -1,13 +1,15 @@
 // sessile_drop (sessile_drop.hpp): the cap fitted to the surface against the cap of the drop's
 // volume at the prescribed angle. A drop relaxing from a half disk (hemisphere) rocks about its
 // equilibrium for a while, so the metrics are means over the last quarter of the run, like the
-// Laplace pressure's; the *_end values are the last observation's.
+// Laplace pressure's, over the observations whose fit holds (fits_late of them; a fit through
+// fewer than dimension + 2 surface particles is NaN); the *_end values are the last observation's.
 #include "references/sessile_drop.hpp"
 
 #include "fits/fits.hpp"
 #include "kernels/constants.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace tensio {
 
@@ -29,7 +31,8 @@ SessileDrop::Cap SessileDrop::measure(const HostFields& fields) const {
   const double floor = scene_.walls_min[static_cast<std::size_t>(dim - 1)];
   const HostField* x = find_field(fields, "x");
   const HostField* surface = find_field(fields, "surface");
-  Cap cap;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  Cap cap{nan, nan, nan, nan};
   if (!x || !surface)
     return cap;
   std::vector<double> points;
@@ -64,7 +67,7 @@ nlohmann::json SessileDrop::summary(const std::vector<Observation>& series,
   double sums[3] = {0.0, 0.0, 0.0};
   long late = 0;
   for (const auto& o : series)
-    if (o.time >= quarter) {
+    if (o.time >= quarter && std::isfinite(o.case_values.at(0))) {
       for (int k = 0; k < 3; ++k)
         sums[k] += o.case_values.at(static_cast<std::size_t>(k));
       ++late;
@@ -83,7 +86,8 @@ nlohmann::json SessileDrop::summary(const std::vector<Observation>& series,
           {"base_radius_theory", expected.base_radius},
           {"base_radius_error", std::fabs(base - expected.base_radius) / expected.base_radius},
           {"cap_radius_theory", expected.radius},
-          {"max_velocity", last.max_speed},
+          {"fits_late", late},
+          {"speed_end", last.max_speed},
           {"kinetic_energy_end", last.kinetic_energy}};
 }
 

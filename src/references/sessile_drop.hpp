@@ -30,7 +30,7 @@ public:
   };
   // The cap of a drop of this area (2D) or volume (3D) at the prescribed contact angle.
   Cap theory(double volume) const;
-  // The cap fitted to the particles (zero where fewer than dimension + 2 surface particles lie
+  // The cap fitted to the particles (NaN where fewer than dimension + 2 surface particles lie
   // more than dx above the floor).
   Cap measure(const HostFields& fields) const;
 };

@@ -2,8 +2,10 @@
 // walls on the lattice.
 #include "scene/sections.hpp"
 
+#include "kernels/constants.hpp"
 #include "kernels/kernel_table.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -55,17 +57,22 @@ void read_contact_angle(Reader& r, Scene& s) {
                   "has no effect without surface tension");
     return;
   }
+  if (!s.integrate) {
+    r.fail_pair("walls.type", "run.integrate",
+                "surface tension at walls (a contact angle) needs a run that integrates");
+    return;
+  }
+  if (t.force == "css") {
+    r.fail_pair("walls.type", "surface_tension.force",
+                "surface tension at walls needs the csf force: the wall adhesion acts on it, the "
+                "css stress has none");
+    return;
+  }
   if (!r.has("walls.contact_angle")) {
     r.fail("walls.contact_angle",
            "is required with surface tension at walls (90 for a neutral wall)");
     return;
   }
-  if (!s.integrate)
-    r.fail_pair("walls.contact_angle", "run.integrate",
-                "the contact angle acts on a run that integrates");
-  if (t.force == "css")
-    r.fail_pair("walls.contact_angle", "surface_tension.force",
-                "the wall adhesion acts on the csf force; the css stress has none");
   s.contact_angle = r.number_or("walls.contact_angle", 0.0);
 }
 
@@ -179,6 +186,43 @@ void read_walls(Reader& r, Scene& s) {
   read_contact_angle(r, s);
 }
 
+namespace {
+
+// The sessile drop's equilibrium cap, of the area (volume) of the body above the floor, must fit
+// between the other walls with r_c to spare: a cap that reaches a side wall or a box's lid is
+// not the reference's.
+void check_cap_fits(Reader& r, const Scene& s) {
+  const int up = s.dimension - 1;
+  const double cut = std::acos(std::clamp((s.walls_min[up] - s.center[up]) / s.radius, -1.0, 1.0));
+  const double theta = s.contact_angle * pi / 180.0;
+  const auto cap_radius = [&](double angle, double size) {
+    const double c = std::cos(angle), sn = std::sin(angle);
+    return s.dimension == 2 ? std::sqrt(size / (angle - sn * c))
+                            : std::cbrt(3.0 * size / (pi * (2.0 + c) * (1.0 - c) * (1.0 - c)));
+  };
+  const double c = std::cos(cut), sn = std::sin(cut);
+  const double size = s.dimension == 2
+                          ? s.radius * s.radius * (cut - sn * c)
+                          : pi * std::pow(s.radius, 3) * (2.0 + c) * (1.0 - c) * (1.0 - c) / 3.0;
+  const double radius = cap_radius(theta, size);
+  const double half_width = (theta < 0.5 * pi ? std::sin(theta) : 1.0) * radius;
+  const double height = radius * (1.0 - std::cos(theta));
+  for (int d = 0; d < up; ++d)
+    if (s.center[d] - half_width - s.support_radius < s.walls_min[d] ||
+        s.center[d] + half_width + s.support_radius > s.walls_max[d]) {
+      r.fail_pair("walls.contact_angle", "walls.min",
+                  "the equilibrium cap (half width " + format_number(half_width) +
+                      " m) would reach a side wall: widen the walls");
+      return;
+    }
+  if (s.walls == "box" && s.walls_min[up] + height + s.support_radius > s.walls_max[up])
+    r.fail_pair("walls.contact_angle", "walls.max",
+                "the equilibrium cap (height " + format_number(height) +
+                    " m) would reach the box's lid: raise it");
+}
+
+} // namespace
+
 void check_sessile_drop(Reader& r, const Scene& s) {
   if (s.reference != "sessile_drop")
     return;
@@ -199,6 +243,12 @@ void check_sessile_drop(Reader& r, const Scene& s) {
     return;
   }
   const int up = s.dimension - 1;
+  for (int d = 0; d < up; ++d)
+    if (s.center[d] - s.radius < s.walls_min[d] || s.center[d] + s.radius > s.walls_max[d]) {
+      r.fail_pair("case.reference", "geometry.center",
+                  "the sessile drop is cut by the floor alone, not by a side wall");
+      break;
+    }
   if (s.center[up] - s.radius >= s.walls_min[up])
     r.fail_pair("case.reference", "geometry.center",
                 "the sessile drop must start on the floor: its centre less than its radius above "
@@ -209,6 +259,8 @@ void check_sessile_drop(Reader& r, const Scene& s) {
                   "the reference's cap is the shape without gravity (a puddle's is not measured)");
       break;
     }
+  if (s.contact_angle > 0.0 && s.center[up] - s.radius < s.walls_min[up])
+    check_cap_fits(r, s);
 }
 
 } // namespace tensio

@@ -252,7 +252,7 @@ std::vector<KeySpec> make_keys() {
       bounded(key("walls.layers", T::integer, "", "ceil(r_c / dx)",
                   "Layers of wall particles (at least enough to fill r_c)."),
               at_least(1.0), at_most(100.0)),
-      bounded(key("walls.contact_angle", T::number, "deg", "required with surface tension",
+      bounded(key("walls.contact_angle", T::number, "deg", "required with surface tension at walls",
                   "Static contact angle through the liquid (90 neutral, below 90 wetting): the "
                   "normals of the band near a wall turn to n_w cos(theta) + t_w sin(theta) and "
                   "the wall takes the force's wall-normal part (kernels/wetting.hpp)."),

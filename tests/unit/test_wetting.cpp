@@ -58,16 +58,21 @@ void expect_first_layer_turned(double angle) {
   const Scene scene =
       test::scene_from_text("turned_" + std::to_string(Dim), sessile_scene(Dim, angle));
   const HostFields fields = after_setup<Dim>(scene);
-  const HostField& nhat = *find_field(fields, "nhat");
-  const HostField& contact = *find_field(fields, "wall_contact");
+  const HostField* nhat = find_field(fields, "nhat");
+  const HostField* contact = find_field(fields, "wall_contact");
+  const HostField* x = find_field(fields, "x");
+  ASSERT_TRUE(nhat && contact && x);
   const double expected = std::cos(angle * pi / 180.0);
   int turned = 0;
-  for (int i = 0; i < nhat.count(); ++i) {
-    const Vec<Dim> c = vector_at<Dim>(contact, i);
-    const Vec<Dim> n = vector_at<Dim>(nhat, i);
+  for (int i = 0; i < nhat->count(); ++i) {
+    const Vec<Dim> c = vector_at<Dim>(*contact, i);
+    const Vec<Dim> n = vector_at<Dim>(*nhat, i);
     if (norm(c) != 1.0 || std::fabs(dot(n, c)) > 0.999)
       continue;
     EXPECT_NEAR(dot(n, c), expected, 1e-12) << "particle " << i;
+    // t_w points away from the liquid: outwards from the drop's axis, where the particle is
+    const Vec<Dim> tangent = n - dot(n, c) * c;
+    EXPECT_GT(dot(tangent, vector_at<Dim>(*x, i)), 0.0) << "particle " << i;
     ++turned;
   }
   EXPECT_GE(turned, 2) << "no band particle in the first layer";
@@ -197,7 +202,8 @@ TEST(WallAdhesion, BadContactAnglesAreRefused) {
   const std::string text = sessile_scene(2, 60.0);
   test::expect_refused("angle_0", text, {"walls.contact_angle=0"}, "walls.contact_angle");
   test::expect_refused("angle_180", text, {"walls.contact_angle=180"}, "walls.contact_angle");
-  test::expect_refused("angle_css", text, {"surface_tension.method=css"}, "surface_tension.force");
+  test::expect_refused("angle_css", text, {"surface_tension.method=css"},
+                       "walls.type and surface_tension.force");
   test::expect_refused("angle_no_tension", text,
                        {"surface_tension.method=none", "case.reference=none"},
                        "has no effect without surface tension");
@@ -220,6 +226,13 @@ TEST(SessileDrop, TheReferenceNeedsADropOnTheFloorWithoutGravity) {
                        "body_force.gravity");
   test::expect_refused("sessile_above", text, {"geometry.center=[0.0, 1.0e-3]"},
                        "must start on the floor");
+  test::expect_refused("sessile_side", text, {"geometry.center=[-1.5e-3, 0.0]"},
+                       "not by a side wall");
+  // at 30 degrees the cap of a half disk of R0 = 1 mm is 4.2 mm wide: past the walls at +-2 mm
+  test::expect_refused("sessile_wide", text, {"walls.contact_angle=30"}, "reach a side wall");
+  test::expect_refused("sessile_lid", text,
+                       {"walls.type=box", "walls.max=[2.0e-3, 1.2e-3]", "walls.contact_angle=150"},
+                       "the box's lid");
 }
 
 // The cap of a half disk's area at 90 degrees is the half disk; at 60 degrees its area is the
