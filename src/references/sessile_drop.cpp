@@ -7,6 +7,7 @@
 
 #include "fits/fits.hpp"
 #include "kernels/constants.hpp"
+#include "scene/spherical_cap.hpp"
 
 #include <cmath>
 #include <limits>
@@ -15,14 +16,12 @@ namespace tensio {
 
 SessileDrop::Cap SessileDrop::theory(double volume) const {
   const double theta = scene_.contact_angle * pi / 180.0;
-  const double c = std::cos(theta), s = std::sin(theta);
+  const double c = std::cos(theta);
   Cap cap;
   cap.contact_angle = scene_.contact_angle;
-  cap.radius = scene_.dimension == 2
-                   ? std::sqrt(volume / (theta - s * c))
-                   : std::cbrt(3.0 * volume / (pi * (2.0 + c) * (1.0 - c) * (1.0 - c)));
+  cap.radius = cap_radius(scene_.dimension, volume, theta);
   cap.height = cap.radius * (1.0 - c);
-  cap.base_radius = cap.radius * s;
+  cap.base_radius = cap.radius * std::sin(theta);
   return cap;
 }
 

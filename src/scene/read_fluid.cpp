@@ -4,6 +4,7 @@
 
 #include "kernels/constants.hpp"
 #include "kernels/kernel_table.hpp"
+#include "scene/spherical_cap.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -195,16 +196,7 @@ void check_cap_fits(Reader& r, const Scene& s) {
   const int up = s.dimension - 1;
   const double cut = std::acos(std::clamp((s.walls_min[up] - s.center[up]) / s.radius, -1.0, 1.0));
   const double theta = s.contact_angle * pi / 180.0;
-  const auto cap_radius = [&](double angle, double size) {
-    const double c = std::cos(angle), sn = std::sin(angle);
-    return s.dimension == 2 ? std::sqrt(size / (angle - sn * c))
-                            : std::cbrt(3.0 * size / (pi * (2.0 + c) * (1.0 - c) * (1.0 - c)));
-  };
-  const double c = std::cos(cut), sn = std::sin(cut);
-  const double size = s.dimension == 2
-                          ? s.radius * s.radius * (cut - sn * c)
-                          : pi * std::pow(s.radius, 3) * (2.0 + c) * (1.0 - c) * (1.0 - c) / 3.0;
-  const double radius = cap_radius(theta, size);
+  const double radius = cap_radius(s.dimension, cap_size(s.dimension, s.radius, cut), theta);
   const double half_width = (theta < 0.5 * pi ? std::sin(theta) : 1.0) * radius;
   const double height = radius * (1.0 - std::cos(theta));
   for (int d = 0; d < up; ++d)
