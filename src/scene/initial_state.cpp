@@ -106,20 +106,36 @@ Vec3 initial_velocity(const Scene& s, const Vec3& p) {
   return Vec3{};
 }
 
-// The cell-centred lattice: f(p, volume) for every point p = c + (i + 1/2) dx inside the shape.
+// The half spacing by which the lattice is offset from the centre along d: 1/2, except where a
+// rectangle, box or cylinder is an odd whole number of dx across, whose cells are centred on
+// c + i dx (with c + (i + 1/2) dx its edge rows would fall on the boundary and be left out,
+// the body a row short and half a spacing off the lattice of walls at its corner).
+double lattice_offset(const Scene& s, int d) {
+  if (s.shape == "disk" || s.shape == "sphere")
+    return 0.5;
+  const double cells = 2.0 * s.half_extent(d) / s.dx;
+  const long whole = std::lround(cells);
+  return std::fabs(cells - static_cast<double>(whole)) < 1e-6 && whole % 2 == 1 ? 0.0 : 0.5;
+}
+
+// The cell-centred lattice: f(p, volume) for every point p = c + (i + offset_d) dx inside the
+// shape.
 template <class F>
 void for_each_cartesian_point(const Scene& s, F&& f) {
   long half_count[3] = {0, 0, 0};
-  for (int d = 0; d < s.dimension; ++d)
+  double offset[3] = {0.5, 0.5, 0.5};
+  for (int d = 0; d < s.dimension; ++d) {
     half_count[d] = static_cast<long>(std::ceil(s.half_extent(d) / s.dx)) + 1;
+    offset[d] = lattice_offset(s, d);
+  }
   const long kz = s.dimension == 3 ? half_count[2] : 0;
   const double volume = std::pow(s.dx, s.dimension);
   for (long k = -kz; k < std::max(kz, 1L); ++k)
     for (long j = -half_count[1]; j < half_count[1]; ++j)
       for (long i = -half_count[0]; i < half_count[0]; ++i) {
-        Vec3 p{s.center[0] + (i + 0.5) * s.dx, s.center[1] + (j + 0.5) * s.dx, 0.0};
+        Vec3 p{s.center[0] + (i + offset[0]) * s.dx, s.center[1] + (j + offset[1]) * s.dx, 0.0};
         if (s.dimension == 3)
-          p[2] = s.center[2] + (k + 0.5) * s.dx;
+          p[2] = s.center[2] + (k + offset[2]) * s.dx;
         if (inside(s, p))
           f(p, volume);
       }

@@ -199,6 +199,18 @@ TEST(Scene, LatticeParticleCounts) {
       for (int k = -6; k < 6; ++k)
         expected += (i + 0.5) * (i + 0.5) + (j + 0.5) * (j + 0.5) + (k + 0.5) * (k + 0.5) < 25.0;
   EXPECT_EQ(ball.count, expected);
+  // a rectangle an odd number of dx across fills its cells: 5 x 4 of them, at its lower corner
+  // + (i + 1/2) dx, where a lattice of walls at that corner continues it
+  const auto slab = make_initial_state(
+      scene_from_text("slab", "[geometry]\nshape = \"rectangle\"\nsize = [5.0e-4, 4.0e-4]\n"
+                              "center = [0.0, 2.0e-4]\ndx = 1.0e-4\n[run]\nt_end = 1.0\n"));
+  ASSERT_EQ(slab.count, 20);
+  for (int i = 0; i < slab.count; ++i)
+    for (int d = 0; d < 2; ++d) {
+      const double corner = d == 0 ? -2.5e-4 : 0.0;
+      const double cells = (slab.x[static_cast<std::size_t>(2 * i + d)] - corner) / 1.0e-4 - 0.5;
+      EXPECT_NEAR(cells, std::round(cells), 1e-9) << i << " " << d;
+    }
 }
 
 // A cylinder along x with a perturbed radius and hemispherical ends: the lattice points
