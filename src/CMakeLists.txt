@@ -9,6 +9,7 @@ add_library(tensio_scene STATIC
   scene/read_surface_tension.cpp
   scene/initial_state.cpp
   scene/resolved.cpp
+  scene/sessile_shape.cpp
   core/plan.cpp
   core/budget.cpp
   app/prepare.cpp)
@@ -56,6 +57,7 @@ add_library(tensio_core STATIC
   references/free_fall.cpp
   references/laplace.cpp
   references/oscillation.cpp
+  references/puddle.cpp
   references/rayleigh_plateau.cpp
   references/reference.cpp
   references/sessile_drop.cpp

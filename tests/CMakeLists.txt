@@ -11,6 +11,7 @@ add_executable(tensio_unit_tests
   unit/test_launch_counter.cpp
   unit/test_neighbors.cpp
   unit/test_plan.cpp
+  unit/test_puddle.cpp
   unit/test_reliability.cpp
   unit/test_scene.cpp
   unit/test_smoothing_kernels.cpp

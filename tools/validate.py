@@ -336,15 +336,19 @@ def findings(results, bench):
 
 
 def wetting_section(out):
-    """cases/WETTING.md (tools/wetting.py) as the report's wetting section, its headings one
-    level down: the sessile drop's measured against prescribed angle and its shapes."""
-    path = os.path.join(out, "WETTING.md")
-    if not os.path.exists(path):
-        return []
-    with open(path) as f:
-        text = f.read().splitlines()
-    return ["", "#" + text[0]] + [("#" + line if line.startswith("#") else line)
-                                  for line in text[1:]]
+    """cases/WETTING.md (tools/wetting.py) and cases/PUDDLE.md (tools/puddle.py) as the report's
+    wetting sections, their headings one level down: the sessile drop's measured against
+    prescribed angle and its shapes, and the puddle's height against the equilibrium's."""
+    lines = []
+    for name in ("WETTING.md", "PUDDLE.md"):
+        path = os.path.join(out, name)
+        if not os.path.exists(path):
+            continue
+        with open(path) as f:
+            text = f.read().splitlines()
+        lines += ["", "#" + text[0]] + [("#" + line if line.startswith("#") else line)
+                                        for line in text[1:]]
+    return lines
 
 
 def report(results, plots, out, tensio, bench):

@@ -276,8 +276,9 @@ def report(rows, figure, out, threads):
             sel = sorted(sel + [r for r in rows if r["what"] == "angle" and r["angle"] in (60, 120)],
                          key=lambda r: (r["angle"], r["R0_over_dx"]))
         lines += table(sel, title)
-    lines += ["Not done here: the puddle under gravity (the reference refuses gravity), the css "
-              "force with a contact angle (refused), contact-angle hysteresis and moving walls.", ""]
+    lines += ["The puddle under gravity is `cases/PUDDLE.md` (tools/puddle.py). Not done here: "
+              "the css force with a contact angle (refused), contact-angle hysteresis and moving "
+              "walls.", ""]
     path = os.path.join(out, "WETTING.md")
     with open(path, "w") as f:
         f.write("\n".join(lines))
@@ -306,7 +307,10 @@ def main():
         rows = [row_of(args.work, spec) for spec in RUNS]
         write_csv(rows, csv_path)
     os.makedirs(args.out, exist_ok=True)
-    figure = plot(rows, args.work, args.out)
+    figure = os.path.join(args.out, "wetting.png")
+    # the figure reads the runs' snapshots: a report-only pass without them keeps the one there
+    if not args.report_only or os.path.isdir(os.path.join(args.work, "runs")):
+        figure = plot(rows, args.work, args.out)
     path = report(rows, figure, args.out, args.threads)
     print(f"wetting: {path}, {figure}, {csv_path}")
     return 0

@@ -5,6 +5,7 @@
 #include "references/free_fall.hpp"
 #include "references/laplace.hpp"
 #include "references/oscillation.hpp"
+#include "references/puddle.hpp"
 #include "references/rayleigh_plateau.hpp"
 #include "references/sessile_drop.hpp"
 #include "references/static_disk.hpp"
@@ -29,6 +30,8 @@ std::unique_ptr<CaseReference> make_reference(const Scene& s) {
     return std::make_unique<RayleighPlateau>(s);
   if (s.reference == "sessile_drop")
     return std::make_unique<SessileDrop>(s);
+  if (s.reference == "puddle")
+    return std::make_unique<Puddle>(s);
   return std::make_unique<CaseReference>(s); // "none" and "rest": the generic metrics only
 }
 

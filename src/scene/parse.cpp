@@ -36,7 +36,7 @@ Scene load_scene(const std::string& file, const std::vector<std::string>& overri
                      "the Laplace pressure is held by a surface-tension force in a run that "
                      "integrates");
   read_walls(reader, s);
-  check_sessile_drop(reader, s);
+  check_drop_on_floor(reader, s);
   read_shifting(reader, s);
   read_neighbours(reader, s);
   read_viscosity(reader, s);

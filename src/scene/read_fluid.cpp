@@ -4,10 +4,12 @@
 
 #include "kernels/constants.hpp"
 #include "kernels/kernel_table.hpp"
+#include "scene/sessile_shape.hpp"
 #include "scene/spherical_cap.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace tensio {
@@ -189,70 +191,114 @@ void read_walls(Reader& r, Scene& s) {
 
 namespace {
 
-// The sessile drop's equilibrium cap, of the area (volume) of the body above the floor, must fit
-// between the other walls with r_c to spare: a cap that reaches a side wall or a box's lid is
-// not the reference's.
-void check_cap_fits(Reader& r, const Scene& s) {
+// The capillary length sqrt(sigma / (rho g)) of the gravity along the last axis; infinite
+// without gravity.
+double capillary_length(const Scene& s) {
+  const double g = std::fabs(s.gravity[static_cast<std::size_t>(s.dimension - 1)]);
+  return g > 0.0 ? std::sqrt(s.sigma / (s.rho0 * g)) : std::numeric_limits<double>::infinity();
+}
+
+// The area (volume) of the body above the floor: a disk or sphere cut by it, or a rectangle on
+// it (its corners rounded by geometry.corner_radius).
+double size_above_floor(const Scene& s) {
+  if (s.shape == "rectangle")
+    return s.size[0] * s.size[1] - (4.0 - pi) * s.corner_radius * s.corner_radius;
   const int up = s.dimension - 1;
   const double cut = std::acos(std::clamp((s.walls_min[up] - s.center[up]) / s.radius, -1.0, 1.0));
+  return cap_size(s.dimension, s.radius, cut);
+}
+
+// The drop's equilibrium (sessile_shape.hpp), of the area (volume) of the body above the floor,
+// must fit between the other walls with r_c to spare: one that reaches a side wall or a box's
+// lid is not the reference's.
+void check_equilibrium_fits(Reader& r, const Scene& s) {
+  const int up = s.dimension - 1;
   const double theta = s.contact_angle * pi / 180.0;
-  const double radius = cap_radius(s.dimension, cap_size(s.dimension, s.radius, cut), theta);
-  const double half_width = (theta < 0.5 * pi ? std::sin(theta) : 1.0) * radius;
-  const double height = radius * (1.0 - std::cos(theta));
+  const SessileShape shape =
+      sessile_shape(s.dimension, size_above_floor(s), theta, capillary_length(s));
+  if (!shape.valid) {
+    r.fail_pair("walls.contact_angle", "body_force.gravity",
+                "no equilibrium of the drop's volume was found at this angle and gravity (the "
+                "puddle is too wide for the Young-Laplace shooting): shrink the drop");
+    return;
+  }
   for (int d = 0; d < up; ++d)
-    if (s.center[d] - half_width - s.support_radius < s.walls_min[d] ||
-        s.center[d] + half_width + s.support_radius > s.walls_max[d]) {
+    if (s.center[d] - shape.half_width - s.support_radius < s.walls_min[d] ||
+        s.center[d] + shape.half_width + s.support_radius > s.walls_max[d]) {
       r.fail_pair("walls.contact_angle", "walls.min",
-                  "the equilibrium cap (half width " + format_number(half_width) +
+                  "the drop's equilibrium (half width " + format_number(shape.half_width) +
                       " m) would reach a side wall: widen the walls");
       return;
     }
-  if (s.walls == "box" && s.walls_min[up] + height + s.support_radius > s.walls_max[up])
+  if (s.walls == "box" && s.walls_min[up] + shape.height + s.support_radius > s.walls_max[up])
     r.fail_pair("walls.contact_angle", "walls.max",
-                "the equilibrium cap (height " + format_number(height) +
+                "the drop's equilibrium (height " + format_number(shape.height) +
                     " m) would reach the box's lid: raise it");
+}
+
+// sessile_drop has no gravity; a puddle's is along the last axis, toward the floor.
+void check_floor_gravity(Reader& r, const Scene& s) {
+  const int up = s.dimension - 1;
+  bool sideways = false;
+  for (int d = 0; d < up; ++d)
+    sideways = sideways || s.gravity[static_cast<std::size_t>(d)] != 0.0;
+  const double down = s.gravity[static_cast<std::size_t>(up)];
+  if (s.reference == "sessile_drop" && (sideways || down != 0.0))
+    r.fail_pair("case.reference", "body_force.gravity",
+                "the sessile drop's cap is the shape without gravity: a drop under gravity is "
+                "case.reference = \"puddle\"");
+  else if (s.reference == "puddle" && (sideways || !(down < 0.0)))
+    r.fail_pair("case.reference", "body_force.gravity",
+                "the puddle spreads under gravity toward the floor: gravity along the last axis "
+                "alone, negative");
 }
 
 } // namespace
 
-void check_sessile_drop(Reader& r, const Scene& s) {
-  if (s.reference != "sessile_drop")
+void check_drop_on_floor(Reader& r, const Scene& s) {
+  if (s.reference != "sessile_drop" && s.reference != "puddle")
     return;
+  const std::string drop = s.reference == "puddle" ? "the puddle" : "the sessile drop";
   if (!s.has_walls()) {
-    r.fail_pair("case.reference", "walls.type", "the sessile drop sits on the floor of walls");
+    r.fail_pair("case.reference", "walls.type", drop + " sits on the floor of walls");
     return;
   }
   if (!s.surface_tension.active())
     r.fail_pair("case.reference", "surface_tension.method",
-                "the sessile drop's cap is shaped by surface tension");
-  else if (!s.surface_tension.needs_surface_set())
+                drop + "'s shape is set by surface tension");
+  else if (s.reference == "sessile_drop" && !s.surface_tension.needs_surface_set())
     r.fail_pair("case.reference", "surface_tension.detection",
                 "the sessile drop's cap is fitted to the surface particles, which a detection "
                 "flags");
-  if (s.shape != "disk" && s.shape != "sphere") {
-    r.fail_pair("case.reference", "geometry.shape",
-                "the sessile drop starts as a disk or sphere on the floor");
+  const int up = s.dimension - 1;
+  check_floor_gravity(r, s);
+  // a 2D puddle may also start as a slab on the floor, near its equilibrium height
+  if (s.reference == "puddle" && s.shape == "rectangle") {
+    if (std::fabs(s.center[up] - 0.5 * s.size[up] - s.walls_min[up]) > 1e-9 * s.dx)
+      r.fail_pair("case.reference", "geometry.center",
+                  "the puddle's rectangle must start on the floor: its lower face at walls.min");
+    else if (s.contact_angle > 0.0)
+      check_equilibrium_fits(r, s);
     return;
   }
-  const int up = s.dimension - 1;
+  if (s.shape != "disk" && s.shape != "sphere") {
+    r.fail_pair("case.reference", "geometry.shape",
+                drop + (s.reference == "puddle"
+                            ? " starts as a disk or sphere on the floor, or in 2D a rectangle on it"
+                            : " starts as a disk or sphere on the floor"));
+    return;
+  }
   for (int d = 0; d < up; ++d)
     if (s.center[d] - s.radius < s.walls_min[d] || s.center[d] + s.radius > s.walls_max[d]) {
       r.fail_pair("case.reference", "geometry.center",
-                  "the sessile drop is cut by the floor alone, not by a side wall");
+                  drop + " is cut by the floor alone, not by a side wall");
       break;
     }
   if (s.center[up] - s.radius >= s.walls_min[up])
     r.fail_pair("case.reference", "geometry.center",
-                "the sessile drop must start on the floor: its centre less than its radius above "
-                "walls.min");
-  for (double g : s.gravity)
-    if (g != 0.0) {
-      r.fail_pair("case.reference", "body_force.gravity",
-                  "the reference's cap is the shape without gravity (a puddle's is not measured)");
-      break;
-    }
+                drop + " must start on the floor: its centre less than its radius above walls.min");
   if (s.contact_angle > 0.0 && s.center[up] - s.radius < s.walls_min[up])
-    check_cap_fits(r, s);
+    check_equilibrium_fits(r, s);
 }
 
 } // namespace tensio

@@ -128,9 +128,12 @@ std::vector<KeySpec> make_keys() {
               "dispersion relation, the neck radius, pinch-off and the pieces), `sessile_drop` (a "
               "drop on "
               "the floor of walls: the contact angle, height and base of a circle or sphere "
-              "fitted to its surface, against the cap of its volume at walls.contact_angle)."),
+              "fitted to its surface, against the cap of its volume at walls.contact_angle), "
+              "`puddle` (the same drop under gravity toward the floor: its height and half width "
+              "against the Young-Laplace equilibrium of its volume, and the height against the "
+              "infinite puddle's 2 sqrt(sigma / (rho g)) sin(theta / 2))."),
           {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk", "dam_break",
-           "rayleigh_plateau", "sessile_drop"}),
+           "rayleigh_plateau", "sessile_drop", "puddle"}),
 
       with_choices(key("geometry.shape", T::string, "", "required",
                        "Initial liquid body: `disk` or `rectangle` in 2D, `sphere`, `box` or "

@@ -18,9 +18,10 @@ void read_motion_and_run(Reader& r, Scene& s);
 void read_surface_tension(Reader& r, Scene& s);
 // [walls], after the surface tension (read_fluid.cpp)
 void read_walls(Reader& r, Scene& s);
-// case.reference = "sessile_drop": a disk or sphere cut by the floor of walls, with surface
-// tension and without gravity.
-void check_sessile_drop(Reader& r, const Scene& s);
+// case.reference = "sessile_drop" or "puddle": a disk or sphere cut by the floor of walls, with
+// surface tension, without gravity (sessile_drop) or with it toward the floor (puddle), whose
+// equilibrium fits inside the walls.
+void check_drop_on_floor(Reader& r, const Scene& s);
 // [shifting], [neighbours], [viscosity] (read_run.cpp)
 void read_shifting(Reader& r, Scene& s);
 void read_neighbours(Reader& r, Scene& s);
