@@ -2,6 +2,7 @@
 
 #include "core/grid_size.hpp"
 #include "kernels/constants.hpp"
+#include "scene/initial_state.hpp"
 #include "scene/parse.hpp"
 
 #include <unistd.h>
@@ -54,15 +55,18 @@ double body_volume(const Scene& s) {
   return v;
 }
 
-// The liquid's particles: a rectangle's or box's exactly (the lattice points (k + 1/2) dx about
-// the centre with |k + 1/2| dx < size / 2, as scene/initial_state.cpp keeps them), a round
-// body's as its volume over dx^d.
+// The liquid's particles: a rectangle's or box's exactly (the lattice points (k + offset) dx
+// about the centre with |k + offset| dx < size / 2, as scene/initial_state.cpp keeps them), a
+// round body's as its volume over dx^d.
 double body_particles(const Scene& s) {
   if (s.shape != "rectangle" && s.shape != "box")
     return body_volume(s) / std::pow(s.dx, s.dimension);
   double count = 1.0;
-  for (int d = 0; d < s.dimension; ++d)
-    count *= 2.0 * std::max(0.0, std::ceil(0.5 * s.size[d] / s.dx - 1e-9 - 0.5));
+  for (int d = 0; d < s.dimension; ++d) {
+    const double half = 0.5 * s.size[d] / s.dx - 1e-9;
+    count *= lattice_offset(s, d) == 0.0 ? 2.0 * std::ceil(half) - 1.0
+                                         : 2.0 * std::max(0.0, std::ceil(half - 0.5));
+  }
   return count;
 }
 

@@ -106,20 +106,8 @@ Vec3 initial_velocity(const Scene& s, const Vec3& p) {
   return Vec3{};
 }
 
-// The half spacing by which the lattice is offset from the centre along d: 1/2, except where a
-// rectangle, box or cylinder is an odd whole number of dx across, whose cells are centred on
-// c + i dx (with c + (i + 1/2) dx its edge rows would fall on the boundary and be left out,
-// the body a row short and half a spacing off the lattice of walls at its corner).
-double lattice_offset(const Scene& s, int d) {
-  if (s.shape == "disk" || s.shape == "sphere")
-    return 0.5;
-  const double cells = 2.0 * s.half_extent(d) / s.dx;
-  const long whole = std::lround(cells);
-  return std::fabs(cells - static_cast<double>(whole)) < 1e-6 && whole % 2 == 1 ? 0.0 : 0.5;
-}
-
 // The cell-centred lattice: f(p, volume) for every point p = c + (i + offset_d) dx inside the
-// shape.
+// shape (lattice_offset, initial_state.hpp).
 template <class F>
 void for_each_cartesian_point(const Scene& s, F&& f) {
   long half_count[3] = {0, 0, 0};
@@ -197,6 +185,14 @@ double speed(const Vec3& u, int dimension) {
 }
 
 } // namespace
+
+double lattice_offset(const Scene& s, int d) {
+  if (s.shape == "disk" || s.shape == "sphere")
+    return 0.5;
+  const double cells = 2.0 * s.half_extent(d) / s.dx;
+  const long whole = std::lround(cells);
+  return std::fabs(cells - static_cast<double>(whole)) < 1e-6 && whole % 2 == 1 ? 0.0 : 0.5;
+}
 
 InitialState make_initial_state(const Scene& s) {
   InitialState state;

@@ -23,6 +23,12 @@ struct InitialState {
 
 InitialState make_initial_state(const Scene& scene);
 
+// The Cartesian lattice's points along d are c + (i + offset) dx: offset 1/2, except where a
+// rectangle, box or cylinder is an odd whole number of dx across, whose cells are centred on
+// c + i dx (with c + (i + 1/2) dx its edge rows would fall on the boundary and be left out, the
+// body a row short and half a spacing off the lattice of walls at its corner).
+double lattice_offset(const Scene& scene, int d);
+
 // The liquid's particle count and largest initial speed, from the same lattice, without storing
 // it (for `check`, which allocates no lattice; run it only on a scene within its budget).
 struct LatticeCount {

@@ -129,7 +129,8 @@ std::vector<KeySpec> make_keys() {
               "drop on "
               "the floor of walls: the contact angle, height and base of a circle or sphere "
               "fitted to its surface, against the cap of its volume at walls.contact_angle), "
-              "`puddle` (the same drop under gravity toward the floor: its height and half width "
+              "`puddle` (a drop, or in 2D a slab, on the floor under gravity toward it: its height "
+              "and half width "
               "against the Young-Laplace equilibrium of its volume, and the height against the "
               "infinite puddle's 2 sqrt(sigma / (rho g)) sin(theta / 2))."),
           {"none", "free_fall", "rest", "laplace", "oscillating_drop", "static_disk", "dam_break",
