@@ -10,10 +10,8 @@ the table to WORK/puddle.csv, the report to OUT/PUDDLE.md and the figure to OUT/
 Usage: /usr/bin/python3 tools/puddle.py TENSIO [--work bench/results/puddle] [--out cases]
                                                [--threads 2] [--report-only]"""
 import argparse
-import csv
 import math
 import os
-import subprocess
 import sys
 
 import matplotlib
@@ -26,6 +24,7 @@ from scipy.optimize import brentq  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import study_runs  # noqa: E402
 import tensio_output  # noqa: E402
 
 CASE = "cases/puddle.toml"
@@ -84,18 +83,9 @@ def run_dir(work, name):
 def run(tensio, work, threads, spec):
     name, angle, n, t_end = spec
     out = run_dir(work, name)
-    if os.path.exists(os.path.join(out, "summary.json")):
-        return
     dx = SLAB_HEIGHT / n
     sets = [f"walls.contact_angle={angle}", f"geometry.dx={dx!r}", f"run.t_end={t_end}"] + walls(dx)
-    command = [tensio, "run", CASE, "--out", out, "--threads", str(threads), "--quiet",
-               "--overwrite"]
-    for s in sets:
-        command += ["--set", s]
-    print("puddle: " + name, flush=True)
-    result = subprocess.run(command, stderr=subprocess.PIPE, text=True)
-    if result.returncode not in (0, 3):  # 3: stopped as unstable, with its summary
-        raise RuntimeError(f"{name}: tensio exited {result.returncode}:\n{result.stderr}")
+    study_runs.run_scene(tensio, CASE, out, threads, sets, "puddle: " + name)
 
 
 def row_of(work, spec):
@@ -117,22 +107,11 @@ def row_of(work, spec):
 
 
 def write_csv(rows, path):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS)
-        w.writeheader()
-        for row in rows:
-            w.writerow({k: row[k] for k in COLUMNS})
+    study_runs.write_rows(rows, COLUMNS, path)
 
 
 def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    for row in rows:
-        for k in COLUMNS:
-            if k not in ("run", "status", "stop"):
-                row[k] = float(row[k])
-    return rows
+    return study_runs.read_rows(path, COLUMNS)
 
 
 def profile(angle, area=AREA):

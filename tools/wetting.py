@@ -9,10 +9,8 @@ the table to WORK/wetting.csv, the report to OUT/WETTING.md and the figure to OU
 Usage: /usr/bin/python3 tools/wetting.py TENSIO [--work bench/results/wetting] [--out cases]
                                                 [--threads 2] [--report-only]"""
 import argparse
-import csv
 import math
 import os
-import subprocess
 import sys
 
 import matplotlib
@@ -23,6 +21,7 @@ import numpy as np  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+import study_runs  # noqa: E402
 import tensio_output  # noqa: E402
 
 CASE_2D = "cases/sessile_drop.toml"
@@ -81,17 +80,8 @@ def run_dir(work, name):
 def run(tensio, work, threads, spec):
     name, scene, dim, angle, dx, mu, _, extra = spec
     out = run_dir(work, name)
-    if os.path.exists(os.path.join(out, "summary.json")):
-        return
     sets = [f"walls.contact_angle={angle}", f"geometry.dx={dx!r}", f"fluid.mu={mu}"] + extra
-    command = [tensio, "run", scene, "--out", out, "--threads", str(threads), "--quiet",
-               "--overwrite"]
-    for s in sets:
-        command += ["--set", s]
-    print("wetting: " + name, flush=True)
-    result = subprocess.run(command, stderr=subprocess.PIPE, text=True)
-    if result.returncode not in (0, 3):  # 3: stopped as unstable, with its summary
-        raise RuntimeError(f"{name}: tensio exited {result.returncode}:\n{result.stderr}")
+    study_runs.run_scene(tensio, scene, out, threads, sets, "wetting: " + name)
 
 
 def row_of(work, spec):
@@ -113,22 +103,11 @@ def row_of(work, spec):
 
 
 def write_csv(rows, path):
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS)
-        w.writeheader()
-        for row in rows:
-            w.writerow({k: row[k] for k in COLUMNS})
+    study_runs.write_rows(rows, COLUMNS, path)
 
 
 def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.DictReader(f))
-    for row in rows:
-        for k in COLUMNS:
-            if k not in ("run", "what", "status", "stop"):
-                row[k] = float(row[k])
-    return rows
+    return study_runs.read_rows(path, COLUMNS)
 
 
 def cap(angle, area):
