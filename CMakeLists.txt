@@ -11,7 +11,6 @@ endif()
 set(TENSIO_BACKEND "OPENMP" CACHE STRING "Kokkos backend this build requires: SERIAL, OPENMP, CUDA or HIP")
 option(TENSIO_WERROR "Treat compiler warnings as errors" OFF)
 option(TENSIO_BUILD_TESTS "Build the tests" ON)
-option(TENSIO_BUILD_BENCHMARKS "Build the benchmarks" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TensioKokkos)

@@ -2,8 +2,10 @@
 # builds and runs every test. Both do their own set-up (cmake/bootstrap.sh: Debian packages and
 # a Kokkos 3.4.01 built into ~/.cache/tensio, or the user's Kokkos_ROOT) and are idempotent.
 # `make sanitize` builds and runs the tests (not the validation runs) and the scene fuzzer with
-# AddressSanitizer and UndefinedBehaviorSanitizer. `make cuda` and `make hip` build every target
-# for a GPU backend.
+# AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 -g1 (half the compile time of -O2 -g;
+# the stack traces keep their lines); of the shear-wave decay's three kernels it runs the cubic
+# spline's (the other two are the same code on another kernel, a minute each there).
+# `make cuda` and `make hip` build every target for a GPU backend.
 SHELL := /bin/bash
 PRESET ?= openmp
 JOBS ?= $(shell nproc)

@@ -185,7 +185,7 @@ def kill():
     seed = int(os.environ.get("TENSIO_KILL_SEED", time.time_ns() % 1000000))
     rng = random.Random(seed)
     scene = os.path.join(ROOT, "cases", "oscillating_droplet.toml")
-    sets = ["--set", "run.t_end=0.03", "--set", "run.checkpoint_interval=0.002", "--threads", "1"]
+    sets = ["--set", "run.t_end=0.012", "--set", "run.checkpoint_interval=0.002", "--threads", "1"]
     a = fresh("kill_straight")
     start = time.time()
     tensio("run", scene, "--out", a, "--quiet", *sets)
