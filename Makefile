@@ -5,7 +5,8 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 -g1 (half the compile time of -O2 -g;
 # the stack traces keep their lines); of the shear-wave decay's three kernels it runs the cubic
 # spline's (the other two are the same code on another kernel, a minute each there).
-# `make cuda` and `make hip` build every target for a GPU backend.
+# `make cuda` and `make hip` build every target for a GPU backend; GPU_TESTS=OFF leaves out the
+# tests (CI: the library and the tensio program are the code a GPU runs).
 SHELL := /bin/bash
 PRESET ?= openmp
 JOBS ?= $(shell nproc)
@@ -21,6 +22,7 @@ endif
 
 .PHONY: build test run sanitize cuda hip clean
 FUZZ_SECONDS ?= 120
+GPU_TESTS ?= ON
 FUZZ_SEED ?= 1
 
 build:
@@ -49,13 +51,13 @@ sanitize:
 
 cuda:
 	@prefix="$$(cmake/bootstrap.sh cuda)" && \
-	  cmake --preset cuda -DCMAKE_PREFIX_PATH="$$prefix" \
+	  cmake --preset cuda -DCMAKE_PREFIX_PATH="$$prefix" -DTENSIO_BUILD_TESTS=$(GPU_TESTS) \
 	    -DCMAKE_CXX_COMPILER="$${prefix%%;*}/bin/nvcc_wrapper" >/dev/null && \
 	  cmake --build --preset cuda -j $(JOBS)
 
 hip:
 	@prefix="$$(cmake/bootstrap.sh hip)" && \
-	  cmake --preset hip -DCMAKE_PREFIX_PATH="$$prefix" >/dev/null && \
+	  cmake --preset hip -DCMAKE_PREFIX_PATH="$$prefix" -DTENSIO_BUILD_TESTS=$(GPU_TESTS) >/dev/null && \
 	  cmake --build --preset hip -j $(JOBS)
 
 clean:

@@ -34,8 +34,10 @@ set(_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 # The test presets run two tests at a time with OMP_WAIT_POLICY=passive: each test's OpenMP
 # threads sleep at a barrier instead of spinning while a thread of the other test holds the core
 # (measured on 2 cores, the tests without the validation runs: 214 s spinning, 52 s passive; a
-# sanitized test 40 s against 2 s). A test that runs alone (RUN_SERIAL) spins, as a run does.
-set(_alone "OMP_PROC_BIND=false;OMP_WAIT_POLICY=active")
+# sanitized test 40 s against 2 s). A test that runs alone (RUN_SERIAL) takes OpenMP's default,
+# as a run does: spin a while, then sleep (passive measured 25 % slower on the oscillating drop,
+# 2 threads; active, which never sleeps, 115 s against 16 s while a build shared the cores).
+set(_alone "OMP_WAIT_POLICY=unset:")
 set(_out ${CMAKE_CURRENT_BINARY_DIR}/out)
 
 # Bad input: the message names the file, line and key; exit status 2; nothing written.
@@ -186,7 +188,8 @@ function(tensio_validation name scene)
       ${_out}/validation_${name} ${V_CHECK})
   # serial: each run uses every core, and two at once would only slow both down
   set_tests_properties(validation.${name}.run PROPERTIES FIXTURES_SETUP validation_${name}
-    ENVIRONMENT "${_alone}" LABELS validation RUN_SERIAL TRUE)
+    ENVIRONMENT "OMP_PROC_BIND=false" ENVIRONMENT_MODIFICATION "${_alone}" LABELS validation
+    RUN_SERIAL TRUE)
   set_tests_properties(validation.${name}.check PROPERTIES FIXTURES_REQUIRED validation_${name}
     LABELS validation)
 endfunction()
@@ -289,7 +292,8 @@ add_test(NAME validation.convergence.two_coarsest_levels
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(validation.convergence.clean PROPERTIES FIXTURES_SETUP convergence_clean)
 set_tests_properties(validation.convergence.two_coarsest_levels PROPERTIES
-  FIXTURES_REQUIRED convergence_clean ENVIRONMENT "${_alone}" LABELS validation
+  FIXTURES_REQUIRED convergence_clean ENVIRONMENT "OMP_PROC_BIND=false"
+  ENVIRONMENT_MODIFICATION "${_alone}" LABELS validation
   RUN_SERIAL TRUE)
 
 # The scene reader under a seeded mutation fuzzer (tests/fuzz): the kept corpus, then mutations of
