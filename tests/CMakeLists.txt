@@ -266,14 +266,15 @@ tensio_validation(sessile_drop_90 sessile_drop.toml SET walls.contact_angle=90
 tensio_validation(oscillating_water_shifting stiff/oscillating_water.toml
   CHECK "status == completed" "particles == 912" "metrics.period_error < 0.03"
         "metrics.periods_observed >= 4.5" "metrics.amplitude_decay < 1")
-# the square drop at water viscosity to 0.4 s (22 capillary times) with Wendland C2 at r_c = 4 dx
-# and the kernel delta (with Spiky3 at 3 dx it throws particles out from 6 ms and stops at 18 ms):
-# no particle ends farther than 1.2 R from the centre of mass (measured 1.03; the thrown particles
-# had reached 1.4 R by 18 ms), Laplace error measured 13.4 % (the static drop with this model:
-# 1.6 %; the bound leaves room for the rough surface this drop keeps, cases/stiff/README.md)
-tensio_validation(square_water_wendland stiff/square_water.toml
+# the square drop at water viscosity to 0.2 s (11 capillary times; the case runs 0.4 s) with
+# Wendland C2 at r_c = 4 dx and the kernel delta (with Spiky3 at 3 dx it throws particles out from
+# 6 ms and stops at 18 ms): no particle ends farther than 1.2 R from the centre of mass (measured
+# 1.026; the thrown particles had reached 1.4 R by 18 ms), Laplace error measured 5.7 % (to 0.4 s:
+# 13.4 %, the rough surface this drop keeps grows, cases/stiff/README.md; the static drop with this
+# model: 1.6 %)
+tensio_validation(square_water_wendland stiff/square_water.toml SET run.t_end=0.2
   CHECK "status == completed" "particles == 2500" "metrics.reach_end < 1.2"
-        "metrics.laplace_pressure_error < 0.2")
+        "metrics.laplace_pressure_error < 0.1")
 # implicit viscosity: the glycerol-like square drop (mu = 1 Pa s) at 25 times the explicit
 # viscous step; measured Laplace error 1.6 % (the explicit run's: 1.4 %), circularity 0.005,
 # 12 834 steps (the explicit run takes 325 080), 26 CG iterations per component on average
