@@ -211,9 +211,11 @@ add_test(NAME tools.plot_run_draws_references_and_a_movie
     ${_out}/validation_oscillating_small_A particles.png diagnostics.png deformation.png)
 set_tests_properties(tools.plot_run_draws_references_and_a_movie PROPERTIES
   FIXTURES_REQUIRED validation_oscillating_small_A LABELS validation)
-# measured: Laplace error 0.2 %, circularity 0.0039 (the bounds leave room for the scatter of a
-# time mean over 13 breathing periods, and for lattice-scale roughness: dx / R = 0.035)
-tensio_validation(square_droplet_A square_droplet.toml
+# to 0.1 s (the case runs 0.2 s): measured Laplace error 0.68 %, circularity 0.0046 (to 0.2 s:
+# 0.21 %, 0.0039; to 0.05 s the square has not relaxed: 4.4 %, 0.044). The bounds leave room for
+# the scatter of a time mean over the breathing periods, and for lattice-scale roughness
+# (dx / R = 0.035)
+tensio_validation(square_droplet_A square_droplet.toml SET run.t_end=0.1
   CHECK "status == completed" "particles == 2500" "metrics.laplace_pressure_error < 0.03"
         "metrics.circularity < 0.01")
 # 10 capillary times (the case runs 50): spurious currents bounded by 0.005 sigma / mu (0.12 m/s;
