@@ -22,8 +22,8 @@ endif
 
 .PHONY: build test run sanitize cuda hip clean
 FUZZ_SECONDS ?= 120
-GPU_TESTS ?= ON
 FUZZ_SEED ?= 1
+GPU_TESTS ?= ON
 
 build:
 	@prefix="$$(cmake/bootstrap.sh $(call BACKEND,$(PRESET)))" && \
