@@ -15,6 +15,7 @@ option(TENSIO_BUILD_TESTS "Build the tests" ON)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TensioKokkos)
 include(TensioWarnings)
+include(TensioKernels)
 
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(nlohmann_json 3.10 REQUIRED)

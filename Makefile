@@ -6,7 +6,9 @@
 # the stack traces keep their lines); of the shear-wave decay's three kernels it runs the cubic
 # spline's (the other two are the same code on another kernel, a minute each there).
 # `make cuda` and `make hip` build every target for a GPU backend; GPU_TESTS=OFF leaves out the
-# tests (CI: the library and the tensio program are the code a GPU runs).
+# tests (CI: the library and the tensio program are the code a GPU runs), and with it
+# KERNELS="wendland_c2;spiky3" instantiates the solver for those kernels only
+# (cmake/TensioKernels.cmake: each instance is minutes of nvcc or hipcc).
 SHELL := /bin/bash
 PRESET ?= openmp
 JOBS ?= $(shell nproc)
@@ -24,6 +26,8 @@ endif
 FUZZ_SECONDS ?= 120
 FUZZ_SEED ?= 1
 GPU_TESTS ?= ON
+KERNELS ?=
+GPU_KERNELS = $(if $(KERNELS),-DTENSIO_KERNELS="$(KERNELS)",-UTENSIO_KERNELS)
 
 build:
 	@prefix="$$(cmake/bootstrap.sh $(call BACKEND,$(PRESET)))" && \
@@ -52,12 +56,13 @@ sanitize:
 cuda:
 	@prefix="$$(cmake/bootstrap.sh cuda)" && \
 	  cmake --preset cuda -DCMAKE_PREFIX_PATH="$$prefix" -DTENSIO_BUILD_TESTS=$(GPU_TESTS) \
-	    -DCMAKE_CXX_COMPILER="$${prefix%%;*}/bin/nvcc_wrapper" >/dev/null && \
+	    $(GPU_KERNELS) -DCMAKE_CXX_COMPILER="$${prefix%%;*}/bin/nvcc_wrapper" >/dev/null && \
 	  cmake --build --preset cuda -j $(JOBS)
 
 hip:
 	@prefix="$$(cmake/bootstrap.sh hip)" && \
-	  cmake --preset hip -DCMAKE_PREFIX_PATH="$$prefix" -DTENSIO_BUILD_TESTS=$(GPU_TESTS) >/dev/null && \
+	  cmake --preset hip -DCMAKE_PREFIX_PATH="$$prefix" -DTENSIO_BUILD_TESTS=$(GPU_TESTS) \
+	    $(GPU_KERNELS) >/dev/null && \
 	  cmake --build --preset hip -j $(JOBS)
 
 clean:

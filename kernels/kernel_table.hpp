@@ -2,7 +2,8 @@
 // The smoothing kernels a scene may name (kernel.name), with the support r_c / h of each: the one
 // list that the kernels' shapes (smoothing_kernels.hpp), the scene schema and reader, and the
 // dispatch to an instance (src/app/instance.hpp) read. Plain constants, no Kokkos: the scene
-// library includes it too. src/CMakeLists.txt instantiates the solver for the same four shapes.
+// library includes it too. src/CMakeLists.txt instantiates the solver for those of them that
+// TENSIO_KERNELS names (cmake/TensioKernels.cmake, every one by default).
 namespace tensio::smoothing {
 
 struct KernelEntry {

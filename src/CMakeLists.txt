@@ -13,8 +13,10 @@ add_library(tensio_scene STATIC
   core/plan.cpp
   core/budget.cpp
   app/prepare.cpp)
-# kernels/*_table.hpp (plain constants, no Kokkos) are the scene library's only includes from kernels/
-target_include_directories(tensio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR})
+# kernels/*_table.hpp and the generated kernels/built_kernels.hpp (plain constants, no Kokkos) are
+# the scene library's only includes from kernels/
+target_include_directories(tensio_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}
+                                               ${TENSIO_GENERATED_DIR})
 target_link_libraries(tensio_scene PUBLIC tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 tensio_warnings(tensio_scene)
 if(TENSIO_BACKEND STREQUAL "CUDA")
@@ -32,10 +34,11 @@ if(TENSIO_BACKEND STREQUAL "CUDA")
   target_compile_options(tensio_fits PRIVATE --host-only)
 endif()
 
-# One file per (dimension, kernel) instance, so that they compile in parallel.
+# One file per (dimension, kernel) instance, so that they compile in parallel; the kernels are
+# TENSIO_KERNELS' (cmake/TensioKernels.cmake).
 set(_instances)
 foreach(TENSIO_DIM 2 3)
-  foreach(TENSIO_SHAPE CubicSpline WendlandC2 QuinticSpline Spiky3)
+  foreach(TENSIO_SHAPE IN LISTS TENSIO_KERNEL_SHAPES)
     set(_file ${CMAKE_CURRENT_BINARY_DIR}/instances/run_case_${TENSIO_DIM}d_${TENSIO_SHAPE}.cpp)
     configure_file(app/instantiate.cpp.in ${_file} @ONLY)
     list(APPEND _instances ${_file})

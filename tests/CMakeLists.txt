@@ -6,6 +6,7 @@ add_executable(tensio_unit_tests
   unit/test_delta_normalisation.cpp
   unit/test_fits.cpp
   unit/test_implicit_viscosity.cpp
+  unit/test_instance.cpp
   unit/test_integration.cpp
   unit/test_interface.cpp
   unit/test_launch_counter.cpp

@@ -1,5 +1,6 @@
 #include "app/summary.hpp"
 
+#include "kernels/built_kernels.hpp"
 #include "kernels/compat.hpp"
 
 #include <filesystem>
@@ -24,6 +25,7 @@ nlohmann::json execution_json() {
   const int v = KOKKOS_VERSION;
   return {{"backend", Kokkos::DefaultExecutionSpace::name()},
           {"threads", compat::concurrency()},
+          {"kernels", smoothing::built_kernel_list},
           {"kokkos_version", std::to_string(v / 10000) + "." + std::to_string(v / 100 % 100) + "." +
                                  std::to_string(v % 100)}};
 }

@@ -2,6 +2,7 @@
 // walls on the lattice.
 #include "scene/sections.hpp"
 
+#include "kernels/built_kernels.hpp"
 #include "kernels/constants.hpp"
 #include "kernels/kernel_table.hpp"
 #include "scene/sessile_shape.hpp"
@@ -98,6 +99,10 @@ void read_fluid_and_kernel(Reader& r, Scene& s) {
 
   s.kernel = r.string("kernel.name");
   const double support = kernel_support(s.kernel);
+  if (!smoothing::is_built(s.kernel))
+    r.fail("kernel.name", s.kernel + " is not built into this tensio, which has " +
+                              smoothing::built_kernel_list +
+                              " (configure with -DTENSIO_KERNELS to build it)");
   if (r.has("kernel.support_over_dx") && r.has("kernel.h_over_dx"))
     r.fail_pair("kernel.support_over_dx", "kernel.h_over_dx", "give one of the two, not both");
   if (r.has("kernel.h_over_dx") && !r.has("kernel.support_over_dx")) {
