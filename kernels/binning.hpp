@@ -58,40 +58,35 @@ void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& 
 }
 
 // The neighbour list (neighbor_list.hpp) of n query points among the particles binned on grid
-// (positions x): offsets by a scan of the counts, then the neighbours of each query in the cells'
-// order. With Pairs::same_set the queries are those particles themselves. Returns the number of
-// entries, so that the caller can grow list.index and call again when it is too small (then
-// nothing is written to it).
+// (positions x), in one search: each query's neighbours in the cells' order, as many as its row
+// holds, and their number. With Pairs::same_set the queries are those particles themselves.
+// Returns the longest row's count, so that the caller can widen list.index and call again when
+// a row was cut short.
 template <Pairs P, int Dim>
 int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                    const VectorField<Dim>& queries, const NeighborList& list, int n) {
-  const IndexField offsets = list.offsets;
-  const IndexField index = list.index;
-  Kokkos::parallel_for(
-      "tensio::binning::count_neighbours", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        int count = 0;
-        for_each_cell_neighbor<P>(grid, x, i, load<Dim>(queries, i), [&](const int) { ++count; });
-        offsets(i) = count;
-      });
-  int entries = 0;
-  Kokkos::parallel_scan(
-      "tensio::binning::list_offsets", Kokkos::RangePolicy<ExecSpace>(0, n + 1),
-      KOKKOS_LAMBDA(const int i, int& offset, const bool final) {
-        const int count = i < n ? offsets(i) : 0;
-        if (final)
-          offsets(i) = offset;
-        offset += count;
+  const IndexField count = list.count;
+  const NeighborIndex index = list.index;
+  const int capacity = static_cast<int>(index.extent(1));
+  int longest = 0;
+  Kokkos::parallel_reduce(
+      "tensio::binning::neighbour_list", each_particle(n),
+      KOKKOS_LAMBDA(const int i, int& most) {
+        // Every candidate is written to the row's next slot, which only a neighbour keeps: no
+        // branch on the distance test, which a predictor learns on a lattice at rest but not
+        // once the particles move (bench/results/cpu/neighbour_list.md).
+        int k = 0;
+        for_each_cell_candidate<P>(grid, x, i, load<Dim>(queries, i),
+                                   [&](const int j, const bool inside) {
+                                     if (k < capacity)
+                                       index(i, k) = j;
+                                     k += inside;
+                                   });
+        count(i) = k;
+        most = k > most ? k : most;
       },
-      entries);
-  if (entries > static_cast<int>(index.extent(0)))
-    return entries;
-  Kokkos::parallel_for(
-      "tensio::binning::fill_list", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        int k = offsets(i);
-        for_each_cell_neighbor<P>(grid, x, i, load<Dim>(queries, i),
-                                  [&](const int j) { index(k++) = j; });
-      });
-  return entries;
+      Kokkos::Max<int>(longest));
+  return longest;
 }
 
 // dst(k) = src(perm(k)) for a field of any rank up to 2.

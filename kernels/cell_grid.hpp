@@ -37,13 +37,13 @@ struct CellGrid {
 // itself) or for points of another set (wall particles looking for liquid, or the reverse).
 enum class Pairs { same_set, other_set };
 
-// Calls f(j) for every particle j of the grid within the cells adjacent to xi with
-// |xi - r_j| < r_c + skin, in a fixed order (cell by cell, then by sorted index); with
-// Pairs::same_set, xi is the grid's particle i, which is left out. The neighbour lists are built
-// from it (the loops that read them compute the distances they need).
+// Calls f(j, inside) for every particle j of the grid in the cells adjacent to xi, in a fixed
+// order (cell by cell, then by sorted index), with inside = |xi - r_j| < r_c + skin (and, with
+// Pairs::same_set, where xi is the grid's particle i, j != i). Branch-free for the caller: about
+// two in three candidates are outside, in no order a branch predictor can learn.
 template <Pairs P, int Dim, class X, class F>
-KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, const X& x, int i,
-                                                   const Vec<Dim>& xi, F&& f) {
+KOKKOS_INLINE_FUNCTION void for_each_cell_candidate(const CellGrid<Dim>& grid, const X& x, int i,
+                                                    const Vec<Dim>& xi, F&& f) {
   int c[Dim];
   for (int d = 0; d < Dim; ++d)
     c[d] = grid.coordinate(xi[d], d);
@@ -69,15 +69,12 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_neighbor(const CellGrid<Dim>& grid, co
     const int begin = grid.cell_start(base + x_lo);
     const int end = grid.cell_start(base + x_hi + 1);
     for (int j = begin; j < end; ++j) {
-      if (P == Pairs::same_set && j == i)
-        continue;
       double r2 = 0.0;
       for (int d = 0; d < Dim; ++d) {
         const double r = xi[d] - x(j, d);
         r2 += r * r;
       }
-      if (r2 < reach_squared)
-        f(j);
+      f(j, r2 < reach_squared && (P == Pairs::other_set || j != i));
     }
   }
 }

@@ -110,12 +110,16 @@ public:
     if (static_cast<int>(row_map_.extent(0)) != n + 1)
       row_map_ = allocate<IndexField>("tensio::implicit_viscosity::row_map", n + 1);
     const auto row_map = row_map_;
-    const auto offsets = neighbors.offsets;
-    Kokkos::parallel_for(
-        "tensio::implicit_viscosity::row_map", each_particle(n + 1),
-        KOKKOS_LAMBDA(const int i) { row_map(i) = offsets(i) + i; });
+    const auto count = neighbors.count;
     int nnz = 0;
-    Kokkos::deep_copy(nnz, Kokkos::subview(row_map_, n));
+    Kokkos::parallel_scan(
+        "tensio::implicit_viscosity::row_map", Kokkos::RangePolicy<ExecSpace>(0, n + 1),
+        KOKKOS_LAMBDA(const int i, int& offset, const bool final) {
+          if (final)
+            row_map(i) = offset;
+          offset += i < n ? count(i) + 1 : 0;
+        },
+        nnz);
     if (static_cast<int>(entries_.extent(0)) < nnz) {
       // room for a quarter more, so that the storage is not grown at every step
       entries_ = allocate<IndexField>("tensio::implicit_viscosity::entries", nnz + nnz / 4 + 1);

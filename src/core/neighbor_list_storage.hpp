@@ -1,7 +1,7 @@
 #pragma once
-// A neighbour list's Views, rebuilt at each binning (kernels/binning.hpp): the offsets follow the
-// number of particles, and the index grows to a quarter more than the entries when they outgrow
-// it, so that it is not reallocated at every step.
+// A neighbour list's Views, rebuilt at each binning (kernels/binning.hpp): the counts follow the
+// number of particles, and the rows' capacity grows to an eighth more than the longest row when
+// one outgrows it, so that the index is not reallocated at every step.
 #include "kernels/binning.hpp"
 
 #include <limits>
@@ -12,7 +12,7 @@ namespace tensio {
 template <int Dim>
 class NeighborListStorage {
 public:
-  // name: the Views' labels are tensio::binning::<name>_offsets and _index
+  // name: the Views' labels are tensio::binning::<name>_count and _index
   explicit NeighborListStorage(std::string name) : name_(std::move(name)) {}
 
   // The neighbours among the particles binned on grid (positions x) of n query points: those
@@ -20,16 +20,21 @@ public:
   template <Pairs P>
   const NeighborList& build(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                             const VectorField<Dim>& queries, int n) {
-    if (static_cast<int>(list_.offsets.extent(0)) != n + 1)
-      list_.offsets = allocate<IndexField>(label("_offsets").c_str(), n + 1);
+    if (static_cast<int>(list_.count.extent(0)) != n)
+      list_.count = allocate<IndexField>(label("_count").c_str(), n);
+    const int capacity = static_cast<int>(list_.index.extent(1));
+    if (static_cast<int>(list_.index.extent(0)) != n)
+      list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")),
+                                  n, capacity);
     // without a skin every entry was within r_c when the list was built: the loops take them
     // all, as they did before there was a skin
     list_.cutoff_squared = grid.reach_squared > grid.cutoff_squared
                                ? grid.cutoff_squared
                                : std::numeric_limits<double>::infinity();
-    const int entries = binning::neighbour_list<P>(grid, x, queries, list_, n);
-    if (entries > static_cast<int>(list_.index.extent(0))) {
-      list_.index = allocate<IndexField>(label("_index").c_str(), entries + entries / 4 + 1);
+    const int longest = binning::neighbour_list<P>(grid, x, queries, list_, n);
+    if (longest > capacity) {
+      list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")),
+                                  n, longest + longest / 8 + 1);
       binning::neighbour_list<P>(grid, x, queries, list_, n);
     }
     return list_;

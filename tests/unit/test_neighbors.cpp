@@ -150,7 +150,8 @@ TEST(NeighborSearch, PairsExactlyAtTheCutoff3D) {
 }
 
 // The list between two sets (queries against points binned on a grid, as the walls' lists)
-// equals brute force, in the same order.
+// equals brute force, in the same order; rebuilt with twice the cutoff, its rows outgrow their
+// capacity, which widens, and the list again equals brute force.
 template <int Dim>
 void expect_brute_force_between(unsigned seed, double cutoff) {
   const int points = 900, queries = 700;
@@ -161,38 +162,50 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
   }
   auto x = allocate<VectorField<Dim>>("points", points);
   from_host(HostField{"points", Dim, false, random_layout<Dim>(points, 0.0, 1.0, seed), {}}, x);
-  NeighborGrid<Dim> grid(lo, hi, cutoff);
-  grid.bin(x, points); // x is now sorted by cell
   const std::vector<double> q = random_layout<Dim>(queries, 0.0, 1.0, seed + 1);
   auto xq = allocate<VectorField<Dim>>("queries", queries);
   from_host(HostField{"queries", Dim, false, q, {}}, xq);
   NeighborListStorage<Dim> storage("between");
-  const NeighborList list = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
-  const auto offsets = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.offsets);
-  const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
-  const std::vector<double> sorted = to_host("points", x).real;
-  long pairs = 0;
-  for (int i = 0; i < queries; ++i) {
-    std::vector<int> expected;
-    for (int j = 0; j < points; ++j) {
-      double r2 = 0.0;
-      for (int d = 0; d < Dim; ++d) {
-        const double r = q[i * Dim + d] - sorted[j * Dim + d];
-        r2 += r * r;
+  // the rows' capacity after a build with `radius` that equals brute force
+  const auto expect_list = [&](double radius) {
+    NeighborGrid<Dim> grid(lo, hi, radius);
+    grid.bin(x, points); // x is now sorted by cell
+    const NeighborList list = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
+    const auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
+    const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
+    const std::vector<double> sorted = to_host("points", x).real;
+    long pairs = 0;
+    int longest = 0;
+    for (int i = 0; i < queries; ++i) {
+      std::vector<int> expected;
+      for (int j = 0; j < points; ++j) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double r = q[i * Dim + d] - sorted[j * Dim + d];
+          r2 += r * r;
+        }
+        if (r2 < radius * radius)
+          expected.push_back(j);
       }
-      if (r2 < cutoff * cutoff)
-        expected.push_back(j);
+      // the rows of cells are visited in ascending order of their first cell, and the points
+      // are sorted by cell: the list ascends in the sorted index, as brute force does
+      std::vector<int> found;
+      for (int k = 0; k < count(i); ++k)
+        found.push_back(index(i, k));
+      EXPECT_EQ(found, expected) << "query " << i;
+      pairs += static_cast<long>(found.size());
+      longest = std::max(longest, count(i));
     }
-    // the rows of cells are visited in ascending order of their first cell, and the points are
-    // sorted by cell: the list ascends in the sorted index, as brute force does
-    const std::vector<int> found(index.data() + offsets(i), index.data() + offsets(i + 1));
-    ASSERT_EQ(found, expected) << "query " << i;
-    pairs += static_cast<long>(found.size());
-  }
-  EXPECT_GT(pairs, 0);
-  // a second build over the same points reuses the storage and gives the same list
-  const NeighborList again = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
-  EXPECT_EQ(again.index.data(), list.index.data());
+    EXPECT_GT(pairs, 0);
+    EXPECT_GE(static_cast<int>(list.index.extent(1)), longest);
+    // a second build over the same points reuses the storage and gives the same list
+    const NeighborList again =
+        storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
+    EXPECT_EQ(again.index.data(), list.index.data());
+    return static_cast<int>(list.index.extent(1));
+  };
+  const int capacity = expect_list(cutoff);
+  EXPECT_GT(expect_list(2.0 * cutoff), capacity);
 }
 
 TEST(NeighborSearch, BetweenTwoSets2D) {
@@ -238,15 +251,15 @@ void expect_skin_keeps_every_pair(unsigned seed, double cutoff, double skin) {
     return pairs;
   };
   // the list's rows, by id: the pairs within the reach at the binned positions
-  const auto offsets =
-      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.neighbors().offsets);
+  const auto count =
+      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.neighbors().count);
   const auto index =
       Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.neighbors().index);
   const auto ids = to_host("id", p.id).integer;
   std::vector<std::set<int>> listed(n);
   for (int k = 0; k < n; ++k)
-    for (int e = offsets(k); e < offsets(k + 1); ++e)
-      listed[ids[k]].insert(ids[index(e)]);
+    for (int e = 0; e < count(k); ++e)
+      listed[ids[k]].insert(ids[index(k, e)]);
   EXPECT_EQ(listed, brute_force(start, cutoff + skin));
 
   // every particle moves 0.49 skin in a random direction; the list is not rebuilt
