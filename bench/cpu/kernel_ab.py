@@ -68,7 +68,7 @@ def main():
                     key = (name, build)
                     best[key] = [min(x, y) if x is not None else None
                                  for x, y in zip(best.get(key, r), r)]
-    print(f"| case | build | selected kernels (s) | all kernels (s) | wall (s) |")
+    print("| case | build | selected kernels (s) | all kernels (s) | wall (s) |")
     print("|---|---|---|---|---|")
     for name, _ in CASES:
         for build in (a.old, a.new):
