@@ -18,13 +18,16 @@ if(NOT TENSIO_KERNELS)
   message(FATAL_ERROR "TENSIO_KERNELS is empty; name one or more of ${_tensio_kernel_names}")
 endif()
 
-# TENSIO_KERNEL_SHAPES: the shapes built; _built: the C++ initialiser of kernel_built.
+# TENSIO_KERNEL_SHAPES and _names_built: the shapes and names built, in the table's order, once
+# each; _built: the C++ initialiser of kernel_built.
 set(TENSIO_KERNEL_SHAPES)
+set(_names_built)
 set(_built)
 set(_all_built TRUE)
 foreach(_name _shape IN ZIP_LISTS _tensio_kernel_names _tensio_kernel_shapes)
   if(_name IN_LIST TENSIO_KERNELS)
     list(APPEND TENSIO_KERNEL_SHAPES ${_shape})
+    list(APPEND _names_built ${_name})
     list(APPEND _built true)
   else()
     list(APPEND _built false)
@@ -36,7 +39,7 @@ if(NOT _all_built AND TENSIO_BUILD_TESTS)
                       "build them with every kernel, or a subset with -DTENSIO_BUILD_TESTS=OFF")
 endif()
 list(JOIN _built ", " TENSIO_KERNEL_BUILT)
-list(JOIN TENSIO_KERNELS ", " TENSIO_KERNEL_LIST)
+list(JOIN _names_built ", " TENSIO_KERNEL_LIST)
 set(TENSIO_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
 configure_file(${PROJECT_SOURCE_DIR}/kernels/built_kernels.hpp.in
                ${TENSIO_GENERATED_DIR}/kernels/built_kernels.hpp @ONLY)

@@ -1,9 +1,9 @@
 #pragma once
 // The binning stage: cell key per particle, a stable sort by key (a counting sort whose order
-// inside each cell is the previous order, so the result is the same for any thread count), and
-// the cell offsets the neighbour loops read. Integer atomics count and place particles; the
-// placement order they give is then made canonical by ordering each cell by previous index, so no
-// result depends on thread timing. The physics stages contain no atomics.
+// inside each cell is the previous order, so the result is the same for any thread count), the
+// cell offsets, and the neighbour lists the neighbour loops read. Integer atomics count and place
+// particles; the placement order they give is then made canonical by ordering each cell by previous
+// index, so no result depends on thread timing. The physics stages contain no atomics.
 #include "kernels/cell_grid.hpp"
 #include "kernels/neighbor_list.hpp"
 
@@ -86,7 +86,7 @@ int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
         most = k > most ? k : most;
       },
       Kokkos::Max<int>(longest));
-  return longest;
+  return n > 0 ? longest : 0; // an empty range reduces to Max's identity, the lowest int
 }
 
 // dst(k) = src(perm(k)) for a field of any rank up to 2.

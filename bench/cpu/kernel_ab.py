@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Two builds side by side, kernel by kernel: each case is run by each build in turn, ROUNDS
 times, under the Kokkos Tools connector bench/cpu/kernel_timer.cpp, and the table gives, per
-build and case, the fastest round's seconds in the kernels whose labels start with PREFIX, in
-all kernels, and the run's wall time. The kernel times are the kernels' own on OpenMP, so they
+build and case, the least over the rounds of each column: the seconds in the kernels whose
+labels start with PREFIX, in all kernels, and the run's wall time. The kernel times are the kernels' own on OpenMP, so they
 shift less than the wall time on a shared machine.
 
 Usage: /usr/bin/python3 bench/cpu/kernel_ab.py OLD_TENSIO NEW_TENSIO --timer LIBKERNEL_TIMER.so

@@ -31,8 +31,9 @@ struct BuiltKernels {
 
 namespace detail {
 
-// f(Dim, Shape) for the shape named `name`, among the shapes built; only those are referred to,
-// so the instances left out of the build are never linked against.
+// f(Dim, Shape) for the shape named `name`, among the shapes built: only theirs are called, so
+// the instances left out of the build are never linked against (the first shape's call names the
+// result type, unevaluated).
 template <int Dim, class Built, class Shapes, class F, std::size_t... I>
 auto with_shape(const std::string& name, F& f, std::index_sequence<I...>) {
   using Result = decltype(f(std::integral_constant<int, Dim>{}, std::tuple_element_t<0, Shapes>{}));

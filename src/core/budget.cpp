@@ -126,9 +126,10 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
   b.neighbours = dim == 3 ? 4.0 / 3.0 * pi * reach * reach * reach : pi * reach * reach;
 
   // a liquid particle: the state (id, x, v, a, rho, m), the plan's fields, the binning's keys,
-  // permutation, list count and sorted copy, its neighbour list's row (as long as the longest, an
-  // eighth spare: a full support), the host's copy of the initial state and of a snapshot's
-  // fields, and the implicit solve's matrix row
+  // permutation, list count and sorted copy, its neighbour list's row (as long as the longest
+  // and an eighth: a full support and a quarter, for the longer rows of compressed regions), the
+  // host's copy of the initial state and of a snapshot's fields, and the implicit solve's matrix
+  // row
   double per = 4.0 + 8.0 * (3 * dim + 2);
   double snapshot = 4.0 + 8.0 * (3 * 3 + 2);
   for (const auto& f : plan.fields) {
@@ -136,19 +137,19 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
     if (f.output)
       snapshot += field_bytes(f.kind, f.kind == FieldKind::vector ? 3 : dim);
   }
-  per += 12.0 + 8.0 * dim + 4.0 * 1.125 * b.neighbours + 16.0 * dim + snapshot;
+  per += 12.0 + 8.0 * dim + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
   if (s.skin > 0.0) // the binned positions, with their spare and host copies
     per += 3.0 * 8.0 * dim;
   if (s.implicit_viscosity())
     per += 12.0 * (b.neighbours + 1.0) + 8.0 * 8.0 * dim;
   // a wall particle: x, normal, mirror velocity, v, p, rho, its binning and its host copy, and
   // the lists between the walls and the liquid, whose rows are as long as the longest (at most a
-  // full support, an eighth spare): a wall particle's count and row of liquid neighbours, and a
-  // liquid particle's of wall neighbours
+  // full support and a quarter, as above): a wall particle's count and row of liquid neighbours,
+  // and a liquid particle's of wall neighbours
   double per_wall = 8.0 * 4 * dim + 16.0 + 12.0 + 16.0 * dim;
   if (s.has_walls()) {
-    per_wall += 4.0 + 4.0 * 1.125 * b.neighbours;
-    per += 4.0 + 4.0 * 1.125 * b.neighbours;
+    per_wall += 4.0 + 4.0 * 1.25 * b.neighbours;
+    per += 4.0 + 4.0 * 1.25 * b.neighbours;
   }
   b.bytes_per_particle = per;
   const double grids = s.has_walls() ? 2.0 : 1.0;

@@ -23,9 +23,11 @@ public:
     if (static_cast<int>(list_.count.extent(0)) != n)
       list_.count = allocate<IndexField>(label("_count").c_str(), n);
     const int capacity = static_cast<int>(list_.index.extent(1));
-    if (static_cast<int>(list_.index.extent(0)) != n)
+    if (static_cast<int>(list_.index.extent(0)) != n) {
+      list_.index = NeighborIndex();
       list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")),
                                   n, capacity);
+    }
     // without a skin every entry was within r_c when the list was built: the loops take them
     // all, as they did before there was a skin
     list_.cutoff_squared = grid.reach_squared > grid.cutoff_squared
@@ -33,6 +35,7 @@ public:
                                : std::numeric_limits<double>::infinity();
     const int longest = binning::neighbour_list<P>(grid, x, queries, list_, n);
     if (longest > capacity) {
+      list_.index = NeighborIndex(); // released before the wider one is allocated
       list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")),
                                   n, longest + longest / 8 + 1);
       binning::neighbour_list<P>(grid, x, queries, list_, n);

@@ -1,6 +1,6 @@
 // The dispatch to a template instance (src/app/instance.hpp) calls the instance of the scene's
-// kernel, and refers to no instance a build leaves out (TENSIO_KERNELS): asking for one of those
-// is an error, not a call.
+// kernel, and calls no instance a build leaves out (TENSIO_KERNELS), so that this file links
+// without them: asking for one of those is an error, not a call.
 #include "app/instance.hpp"
 #include "kernels/built_kernels.hpp"
 
@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <type_traits>
 
 namespace tensio {
 namespace {
@@ -35,8 +36,17 @@ struct Called {
   std::string shape;
 };
 
+// The instances of a and c are declared and not defined, as those a build leaves out: a call to
+// one would not link.
+template <int Dim, class Shape>
+Called left_out();
+
 const auto record = [](auto dim, auto shape) {
-  return Called{decltype(dim)::value, decltype(shape)::name};
+  using Shape = decltype(shape);
+  if constexpr (std::is_same_v<Shape, ShapeB>)
+    return Called{decltype(dim)::value, Shape::name};
+  else
+    return left_out<decltype(dim)::value, Shape>();
 };
 
 TEST(Instance, CallsTheBuiltInstanceOfTheNamedKernel) {

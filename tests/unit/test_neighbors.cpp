@@ -166,8 +166,8 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
   auto xq = allocate<VectorField<Dim>>("queries", queries);
   from_host(HostField{"queries", Dim, false, q, {}}, xq);
   NeighborListStorage<Dim> storage("between");
-  // the rows' capacity after a build with `radius` that equals brute force
-  const auto expect_list = [&](double radius) {
+  // a build with `radius` equals brute force; capacity: its rows'
+  const auto expect_list = [&](double radius, int& capacity) {
     NeighborGrid<Dim> grid(lo, hi, radius);
     grid.bin(x, points); // x is now sorted by cell
     const NeighborList list = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
@@ -189,10 +189,11 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
       }
       // the rows of cells are visited in ascending order of their first cell, and the points
       // are sorted by cell: the list ascends in the sorted index, as brute force does
+      ASSERT_LE(count(i), static_cast<int>(index.extent(1))) << "query " << i;
       std::vector<int> found;
       for (int k = 0; k < count(i); ++k)
         found.push_back(index(i, k));
-      EXPECT_EQ(found, expected) << "query " << i;
+      ASSERT_EQ(found, expected) << "query " << i;
       pairs += static_cast<long>(found.size());
       longest = std::max(longest, count(i));
     }
@@ -202,10 +203,12 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
     const NeighborList again =
         storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
     EXPECT_EQ(again.index.data(), list.index.data());
-    return static_cast<int>(list.index.extent(1));
+    capacity = static_cast<int>(list.index.extent(1));
   };
-  const int capacity = expect_list(cutoff);
-  EXPECT_GT(expect_list(2.0 * cutoff), capacity);
+  int capacity = 0, wider = 0;
+  expect_list(cutoff, capacity);
+  expect_list(2.0 * cutoff, wider);
+  EXPECT_GT(wider, capacity);
 }
 
 TEST(NeighborSearch, BetweenTwoSets2D) {
