@@ -23,11 +23,8 @@ public:
     if (static_cast<int>(list_.count.extent(0)) != n)
       list_.count = allocate<IndexField>(label("_count").c_str(), n);
     const int capacity = static_cast<int>(list_.index.extent(1));
-    if (static_cast<int>(list_.index.extent(0)) != n) {
-      list_.index = NeighborIndex();
-      list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")),
-                                  n, capacity);
-    }
+    if (static_cast<int>(list_.index.extent(0)) != n)
+      reallocate_index(n, capacity);
     // without a skin every entry was within r_c when the list was built: the loops take them
     // all, as they did before there was a skin
     list_.cutoff_squared = grid.reach_squared > grid.cutoff_squared
@@ -35,9 +32,7 @@ public:
                                : std::numeric_limits<double>::infinity();
     const int longest = binning::neighbour_list<P>(grid, x, queries, list_, n);
     if (longest > capacity) {
-      list_.index = NeighborIndex(); // released before the wider one is allocated
-      list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")),
-                                  n, longest + longest / 8 + 1);
+      reallocate_index(n, longest + longest / 8 + 1);
       binning::neighbour_list<P>(grid, x, queries, list_, n);
     }
     return list_;
@@ -47,6 +42,14 @@ public:
 
 private:
   std::string label(const char* part) const { return "tensio::binning::" + name_ + part; }
+
+  // n rows of `capacity` entries; the old index is released first, so that the two never
+  // coexist
+  void reallocate_index(int n, int capacity) {
+    list_.index = NeighborIndex();
+    list_.index = NeighborIndex(Kokkos::view_alloc(Kokkos::WithoutInitializing, label("_index")), n,
+                                capacity);
+  }
 
   std::string name_;
   NeighborList list_;
