@@ -89,6 +89,37 @@ int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
   return n > 0 ? longest : 0; // an empty range reduces to Max's identity, the lowest int
 }
 
+// The state fields that binning reorders (core/particles.hpp); x_binned is empty without a skin.
+template <int Dim>
+struct StateViews {
+  IndexField id;
+  VectorField<Dim> x, v, a, x_binned;
+  ScalarField rho, m;
+};
+
+// to.f(k) = from.f(perm(k)) for every state field, in one launch (one per field before: six of a
+// method-A step's 30, README.md "Benchmarks").
+template <int Dim>
+void permute_state(const StateViews<Dim>& from, const StateViews<Dim>& to, const IndexField& perm,
+                   int n) {
+  const StateViews<Dim> src = from, dst = to;
+  const bool binned = src.x_binned.extent(0) > 0;
+  Kokkos::parallel_for(
+      "tensio::binning::permute_state", each_particle(n), KOKKOS_LAMBDA(const int k) {
+        const int i = perm(k);
+        dst.id(k) = src.id(i);
+        for (int d = 0; d < Dim; ++d) {
+          dst.x(k, d) = src.x(i, d);
+          dst.v(k, d) = src.v(i, d);
+          dst.a(k, d) = src.a(i, d);
+          if (binned)
+            dst.x_binned(k, d) = src.x_binned(i, d);
+        }
+        dst.rho(k) = src.rho(i);
+        dst.m(k) = src.m(i);
+      });
+}
+
 // dst(k) = src(perm(k)) for a field of any rank up to 2.
 template <class View>
 void gather(const View& src, const View& dst, const IndexField& perm, int n) {

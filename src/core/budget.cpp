@@ -126,10 +126,10 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
   b.neighbours = dim == 3 ? 4.0 / 3.0 * pi * reach * reach * reach : pi * reach * reach;
 
   // a liquid particle: the state (id, x, v, a, rho, m), the plan's fields, the binning's keys,
-  // permutation, list count and sorted copy, its neighbour list's row (as long as the longest
-  // and an eighth: a full support and a quarter, for the longer rows of compressed regions), the
-  // host's copy of the initial state and of a snapshot's fields, and the implicit solve's matrix
-  // row
+  // permutation, list count and spare state (the permutation's target), its neighbour list's row
+  // (as long as the longest and an eighth: a full support and a quarter, for the longer rows of
+  // compressed regions), the host's copy of the initial state and of a snapshot's fields, and the
+  // implicit solve's matrix row
   double per = 4.0 + 8.0 * (3 * dim + 2);
   double snapshot = 4.0 + 8.0 * (3 * 3 + 2);
   for (const auto& f : plan.fields) {
@@ -137,7 +137,7 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
     if (f.output)
       snapshot += field_bytes(f.kind, f.kind == FieldKind::vector ? 3 : dim);
   }
-  per += 12.0 + 8.0 * dim + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
+  per += 12.0 + (4.0 + 8.0 * (3 * dim + 2)) + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
   if (s.skin > 0.0) // the binned positions, with their spare and host copies
     per += 3.0 * 8.0 * dim;
   if (s.implicit_viscosity())

@@ -10,7 +10,6 @@
 #include <stdexcept>
 #include <string>
 
-#include <type_traits>
 #include <utility>
 
 namespace tensio {
@@ -106,17 +105,29 @@ struct Particles {
       x_binned = allocate<VectorField<Dim>>("x_binned", n);
   }
 
-  // Reorders every state field by perm: field(k) <- field(perm(k)). Each field is gathered into
-  // the spare buffer of its type, and the two swap: nothing is allocated after the first call.
+  // Reorders every state field by perm, field(k) <- field(perm(k)), in one pass into a spare
+  // state that then swaps with it: nothing is allocated after the first call.
   void permute_state(const IndexField& perm) {
-    for_each_state_field([&](const char*, auto& field) {
-      auto& spare = spare_for(field);
-      using View = std::decay_t<decltype(field)>;
-      if (static_cast<int>(spare.extent(0)) != n)
-        spare = allocate<View>("tensio::binning::spare", n);
-      binning::gather(field, spare, perm, n);
-      std::swap(field, spare);
-    });
+    if (static_cast<int>(spare_.id.extent(0)) != n ||
+        keeps_binned != (spare_.x_binned.extent(0) > 0)) {
+      const char* label = "tensio::binning::spare";
+      spare_.id = allocate<IndexField>(label, n);
+      spare_.x = allocate<VectorField<Dim>>(label, n);
+      spare_.v = allocate<VectorField<Dim>>(label, n);
+      spare_.a = allocate<VectorField<Dim>>(label, n);
+      spare_.x_binned = keeps_binned ? allocate<VectorField<Dim>>(label, n) : VectorField<Dim>();
+      spare_.rho = allocate<ScalarField>(label, n);
+      spare_.m = allocate<ScalarField>(label, n);
+    }
+    binning::StateViews<Dim> state{id, x, v, a, x_binned, rho, m};
+    binning::permute_state(state, spare_, perm, n);
+    std::swap(id, spare_.id);
+    std::swap(x, spare_.x);
+    std::swap(v, spare_.v);
+    std::swap(a, spare_.a);
+    std::swap(x_binned, spare_.x_binned);
+    std::swap(rho, spare_.rho);
+    std::swap(m, spare_.m);
   }
 
 private:
@@ -147,12 +158,7 @@ private:
   }
   const std::map<std::string, IndexField>& fields_of(const IndexField*) const { return indices; }
 
-  IndexField spare_index;
-  VectorField<Dim> spare_vector;
-  ScalarField spare_scalar;
-  IndexField& spare_for(const IndexField&) { return spare_index; }
-  VectorField<Dim>& spare_for(const VectorField<Dim>&) { return spare_vector; }
-  ScalarField& spare_for(const ScalarField&) { return spare_scalar; }
+  binning::StateViews<Dim> spare_; // the state's other buffers, which binning permutes into
 };
 
 } // namespace tensio
