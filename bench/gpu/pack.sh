@@ -2,12 +2,14 @@
 # Copies the shared libraries that the CUDA build's programs need and a GPU machine may lack
 # (HDF5, toml++ and their dependencies; the CUDA runtime is linked statically and the driver comes
 # with the machine) into build/cuda/runtime-libs, so that build/cuda travels to a GPU machine and
-# runs there. Run after `make cuda`.
+# runs there. Run after `make cuda` (a build with GPU_TESTS=OFF has no unit tests: only the
+# program's libraries are copied).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 dir=build/cuda/runtime-libs
 mkdir -p "$dir"
 for program in build/cuda/src/tensio build/cuda/tests/tensio_unit_tests; do
+  [ -x "$program" ] || continue
   ldd "$program" | awk '/=> \// {print $3}' | while read -r lib; do
     case "$(basename "$lib")" in
     libc.so* | libm.so* | libdl.so* | libpthread.so* | librt.so* | ld-linux*) ;;

@@ -25,9 +25,14 @@ nvidia-smi --query-gpu=name,driver_version,memory.total --format=csv 2>&1 | tee 
 
 say "== unit tests on the GPU"
 start=$SECONDS
-"$build/tests/tensio_unit_tests" --gtest_brief=1 2>&1 | tail -n 30 | tee -a "$log"
-tests_rc=${PIPESTATUS[0]}
-say "unit tests: exit $tests_rc in $((SECONDS - start)) s"
+if [ -x "$build/tests/tensio_unit_tests" ]; then
+  "$build/tests/tensio_unit_tests" --gtest_brief=1 2>&1 | tail -n 30 | tee -a "$log"
+  tests_rc=${PIPESTATUS[0]}
+  say "unit tests: exit $tests_rc in $((SECONDS - start)) s"
+else
+  tests_rc=-1
+  say "unit tests: not built in $build (configured with GPU_TESTS=OFF); exit recorded as -1"
+fi
 
 say "== oscillating drop, method A"
 start=$SECONDS
