@@ -163,12 +163,16 @@ add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME tools.pysph_compare_reads_a_ladder_and_runs_tensios_scenes
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_pysph_compare.py
+    $<TARGET_FILE:tensio> ${_out}/pysph_compare)
 set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads
   cli.determinism_across_threads_interface_shifting
   cli.determinism_across_threads_surface_stress cli.restart_is_bitwise
   cli.determinism_across_threads_wall_adhesion cli.restart_is_bitwise_with_walls
   cli.restart_is_bitwise_with_skin cli.determinism_across_threads_with_skin
-  cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
+  cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files
+  tools.pysph_compare_reads_a_ladder_and_runs_tensios_scenes PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 
 if(NOT TENSIO_BACKEND STREQUAL "CUDA")
   add_test(NAME cmake.rejects_kokkos_without_backend
