@@ -224,6 +224,12 @@ set_tests_properties(tools.plot_run_draws_references_and_a_movie PROPERTIES
 # 0.21 %, 0.0039; to 0.05 s the square has not relaxed: 4.4 %, 0.044). The bounds leave room for
 # the scatter of a time mean over the breathing periods, and for lattice-scale roughness
 # (dx / R = 0.035)
+# the 3D drop (Lamb's mode 2) at R/dx = 8.5, method A: measured period error -5.7 %, decay rate
+# +27.6 % (5 nu / R^2 = 5.19 /s), the fit's rms 11 % of the amplitude (cases/CONVERGENCE.md)
+tensio_validation(oscillating_sphere_A oscillating_sphere.toml
+  CHECK "status == completed" "metrics.period_error < 0.075" "metrics.periods_fitted > 3.5"
+        "metrics.fit_rms_over_amplitude < 0.2" "metrics.decay_rate_error > -0.1"
+        "metrics.decay_rate_error < 0.45")
 tensio_validation(square_droplet_A square_droplet.toml SET run.t_end=0.1
   CHECK "status == completed" "particles == 2500" "metrics.laplace_pressure_error < 0.03"
         "metrics.circularity < 0.01")

@@ -49,10 +49,18 @@ bool inside(const Scene& s, const Vec3& p) {
   return inside_shape(s, p);
 }
 
-// Eqs. 22-23 of the paper, with x, y measured from the drop's centre.
+// Eqs. 22-23 of the paper in 2D, with x, y measured from the drop's centre. Within the drop
+// (r << r0) they are the strain u0 / r0 (x, -y), mode 2's potential flow; in 3D the field is its
+// axisymmetric counterpart about x, u0 / r0 exp(-r / r0) (x, -y / 2, -z / 2), the potential flow
+// of the l = 2 mode (cases/oscillating_sphere.toml).
 Vec3 oscillating_drop_velocity(const Scene& s, const Vec3& p) {
   const double x = p[0] - s.center[0];
   const double y = p[1] - s.center[1];
+  if (s.dimension == 3) {
+    const double z = p[2] - s.center[2];
+    const double rate = s.u0 / s.r0 * std::exp(-std::sqrt(x * x + y * y + z * z) / s.r0);
+    return Vec3{rate * x, -0.5 * rate * y, -0.5 * rate * z};
+  }
   const double r = std::hypot(x, y);
   if (r == 0.0)
     return Vec3{};

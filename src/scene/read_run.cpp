@@ -17,9 +17,6 @@ void read_motion_and_run(Reader& r, Scene& s) {
   for (const char* k : {"initial_velocity.u0", "initial_velocity.r0"})
     if (r.has(k) && s.velocity != "oscillating_drop")
       r.fail_pair(k, "initial_velocity.type", "only used by type = \"oscillating_drop\"");
-  if (s.velocity == "oscillating_drop" && s.dimension != 2)
-    r.fail_pair("initial_velocity.type", "case.dimension",
-                "the oscillating-drop field of eqs. 22-23 is two-dimensional");
   s.gravity = r.vector("body_force.gravity");
 
   s.integrate = r.boolean("run.integrate");

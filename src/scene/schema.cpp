@@ -237,9 +237,12 @@ std::vector<KeySpec> make_keys() {
                   "that the order of the sums decides whether it completes."),
               at_least(0.0), at_most(max_skin_over_dx)),
 
-      with_choices(key("initial_velocity.type", T::string, "", "\"rest\"",
-                       "`rest`, `uniform` (value) or `oscillating_drop` (eqs. 22-23 with u0, r0)."),
-                   {"rest", "uniform", "oscillating_drop"}),
+      with_choices(
+          key("initial_velocity.type", T::string, "", "\"rest\"",
+              "`rest`, `uniform` (value) or `oscillating_drop` (eqs. 22-23 with u0, r0; in "
+              "3D their axisymmetric counterpart, the strain u0 / r0 exp(-r / r0) "
+              "(x, -y / 2, -z / 2))."),
+          {"rest", "uniform", "oscillating_drop"}),
       key("initial_velocity.value", T::vector, "m/s", "zero", "Velocity of `uniform`."),
       bounded(key("initial_velocity.u0", T::number, "m/s", "2", "u0 of eqs. 22-23."),
               at_least(0.0)),

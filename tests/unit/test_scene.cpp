@@ -303,6 +303,35 @@ TEST(Scene, OscillatingDropVelocityField) {
   }
 }
 
+// In 3D the field is the l = 2 mode's potential flow, the axisymmetric strain about x:
+// u0 / r0 exp(-r / r0) (x, -y / 2, -z / 2), which carries no net momentum and whose strain is
+// traceless (its divergence is that of the exp factor only, O(R / r0) of the rate); on the
+// lattice, symmetric about the centre, the momenta cancel.
+TEST(Scene, OscillatingSphereVelocityFieldIsTheAxisymmetricStrain) {
+  const Scene s = scene_from_text(
+      "oscillating_sphere",
+      "[case]\ndimension = 3\n[geometry]\nshape = \"sphere\"\nradius = 1.7e-3\ndx = 2.0e-4\n"
+      "[run]\nt_end = 0.01\n[initial_velocity]\n"
+      "type = \"oscillating_drop\"\nu0 = 0.45\nr0 = 0.05\n");
+  const auto state = make_initial_state(s);
+  ASSERT_GT(state.count, 1000);
+  double momentum[3] = {0.0, 0.0, 0.0}, speed = 0.0;
+  for (int i = 0; i < state.count; ++i) {
+    const double* x = &state.x[3 * i];
+    const double* v = &state.v[3 * i];
+    const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+    const double rate = 0.45 / 0.05 * std::exp(-r / 0.05);
+    EXPECT_NEAR(v[0], rate * x[0], 1e-15);
+    EXPECT_NEAR(v[1], -0.5 * rate * x[1], 1e-15);
+    EXPECT_NEAR(v[2], -0.5 * rate * x[2], 1e-15);
+    for (int d = 0; d < 3; ++d)
+      momentum[d] += v[d];
+    speed += std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  }
+  for (int d = 0; d < 3; ++d)
+    EXPECT_LT(std::fabs(momentum[d]), 1e-12 * speed) << d;
+}
+
 TEST(Scene, UnknownKeyNamesFileLineAndSuggestion) {
   const std::string m = errors_of("unknown", disk + "[fluid]\nrho0 = 1000.0\nmuu = 0.001\n");
   EXPECT_NE(m.find("unknown.toml:9:1: unknown key 'fluid.muu' (did you mean 'fluid.mu'?)"),
