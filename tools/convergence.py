@@ -161,32 +161,37 @@ def assess(case, radius, columns, rows, planned):
 
 
 def plot(results, radii, out):
-    # one colour per case, one marker per method, dotted for the decay rate: no two series alike
-    fig, ax = plt.subplots(figsize=(9, 6.5), layout="constrained")
+    """One panel per case: |error| against R/dx, one colour per method, dotted for the decay
+    rate, with the slopes of order 1 and 2 and the targets' resolution."""
     cases = list(dict.fromkeys(a["case"] for a in results))
-    markers = {"A": "o", "A_unit45": "s", "A_consistent": "D", "css": "^", "A_central": "v",
-               "A_central_c2": "P"}
-    for a in results:
-        pts = [(radii[a["case"]] / dx, e) for dx, e in a["levels"] if e is not None and e > 0]
-        if not pts:
-            continue
-        x, y = np.array(pts).T
-        order = "-" if a["order"] is None else f"{a['order']:.2f}"
-        ax.loglog(x, y, marker=markers.get(a["method"], "x"),
-                  linestyle=":" if "decay" in a["name"] else "-",
-                  color=plt.cm.tab10(cases.index(a["case"]) % 10),
-                  label=f"{a['case']} {a['method']}: {a['name']} (order {order})")
-    ref = np.array([8.0, 70.0])
-    ax.loglog(ref, 0.2 * (ref / 8.0) ** -1, "k:", lw=1, label="order 1")
-    ax.loglog(ref, 0.2 * (ref / 8.0) ** -2, "k--", lw=1, label="order 2")
-    ax.axvline(TARGET_RESOLUTION, color="grey", lw=0.8)
-    ax.set_xlabel("R / dx")
-    ax.set_ylabel("|error|")
-    ax.set_title("A (spiky3, r_c = 3 dx, lambda 3), A_unit45 (r_c = 4.5 dx, normalised delta), "
-                 "A_consistent, css, A_central (the central viscous form) and A_central_c2",
-                 fontsize=9)
-    ax.grid(True, which="both", alpha=0.3)
-    ax.legend(fontsize=6, ncol=2)
+    methods = list(dict.fromkeys(a["method"] for a in results))
+    columns = 3
+    rows = (len(cases) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, figsize=(13, 3.8 * rows), layout="constrained",
+                             squeeze=False)
+    for ax, case in zip(axes.flat, cases):
+        for a in (a for a in results if a["case"] == case):
+            pts = [(radii[case] / dx, e) for dx, e in a["levels"] if e is not None and e > 0]
+            if not pts:
+                continue
+            x, y = np.array(pts).T
+            order = "-" if a["order"] is None else f"{a['order']:.2f}"
+            ax.loglog(x, y, marker="o", ms=4, linestyle=":" if "decay" in a["name"] else "-",
+                      color=plt.cm.tab10(methods.index(a["method"]) % 10),
+                      label=f"{a['method']}: {a['name']} ({order})")
+        ref = np.array([6.0, 70.0])
+        ax.loglog(ref, 0.2 * (ref / 6.0) ** -1, "k:", lw=0.8, label="order 1")
+        ax.loglog(ref, 0.2 * (ref / 6.0) ** -2, "k--", lw=0.8, label="order 2")
+        ax.axvline(TARGET_RESOLUTION, color="grey", lw=0.8)
+        ax.set_title(case, fontsize=10)
+        ax.set_xlabel("R / dx")
+        ax.set_ylabel("|error|")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=6)
+    for ax in list(axes.flat)[len(cases):]:
+        ax.axis("off")
+    fig.suptitle("Error against resolution (the observed order over every level in brackets; "
+                 "the grey line: R/dx = 34, where the 2D targets hold)", fontsize=10)
     path = os.path.join(out, "convergence.png")
     fig.savefig(path, dpi=100)
     plt.close(fig)
