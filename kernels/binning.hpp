@@ -7,6 +7,8 @@
 #include "kernels/cell_grid.hpp"
 #include "kernels/neighbor_list.hpp"
 
+#include <stdexcept>
+
 namespace tensio::binning {
 
 template <int Dim>
@@ -103,6 +105,9 @@ template <int Dim>
 void permute_state(const StateViews<Dim>& from, const StateViews<Dim>& to, const IndexField& perm,
                    int n) {
   const StateViews<Dim> src = from, dst = to;
+  if (src.x_binned.extent(0) != dst.x_binned.extent(0))
+    throw std::logic_error("binning::permute_state: the spare state's binned positions do not "
+                           "match the state's");
   const bool binned = src.x_binned.extent(0) > 0;
   Kokkos::parallel_for(
       "tensio::binning::permute_state", each_particle(n), KOKKOS_LAMBDA(const int k) {

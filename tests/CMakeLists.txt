@@ -220,16 +220,19 @@ add_test(NAME tools.plot_run_draws_references_and_a_movie
     ${_out}/validation_oscillating_small_A particles.png diagnostics.png deformation.png)
 set_tests_properties(tools.plot_run_draws_references_and_a_movie PROPERTIES
   FIXTURES_REQUIRED validation_oscillating_small_A LABELS validation)
-# to 0.1 s (the case runs 0.2 s): measured Laplace error 0.68 %, circularity 0.0046 (to 0.2 s:
-# 0.21 %, 0.0039; to 0.05 s the square has not relaxed: 4.4 %, 0.044). The bounds leave room for
-# the scatter of a time mean over the breathing periods, and for lattice-scale roughness
-# (dx / R = 0.035)
 # the 3D drop (Lamb's mode 2) at R/dx = 8.5, method A: measured period error -5.7 %, decay rate
-# +27.6 % (5 nu / R^2 = 5.19 /s), the fit's rms 11 % of the amplitude (cases/CONVERGENCE.md)
+# +27.6 % (5 nu / R^2 = 5.19 /s), the fit's rms 11 % of the amplitude. A guard against
+# regressions, not agreement with theory: the decay rate is +331 % at R/dx = 12 and +157 % at 17,
+# and at 8.5 the scheme's losses and the surface force's gains nearly balance
+# (cases/CONVERGENCE.md, "The oscillating sphere, 3D")
 tensio_validation(oscillating_sphere_A oscillating_sphere.toml
   CHECK "status == completed" "metrics.period_error < 0.075" "metrics.periods_fitted > 3.5"
         "metrics.fit_rms_over_amplitude < 0.2" "metrics.decay_rate_error > -0.1"
         "metrics.decay_rate_error < 0.45")
+# to 0.1 s (the case runs 0.2 s): measured Laplace error 0.68 %, circularity 0.0046 (to 0.2 s:
+# 0.21 %, 0.0039; to 0.05 s the square has not relaxed: 4.4 %, 0.044). The bounds leave room for
+# the scatter of a time mean over the breathing periods, and for lattice-scale roughness
+# (dx / R = 0.035)
 tensio_validation(square_droplet_A square_droplet.toml SET run.t_end=0.1
   CHECK "status == completed" "particles == 2500" "metrics.laplace_pressure_error < 0.03"
         "metrics.circularity < 0.01")

@@ -180,24 +180,34 @@ def interpolate(a, b, target):
 
 
 def time_to(levels, target, kept=False):
-    """The wall time at which a ladder reaches an error, (seconds or None, how): the first level
-    at or below it, or with kept the first from which every finer level stays at or below it,
-    interpolated from the level before; None where no level (or no finest levels) reach it."""
-    done = sorted((r for r in levels if r["status"] == "completed" and r["error"] is not None),
-                  key=lambda r: r["wall_seconds"])
-    first = None
+    """The wall time at which a ladder reaches an error, (seconds or None, how). The levels go
+    from the coarsest dx to the finest. Reached: the first completed level at or below it.
+    Kept: the first level from which every finer level completes at or below it (a finer level
+    that stopped as unstable leaves it). Either is interpolated from the completed level before
+    it (kept: only from the level just before, when it completed); None where no level reaches
+    (keeps) it."""
+    ladder = sorted(levels, key=lambda r: -r["dx"])
+    good = [r["status"] == "completed" and r["error"] is not None and r["error"] <= target
+            for r in ladder]
     if kept:
-        for k in range(len(done) - 1, -1, -1):
-            if done[k]["error"] > target:
+        first = None
+        for k in range(len(ladder) - 1, -1, -1):
+            if not good[k]:
                 break
             first = k
     else:
-        first = next((k for k, r in enumerate(done) if r["error"] <= target), None)
+        first = next((k for k, g in enumerate(good) if g), None)
     if first is None:
         return None, "not reached"
-    if first == 0:
-        return done[0]["wall_seconds"], "at the coarsest level"
-    return interpolate(done[first - 1], done[first], target), "interpolated"
+    how = "finest level only" if kept and first == len(ladder) - 1 else "interpolated"
+    before = [r for r in ladder[:first] if r["status"] == "completed" and r["error"] is not None]
+    if kept and first > 0 and ladder[first - 1] is not (before[-1] if before else None):
+        # the level before stopped as unstable: the error is kept only from this level on
+        return ladder[first]["wall_seconds"], how
+    if not before:
+        return ladder[first]["wall_seconds"], ("at the coarsest level" if first == 0 else
+                                               "at the first completed level")
+    return interpolate(before[-1], ladder[first], target), how
 
 
 def crosses_zero(levels):
@@ -233,9 +243,10 @@ def report(args, ladders):
              + "; ".join(f"`{k}` is {MODELS[k][0]}" for k in names if k in MODELS) + ".", "",
              "## Time to reach a Laplace error", "",
              "Reached: the first level at or below the error (interpolated from the level before "
-             "it). Kept: the first level from which every finer level of the ladder stays at or "
-             "below it, the time a user can trust; a ladder that reaches an error and leaves it "
-             "again at finer levels does not converge to it.", "",
+             "it). Kept: the first level from which every finer level of the ladder completes at "
+             "or below it; a ladder that reaches an error and leaves it again at finer levels "
+             "does not converge to it. A level kept only at the finest says nothing of what a "
+             "finer one would do, and the ladders do not span the same R/dx.", "",
              "| code | " + " | ".join(f"{100 * t:g} % reached | {100 * t:g} % kept" for t in TARGETS)
              + " | signed error along the ladder |",
              "|---|" + "---|---|" * len(TARGETS) + "---|"]
@@ -246,7 +257,8 @@ def report(args, ladders):
             for kept in (False, True):
                 t, how = time_to(ladders[name], target, kept)
                 times[(name, target, kept)] = t
-                cells.append(seconds(t) + (f" ({how})" if how == "at the coarsest level" else ""))
+                cells.append(seconds(t) + ("" if how in ("interpolated", "not reached")
+                                           else f" ({how})"))
         signed = ", ".join(f"{100 * r['signed_error']:+.2f} %" if r.get("signed_error") is not None
                            else r["status"] for r in ladders[name])
         trend = " (changes sign)" if crosses_zero(ladders[name]) else ""
@@ -269,8 +281,8 @@ def report(args, ladders):
     peer = [r for r in ladders["PySPH"] if r["dx"] == PYSPH_DX]
     if peer and common:
         lines += ["", f"Throughput per particle-step at PySPH's dx = {PYSPH_DX} (Tensio's over "
-                  "PySPH's; PySPH evaluates its forces twice a step and simulates 8 times the "
-                  "drop's particles): " + ", ".join(
+                  "PySPH's; PySPH evaluates its forces twice a step and simulates "
+                  "the liquid around the drop too, about 11 times the drop's particles): " + ", ".join(
                       f"{name} {r['particle_steps_per_second'] / peer[0]['particle_steps_per_second']:.2f}"
                       for name, r in common) + "."]
     lines += ["", "Wall times are whole processes on a shared machine: compare them within this "

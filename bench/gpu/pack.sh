@@ -8,8 +8,17 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 dir=build/cuda/runtime-libs
 mkdir -p "$dir"
-for program in build/cuda/src/tensio build/cuda/tests/tensio_unit_tests; do
-  [ -x "$program" ] || continue
+if [ ! -x build/cuda/src/tensio ]; then
+  echo "pack.sh: no build/cuda/src/tensio: run make cuda first" >&2
+  exit 1
+fi
+programs=(build/cuda/src/tensio)
+if [ -x build/cuda/tests/tensio_unit_tests ]; then
+  programs+=(build/cuda/tests/tensio_unit_tests)
+else
+  echo "pack.sh: no unit tests in build/cuda (GPU_TESTS=OFF): packing the tensio program only"
+fi
+for program in "${programs[@]}"; do
   ldd "$program" | awk '/=> \// {print $3}' | while read -r lib; do
     case "$(basename "$lib")" in
     libc.so* | libm.so* | libdl.so* | libpthread.so* | librt.so* | ld-linux*) ;;

@@ -109,13 +109,14 @@ struct Particles {
   // state that then swaps with it: nothing is allocated after the first call.
   void permute_state(const IndexField& perm) {
     if (static_cast<int>(spare_.id.extent(0)) != n ||
-        keeps_binned != (spare_.x_binned.extent(0) > 0)) {
+        spare_.x_binned.extent(0) != x_binned.extent(0)) {
       const char* label = "tensio::binning::spare";
       spare_.id = allocate<IndexField>(label, n);
       spare_.x = allocate<VectorField<Dim>>(label, n);
       spare_.v = allocate<VectorField<Dim>>(label, n);
       spare_.a = allocate<VectorField<Dim>>(label, n);
-      spare_.x_binned = keeps_binned ? allocate<VectorField<Dim>>(label, n) : VectorField<Dim>();
+      spare_.x_binned =
+          x_binned.extent(0) > 0 ? allocate<VectorField<Dim>>(label, n) : VectorField<Dim>();
       spare_.rho = allocate<ScalarField>(label, n);
       spare_.m = allocate<ScalarField>(label, n);
     }

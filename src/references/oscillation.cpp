@@ -1,8 +1,9 @@
 // oscillating_drop (methods.md, "Analytic references"). Two signals per observation:
 // - y_extent, the distance from the centre of mass to the top particle (the paper's figure 9);
 // - deformation, the quadrupole <(y - y_c)^2> - <(x - x_c)^2> over the particles: for a shape
-//   R (1 + e cos 2 theta) it is -e R^2 + O(e^2), a mode-2 signal without the single-particle
-//   noise of the extent.
+//   R (1 + e cos 2 theta) it is -e R^2 + O(e^2), and in 3D for R (1 + e P2(cos theta)) about the
+//   x axis (cases/oscillating_sphere.toml) -(3/5) e R^2: a mode-2 signal without the
+//   single-particle noise of the extent.
 // The period and the decay rate come from a damped cosine fitted to the deformation over the
 // whole run (fits/fits.hpp): T = 2 pi / omega, against eq. 24, and the amplitude's decay rate
 // against linear theory, 4 nu / R^2 in 2D (5 nu / R^2 in 3D). The viscous shift of the frequency,

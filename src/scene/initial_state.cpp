@@ -51,8 +51,8 @@ bool inside(const Scene& s, const Vec3& p) {
 
 // Eqs. 22-23 of the paper in 2D, with x, y measured from the drop's centre. Within the drop
 // (r << r0) they are the strain u0 / r0 (x, -y), mode 2's potential flow; in 3D the field is its
-// axisymmetric counterpart about x, u0 / r0 exp(-r / r0) (x, -y / 2, -z / 2), the potential flow
-// of the l = 2 mode (cases/oscillating_sphere.toml).
+// axisymmetric counterpart about x, u0 / r0 exp(-r / r0) (x, -y / 2, -z / 2), the l = 2 mode's
+// potential flow to within r / r0 (cases/oscillating_sphere.toml).
 Vec3 oscillating_drop_velocity(const Scene& s, const Vec3& p) {
   const double x = p[0] - s.center[0];
   const double y = p[1] - s.center[1];

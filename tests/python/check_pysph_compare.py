@@ -2,7 +2,7 @@
 """tools/pysph_compare.py without PySPH: the time read off a ladder (interpolated in log time
 against log error between the bracketing levels, a level's own time where it is the first to
 reach, "not reached" below every level; kept: only from a level after which every finer level
-stays within), the sign change it reports, and Tensio's side: every
+completes within it), the sign change it reports, and Tensio's side: every
 model's generated scene runs to completion on a short coarse run and its summary gives the
 signed error the report prints.
 Usage: check_pysph_compare.py TENSIO WORK"""
@@ -15,7 +15,8 @@ import pysph_compare as pc  # noqa: E402
 
 
 def level(wall, error, status="completed", signed=None):
-    return {"wall_seconds": wall, "error": error, "status": status,
+    # finer levels take longer: dx = 1 / wall
+    return {"dx": 1.0 / wall, "wall_seconds": wall, "error": error, "status": status,
             "signed_error": error if signed is None else signed}
 
 
@@ -40,6 +41,9 @@ def main():
     unstable = [level(10.0, 0.08), level(100.0, 0.01, "unstable"), level(1000.0, 0.03)]
     t, how = pc.time_to(unstable, 0.05)
     check(how == "interpolated" and 10.0 < t < 1000.0, f"an unstable level is skipped: {t} {how}")
+    t, how = pc.time_to(unstable, 0.05, kept=True)
+    check(t == 1000.0 and how == "finest level only",
+          f"an unstable level leaves a kept error: {t} {how}")
     leaves = [level(10.0, 0.08), level(100.0, 0.01), level(1000.0, 0.03)]
     t, how = pc.time_to(leaves, 0.02)
     check(how == "interpolated" and 10.0 < t < 100.0, f"reached on the way down: {t} {how}")

@@ -298,10 +298,16 @@ TEST(NeighborSearch, SkinKeepsEveryPairWithinTheCutoff3D) {
   expect_skin_keeps_every_pair<3>(17, 0.17, 0.05);
 }
 
+// skin: the state holds the binned positions too (a Verlet skin), which are permuted with it
 template <int Dim>
-void expect_consistent_permutation() {
+void expect_consistent_permutation(bool skin) {
   // a shuffled layout, so that binning has to move nearly every particle
   Particles<Dim> p = make_particles<Dim>(random_layout<Dim>(4000, 0.0, 1.0, 3));
+  if (skin) {
+    p.keeps_binned = true;
+    p.x_binned = allocate<VectorField<Dim>>("x_binned", p.n);
+    Kokkos::deep_copy(p.x_binned, p.x);
+  }
   const HostFields before = [&] {
     HostFields f;
     p.for_each_state_field([&](const char* name, auto& view) { f.push_back(to_host(name, view)); });
@@ -330,7 +336,7 @@ void expect_consistent_permutation() {
           ASSERT_EQ(after.real[now], old.real[then]) << name << " at " << k;
       }
   });
-  EXPECT_EQ(fields, 6);
+  EXPECT_EQ(fields, skin ? 7 : 6);
 
   // sorted by cell, and by previous index within a cell (a stable sort)
   const auto x = to_host("x", p.x).real;
@@ -357,10 +363,16 @@ void expect_consistent_permutation() {
 }
 
 TEST(Binning, PermutesEveryStateField2D) {
-  expect_consistent_permutation<2>();
+  expect_consistent_permutation<2>(false);
 }
 TEST(Binning, PermutesEveryStateField3D) {
-  expect_consistent_permutation<3>();
+  expect_consistent_permutation<3>(false);
+}
+TEST(Binning, PermutesEveryStateFieldWithTheBinnedPositions2D) {
+  expect_consistent_permutation<2>(true);
+}
+TEST(Binning, PermutesEveryStateFieldWithTheBinnedPositions3D) {
+  expect_consistent_permutation<3>(true);
 }
 
 } // namespace
