@@ -81,11 +81,14 @@ output_interval = {t_end}
 """
 
 # The example fixes its resolution in module constants; this sets them for another dx with the
-# example's own rules (h = hdx dx, dt = 0.9 min(CFL, viscous, force)) and runs it.
+# example's own rules (h = hdx dx, dt = 0.9 min(CFL, viscous, force)), prints the steps its fixed
+# dt takes to t_end and runs it, writing about OUTPUTS snapshots.
+# argv: DX T_END OUTPUTS DIRECTORY
 PYSPH_DRIVER = """
+import math
 import sys
 import pysph.examples.surface_tension.square_droplet as case
-dx = float(sys.argv[1])
+dx, t_end, outputs, directory = float(sys.argv[1]), float(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
 case.dx = case.dy = dx
 case.dxb2 = case.dyb2 = 0.5 * dx
 case.volume = dx * dx
@@ -94,8 +97,10 @@ case.epsilon = 0.01 / case.h0
 case.dt_cfl = 0.25 * case.h0 / (1.1 * case.c0)
 case.dt_viscous = 0.125 * case.h0 ** 2 / case.nu
 case.dt = 0.9 * min(case.dt_cfl, case.dt_viscous, case.dt_force)
-print("dt =", case.dt)
-case.SquareDroplet(fname="square_droplet").run(sys.argv[2:])
+steps = int(math.ceil(t_end / case.dt))
+print("steps =", steps)
+case.SquareDroplet(fname="square_droplet").run(
+    ["--openmp", "--tf", str(t_end), "-d", directory, "--pfreq", str(max(1, steps // outputs))])
 """
 
 
@@ -121,24 +126,22 @@ def pysph_jump(directory, t_end):
 
 def run_pysph(out, threads, t_end, dx):
     directory = os.path.join(out, f"pysph_dx{dx:g}")
-    h0 = 1.3 * dx
-    dt = 0.9 * min(0.25 * h0 / (1.1 * C0), 0.125 * h0 ** 2 / NU)
-    steps = int(math.ceil(t_end / dt))
-    command = [sys.executable, "-c", PYSPH_DRIVER, str(dx), "--openmp", "--tf", str(t_end),
-               "-d", directory, "--pfreq", str(max(1, steps // 40))]
+    command = [sys.executable, "-c", PYSPH_DRIVER, str(dx), str(t_end), "40", directory]
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     print(" ".join(command[:2] + ["<driver>"] + command[3:]), flush=True)
     started = time.time()
     result = subprocess.run(command, capture_output=True, text=True, env=env)
     wall = time.time() - started
+    text = result.stdout + result.stderr
     if result.returncode != 0:
-        raise RuntimeError(result.stdout + result.stderr)
-    found = re.search(r"Run took: ([0-9.]+) secs", result.stdout + result.stderr)
+        raise RuntimeError(text)
+    steps = int(re.search(r"steps = (\d+)", text).group(1))
+    found = re.search(r"Run took: ([0-9.]+) secs", text)
+    run_seconds = float(found.group(1)) if found else wall
     jump, particles, snapshots = pysph_jump(directory, t_end)
     return {"dx": dx, "R_over_dx": RADIUS / dx, "particles": particles, "steps": steps,
-            "wall_seconds": wall, "run_seconds": float(found.group(1)) if found else wall,
-            "particle_steps_per_second": particles * steps / (float(found.group(1)) if found
-                                                               else wall),
+            "wall_seconds": wall, "run_seconds": run_seconds,
+            "particle_steps_per_second": particles * steps / run_seconds,
             "pressure_jump": jump, "snapshots_averaged": snapshots,
             "error": abs(jump - JUMP) / JUMP, "signed_error": (jump - JUMP) / JUMP,
             "status": "completed"}

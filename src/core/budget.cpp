@@ -130,14 +130,15 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
   // (as long as the longest and an eighth: a full support and a quarter, for the longer rows of
   // compressed regions), the host's copy of the initial state and of a snapshot's fields, and the
   // implicit solve's matrix row
-  double per = 4.0 + 8.0 * (3 * dim + 2);
+  const double state = 4.0 + 8.0 * (3 * dim + 2);
+  double per = state;
   double snapshot = 4.0 + 8.0 * (3 * 3 + 2);
   for (const auto& f : plan.fields) {
     per += 2.0 * field_bytes(f.kind, dim);
     if (f.output)
       snapshot += field_bytes(f.kind, f.kind == FieldKind::vector ? 3 : dim);
   }
-  per += 12.0 + (4.0 + 8.0 * (3 * dim + 2)) + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
+  per += 12.0 + state + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
   if (s.skin > 0.0) // the binned positions, with their spare and host copies
     per += 3.0 * 8.0 * dim;
   if (s.implicit_viscosity())

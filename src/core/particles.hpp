@@ -9,8 +9,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
-
-#include <utility>
+#include <type_traits>
 
 namespace tensio {
 
@@ -106,29 +105,27 @@ struct Particles {
   }
 
   // Reorders every state field by perm, field(k) <- field(perm(k)), in one pass into a spare
-  // state that then swaps with it: nothing is allocated after the first call.
+  // state of the same extents, which then takes the state's place: nothing is allocated after the
+  // first call.
   void permute_state(const IndexField& perm) {
-    if (static_cast<int>(spare_.id.extent(0)) != n ||
-        spare_.x_binned.extent(0) != x_binned.extent(0)) {
-      const char* label = "tensio::binning::spare";
-      spare_.id = allocate<IndexField>(label, n);
-      spare_.x = allocate<VectorField<Dim>>(label, n);
-      spare_.v = allocate<VectorField<Dim>>(label, n);
-      spare_.a = allocate<VectorField<Dim>>(label, n);
-      spare_.x_binned =
-          x_binned.extent(0) > 0 ? allocate<VectorField<Dim>>(label, n) : VectorField<Dim>();
-      spare_.rho = allocate<ScalarField>(label, n);
-      spare_.m = allocate<ScalarField>(label, n);
+    const binning::StateViews<Dim> state = state_views();
+    if (spare_.id.extent(0) != id.extent(0) || spare_.x_binned.extent(0) != x_binned.extent(0)) {
+      const auto like = [](const auto& view) {
+        using View = std::decay_t<decltype(view)>;
+        const int count = static_cast<int>(view.extent(0));
+        return count > 0 ? allocate<View>("tensio::binning::spare", count) : View();
+      };
+      spare_ = {like(id), like(x), like(v), like(a), like(x_binned), like(rho), like(m)};
     }
-    binning::StateViews<Dim> state{id, x, v, a, x_binned, rho, m};
     binning::permute_state(state, spare_, perm, n);
-    std::swap(id, spare_.id);
-    std::swap(x, spare_.x);
-    std::swap(v, spare_.v);
-    std::swap(a, spare_.a);
-    std::swap(x_binned, spare_.x_binned);
-    std::swap(rho, spare_.rho);
-    std::swap(m, spare_.m);
+    id = spare_.id;
+    x = spare_.x;
+    v = spare_.v;
+    a = spare_.a;
+    x_binned = spare_.x_binned;
+    rho = spare_.rho;
+    m = spare_.m;
+    spare_ = state;
   }
 
 private:
@@ -158,6 +155,8 @@ private:
     return matrices;
   }
   const std::map<std::string, IndexField>& fields_of(const IndexField*) const { return indices; }
+
+  binning::StateViews<Dim> state_views() const { return {id, x, v, a, x_binned, rho, m}; }
 
   binning::StateViews<Dim> spare_; // the state's other buffers, which binning permutes into
 };
