@@ -5,7 +5,9 @@
 // with p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j), eta~_ij = 2 eta_i eta_j / (eta_i + eta_j)
 // (= eta for one liquid), v_ij = v_i - v_j; with viscosity.form = "central" the viscous pair term
 // is Monaghan's central one (kernels/pair_terms.hpp). Each pair term is antisymmetric in i and j,
-// so the internal forces sum to zero.
+// so the internal forces sum to zero. The pressures enter as p - p_ref (Terms::reference_pressure):
+// over a full support a constant drops out, and across a free surface the balanced surface force
+// supplies the missing neighbours' pressure (kernels/surface_force.hpp).
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
@@ -17,6 +19,9 @@ struct Terms {
   double eta = 0.0; // dynamic viscosity; 0 leaves the viscous term out
   pair_terms::ViscousForm form = pair_terms::ViscousForm::laplacian; // viscosity.form
   Vec<Dim> gravity = Vec<Dim>::zero();
+  // p_ref, subtracted from every pressure of the pressure term (0 but with the balanced surface
+  // force: src/core/reference_pressure.hpp)
+  double reference_pressure = 0.0;
 };
 
 template <int Dim, class Shape, pair_terms::ViscousForm Form>
@@ -31,13 +36,14 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
                                                        : "tensio::momentum::pressure";
   const double eta = terms.eta;
   const Vec<Dim> gravity = terms.gravity;
+  const double p_ref = terms.reference_pressure;
   Kokkos::parallel_for(
       label, each_particle(n), KOKKOS_LAMBDA(const int i) {
         [[maybe_unused]] const double eta_ij = eta; // captured here, not inside if constexpr
         const Vec<Dim> xi = load<Dim>(x, i);
         const Vec<Dim> vi = load<Dim>(v, i);
         const double rho_i = rho(i);
-        const double p_i = p(i);
+        const double p_i = p(i) - p_ref;
         const double volume_i = volume(i);
         Vec<Dim> force = Vec<Dim>::zero();
         for_each_neighbor(
@@ -46,7 +52,8 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
               const double volume_j = volume(j);
               const double volumes = volume_i * volume_i + volume_j * volume_j;
               const double dwdr = kernel.derivative(r);
-              force += pair_terms::pressure(volumes, rho_i, rho_j, p_i, p(j), dwdr, r) * rij;
+              force +=
+                  pair_terms::pressure(volumes, rho_i, rho_j, p_i, p(j) - p_ref, dwdr, r) * rij;
               if constexpr (Form != ViscousForm::none)
                 force += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, dwdr, r,
                                                               vi - load<Dim>(v, j), rij);

@@ -26,6 +26,10 @@
 
 namespace tensio::surface_force {
 
+// surface_tension.force: the body force on the band, the stress, or the body force balanced
+// against the pressure operator
+enum class Force { csf, css, balanced };
+
 template <Delta D, int Dim, class Shape>
 struct DeltaFunctor {
   NeighborList neighbors;
@@ -80,6 +84,51 @@ void add_csf_acceleration(double sigma, const ScalarField& kappa, const VectorFi
         const double scale = -sigma * kappa(i) * delta(i) / rho(i);
         for (int d = 0; d < Dim; ++d)
           a(i, d) += scale * nhat(i, d);
+      });
+}
+
+// The balanced CSF force: the free surface's pressure condition p = sigma kappa written with the
+// momentum equation's own pressure operator (kernels/momentum.hpp), whose pressures are p - p_ref.
+// The kernel support of a band particle i is cut by the free surface; the neighbours it misses
+// would carry the interface's pressure, sigma kappa_i, and their share of the pressure term is
+//   m_i a_i += (sigma kappa_i - p_ref) sum_j (V_i^2 + V_j^2) grad W_ij   (over i's neighbours j),
+// since sum_j over a full support vanishes. kappa_i is the band's Shepard average of the curvature,
+//   kappa_i = sum_{j in band} V_j W_ij kappa_j / sum_{j in band} V_j W_ij   (i itself included):
+// the curvature of eq. 18 alone lets a surface ripple about 4.5 dx long grow from round-off at
+// R/dx = 68 (a static drop stops within 2 ms), the average holds it. A uniform pressure p = sigma
+// kappa meets this term with its exact opposite, at every particle, for any particle arrangement,
+// kernel and support: the static drop's discrete balance holds with no delta and no lambda (on a
+// flat surface the sum integrates to one across the band, like the pressure jump it replaces).
+// Elsewhere the missing neighbours carry p_ref.
+template <int Dim, class Shape>
+void add_balanced_csf_acceleration(const NeighborList& neighbors,
+                                   const smoothing::Kernel<Shape, Dim>& kernel, double sigma,
+                                   double reference_pressure, const VectorField<Dim>& x,
+                                   const ScalarField& kappa, const IndexField& in_band,
+                                   const ScalarField& m, const ScalarField& volume,
+                                   const VectorField<Dim>& a, int n) {
+  Kokkos::parallel_for(
+      "tensio::surface_force::balanced_csf", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        if (in_band(i) == 0)
+          return;
+        const double volume_i_squared = volume(i) * volume(i);
+        Vec<Dim> sum = Vec<Dim>::zero();
+        const double w0 = kernel.value(0.0) * volume(i);
+        double kappa_sum = w0 * kappa(i), weight = w0;
+        for_each_neighbor(
+            neighbors, x, i, load<Dim>(x, i),
+            [&](const int j, const Vec<Dim>& rij, const double r) {
+              const double volume_j = volume(j);
+              sum += ((volume_i_squared + volume_j * volume_j) * kernel.derivative(r) / r) * rij;
+              if (in_band(j) != 0) {
+                const double w = kernel.value(r) * volume_j;
+                kappa_sum += w * kappa(j);
+                weight += w;
+              }
+            });
+        const double scale = (sigma * kappa_sum / weight - reference_pressure) / m(i);
+        for (int d = 0; d < Dim; ++d)
+          a(i, d) += scale * sum[d];
       });
 }
 

@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 add_executable(tensio_unit_tests
   unit/main.cpp
   unit/test_momentum.cpp
+  unit/test_balanced_force.cpp
   unit/test_delta_normalisation.cpp
   unit/test_fits.cpp
   unit/test_implicit_viscosity.cpp
@@ -98,6 +99,10 @@ add_test(NAME cli.determinism_across_threads_surface_stress
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/surface_stress.toml -DOUT=${_out}/determinism_surface_stress
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+add_test(NAME cli.determinism_across_threads_balanced_force
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/balanced_force.toml -DOUT=${_out}/determinism_balanced_force
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
 add_test(NAME cli.determinism_across_threads_wall_adhesion
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/sessile_short.toml -DOUT=${_out}/determinism_wall_adhesion
@@ -168,7 +173,8 @@ add_test(NAME tools.pysph_compare_reads_a_ladder_and_runs_tensios_scenes
     $<TARGET_FILE:tensio> ${_out}/pysph_compare)
 set_tests_properties(cli.run_writes_outputs cli.determinism_across_threads
   cli.determinism_across_threads_interface_shifting
-  cli.determinism_across_threads_surface_stress cli.restart_is_bitwise
+  cli.determinism_across_threads_surface_stress cli.determinism_across_threads_balanced_force
+  cli.restart_is_bitwise
   cli.determinism_across_threads_wall_adhesion cli.restart_is_bitwise_with_walls
   cli.restart_is_bitwise_with_skin cli.determinism_across_threads_with_skin
   cli.unstable_run_stops_and_keeps_outputs tools.sweep_runs_resumes_and_refuses_bad_files

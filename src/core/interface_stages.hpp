@@ -25,7 +25,7 @@ struct InterfaceModel {
   curvature::Formula curvature = curvature::Formula::morris;
   surface_force::Delta delta = surface_force::Delta::gradient;
   normals::Band band = normals::Band::filter;
-  bool conserving_force = false;  // the css surface stress instead of the csf body force
+  surface_force::Force force = surface_force::Force::csf;
   double artificial_stress = 0.3; // Monaghan's eps of the css force
   double lambda = 1.0;
   double threshold = 0.9;
@@ -97,9 +97,12 @@ inline InterfaceModel resolve_interface_model(const Scene& s) {
   m.normals = normal_scheme(t.normals);
   if (t.needs_curvature())
     m.curvature = curvature_formula(t.curvature);
-  m.conserving_force = t.force == "css";
+  m.force = t.force == "css"        ? surface_force::Force::css
+            : t.force == "balanced" ? surface_force::Force::balanced
+                                    : surface_force::Force::csf;
   m.artificial_stress = t.artificial_stress;
-  m.delta = delta_option(t.delta);
+  if (t.needs_delta())
+    m.delta = delta_option(t.delta);
   m.band = band_rule(t.band);
   return m;
 }

@@ -177,6 +177,8 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
         stage(StageId::curvature_at_interface, "curvature_at_interface",
               "kappa / (1 + kappa s / (d - 1)), s the depth below the surface + dx / 2",
               {F::nhat, F::surface, F::band, F::curvature}, {F::curvature}));
+  if (!t.needs_delta())
+    return;
   std::ostringstream delta;
   delta << t.delta << ", lambda ";
   if (t.normalise_delta)
@@ -197,6 +199,13 @@ Stage surface_force_stage(const SurfaceTension& t) {
           << t.artificial_stress << " f_ij^4) (tau_i + tau_j) / 2 . grad W_ij / m_i";
     return stage(StageId::surface_force, "surface_force", force.str(),
                  {F::volume, F::nhat, F::delta, F::band});
+  }
+  if (t.force == "balanced") {
+    force << "balanced CSF: a += (sigma kappa_i - p_ref) sum_j (V_i^2 + V_j^2) grad W_ij / m_i on "
+             "the band, kappa_i the band's Shepard average; the pressure term's p_ref = (d - 1) "
+             "sigma / R of the liquid's volume";
+    return stage(StageId::surface_force, "surface_force", force.str(),
+                 {F::curvature, F::volume, F::band});
   }
   force << "CSF: a += -sigma kappa nhat delta / rho on the band";
   return stage(StageId::surface_force, "surface_force", force.str(),

@@ -5,6 +5,7 @@
 #include "core/energy_budget.hpp"
 #include "core/gradient_normalisation.hpp"
 #include "core/interface_analysis.hpp"
+#include "core/reference_pressure.hpp"
 #include "core/simulation.hpp"
 
 #include <cmath>
@@ -57,6 +58,8 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
                                           : pair_terms::ViscousForm::laplacian;
   diffusion_ = scene.density_diffusion * scene.h * c0;
   terms_.gravity = detail::to_vec<Dim>(scene.gravity);
+  if (interface_.force == surface_force::Force::balanced)
+    terms_.reference_pressure = laplace_reference_pressure(scene);
   limits_.h = scene.h;
   limits_.c0 = c0;
   limits_.rho0 = scene.rho0;
@@ -391,9 +394,13 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
                            p.a, n);
     break;
   case StageId::surface_force:
-    if (m.conserving_force)
+    if (m.force == surface_force::Force::css)
       surface_force::add_css_acceleration(neighbors, kernel_, m.sigma, m.dx, m.artificial_stress,
                                           p.x, f.nhat, f.delta, f.band, p.m, f.volume, p.a, n);
+    else if (m.force == surface_force::Force::balanced)
+      surface_force::add_balanced_csf_acceleration(neighbors, kernel_, m.sigma,
+                                                   terms_.reference_pressure, p.x, f.curvature,
+                                                   f.band, p.m, f.volume, p.a, n);
     else
       surface_force::add_csf_acceleration<Dim>(m.sigma, f.curvature, f.nhat, f.delta, f.band, p.rho,
                                                p.a, n);

@@ -12,7 +12,10 @@
 //   css A's detection, normals and gradient delta with the momentum-conserving surface stress
 //       instead of the CSF body force (no curvature), on the surface particles only (on A's
 //       transition band the stress's tangential variations at the concentric lattice's seams grow
-//       until the static drop stops, at R/dx = 34); its lambda is normalised on a flat surface.
+//       until the static drop stops, at R/dx = 34); its lambda is normalised on a flat surface;
+//   balanced  A's detection, normals, Sirotkin curvature and transition band with the balanced
+//       force (kernels/surface_force.hpp): the free surface's pressure condition in the momentum
+//       equation's pressure operator, no delta and no lambda.
 namespace tensio {
 
 struct Preset {
@@ -37,6 +40,11 @@ inline constexpr Preset presets[] = {
      "cover-vector detection and normals, Morris curvature, 1 / dx on the surface particles"},
     {"css", "kernel_summation", "color_gradient_corrected", "", "gradient", "surface", 1.0, "css",
      "A's detection, normals and gradient delta on the surface particles with the "
-     "momentum-conserving surface stress (no curvature stage, lambda normalised)"}};
+     "momentum-conserving surface stress (no curvature stage, lambda normalised)"},
+    {"balanced", "kernel_summation", "color_gradient_corrected", "sirotkin", "", "transition", 1.0,
+     "balanced",
+     "A's detection, normals, Sirotkin curvature and band with the balanced force: the pressure "
+     "condition p = sigma kappa in the pressure operator, which a uniform Laplace pressure "
+     "balances at every particle (no delta, no lambda)"}};
 
 } // namespace tensio

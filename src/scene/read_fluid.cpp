@@ -66,10 +66,11 @@ void read_contact_angle(Reader& r, Scene& s) {
                 "surface tension at walls (a contact angle) needs a run that integrates");
     return;
   }
-  if (t.force == "css") {
+  if (t.force != "csf") {
     r.fail_pair("walls.type", "surface_tension.force",
-                "surface tension at walls needs the csf force: the wall adhesion acts on it, the "
-                "css stress has none");
+                "surface tension at walls needs the csf force: the wall adhesion acts on its "
+                "delta, which the " +
+                    t.force + " force does not use");
     return;
   }
   if (!r.has("walls.contact_angle")) {

@@ -55,9 +55,13 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.force = r.string_or("surface_tension.force", "csf");
   apply_preset(t);
   if (t.method == "custom") {
-    for (const char* k : ingredients)
-      if (!r.has(k) && (t.needs_curvature() || std::string(k) != "surface_tension.curvature"))
+    for (const char* k : ingredients) {
+      const std::string key = k;
+      const bool needed = (t.needs_curvature() || key != "surface_tension.curvature") &&
+                          (t.needs_delta() || key != "surface_tension.delta");
+      if (!r.has(k) && needed)
         r.fail_pair(k, "surface_tension.method", "is required with method = \"custom\"");
+    }
     t.detection = "kernel_summation";
   } else if (t.method != "none") {
     for (const char* k : ingredients)
@@ -84,6 +88,13 @@ void read_surface_tension(Reader& r, Scene& s) {
         r.fail_pair(k, "surface_tension.force",
                     "has no effect with the css force, the divergence of a stress, which needs "
                     "no curvature");
+  if (t.force == "balanced")
+    for (const char* k : {"surface_tension.delta", "surface_tension.coefficient",
+                          "surface_tension.normalise_delta"})
+      if (r.has(k))
+        r.fail_pair(k, "surface_tension.force",
+                    "has no effect with the balanced force, whose delta is the pressure "
+                    "operator's sum");
   t.detection = r.string_or("surface_tension.detection", t.detection);
   t.normals = r.string_or("surface_tension.normals", t.normals);
   t.curvature = r.string_or("surface_tension.curvature", t.curvature);
@@ -138,10 +149,10 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.curvature_at == "interface")
     r.fail_pair("surface_tension.curvature_at", "surface_tension.detection",
                 "the depth below the interface is measured from the surface set");
-  if (no_surface_set && t.delta != "gradient")
+  if (no_surface_set && t.needs_delta() && t.delta != "gradient")
     r.fail_pair("surface_tension.delta", "surface_tension.detection",
                 "the " + t.delta + " delta is made from the surface set");
-  if (t.delta == "gradient" && t.normals == "cover_vector")
+  if (t.needs_delta() && t.delta == "gradient" && t.normals == "cover_vector")
     r.fail_pair("surface_tension.delta", "surface_tension.normals",
                 "the gradient delta needs |n| of a colour-gradient scheme, not a cover vector");
   if (!t.allow_correction_matrix) {

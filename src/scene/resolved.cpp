@@ -73,9 +73,11 @@ ResolvedKeys state_keys(const Scene& s) {
       {"surface_tension.artificial_stress", exact(t.artificial_stress)},
       {"surface_tension.curvature", t.curvature},
       {"surface_tension.curvature_at", t.curvature_at},
-      {"surface_tension.delta", t.delta},
+      {"surface_tension.delta", t.needs_delta() ? t.delta : "none"},
       {"surface_tension.band", t.band},
-      {"surface_tension.coefficient", t.normalise_delta ? "computed" : exact(t.coefficient)},
+      {"surface_tension.coefficient", !t.needs_delta()    ? "none"
+                                      : t.normalise_delta ? "computed"
+                                                          : exact(t.coefficient)},
       {"surface_tension.normalise_delta", boolean(t.normalise_delta)},
       {"surface_tension.allow_correction_matrix", boolean(t.allow_correction_matrix)},
       {"detection.threshold", exact(t.threshold)},

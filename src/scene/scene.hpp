@@ -51,7 +51,9 @@ struct SurfaceTension {
 
   bool active() const { return method != "none"; }
   // the css force is the divergence of a stress: it needs no curvature
-  bool needs_curvature() const { return active() && force == "csf"; }
+  bool needs_curvature() const { return active() && force != "css"; }
+  // the balanced force takes the pressure operator's sum in place of a delta
+  bool needs_delta() const { return active() && force != "balanced"; }
   bool needs_correction_matrix() const {
     return normals == "color_gradient_corrected" || curvature == "sirotkin";
   }

@@ -313,8 +313,8 @@ std::vector<KeySpec> make_keys() {
 
       with_choices(key("surface_tension.method", T::string, "", "\"none\"",
                        described("Interface model: the paper's Table 1 presets `A`, `B`, `C`, "
-                                 "and `css`, or `custom` with the ingredients below, or `none`, "
-                                 "no surface-tension stages. The presets",
+                                 "Tensio's `css` and `balanced`, or `custom` with the ingredients "
+                                 "below, or `none`, no surface-tension stages. The presets",
                                  presets)),
                    method_names()),
       with_choices(key("surface_tension.detection", T::string, "", preset_detections(),
@@ -342,19 +342,26 @@ std::vector<KeySpec> make_keys() {
           key("surface_tension.band", T::string, "", "set by the preset",
               described("Particles that carry curvature and force (custom only)", normals::bands)),
           names_of(normals::bands)),
-      with_choices(key("surface_tension.force", T::string, "", "A, B, C, custom: csf; css: css",
+      with_choices(key("surface_tension.force", T::string, "",
+                       "A, B, C, custom: csf; css: css; balanced: balanced",
                        "The surface force (custom only): `csf`, the paper's body force -sigma "
                        "kappa nhat delta on the band; `css`, the continuum surface stress tau = "
                        "sigma delta (I - nhat nhat), summed in pairs like the pressure so that "
-                       "the total momentum is conserved to round-off (needs no curvature)."),
-                   {"csf", "css"}),
+                       "the total momentum is conserved to round-off (needs no curvature); "
+                       "`balanced`, the free surface's pressure condition p = sigma kappa written "
+                       "with the momentum equation's pressure operator, (sigma kappa_i - p_ref) "
+                       "sum_j (V_i^2 + V_j^2) grad W_ij / m_i on the band, kappa_i the band's "
+                       "average curvature and p_ref, the Laplace pressure of the liquid's volume, "
+                       "taken out of the pressure term; a uniform Laplace pressure balances it at "
+                       "every particle (no delta, no lambda; no walls)."),
+                   {"csf", "css", "balanced"}),
       bounded(key("surface_tension.artificial_stress", T::number, "", "0.3",
                   "css: Monaghan's (2000) eps: each pair's stress is scaled by 1 - eps (W(r) / "
                   "W(dx))^4, so that surface particles closer than about 0.8 dx repel instead of "
                   "pairing up under the tension (the tensile instability)."),
               at_least(0.0), at_most(10.0)),
       bounded(key("surface_tension.coefficient", T::number, "",
-                  "A: 3, B: 6.5, C: 1, custom: 1 (css: normalised)",
+                  "A: 3, B: 6.5, C: 1, custom: 1 (css: normalised; balanced: none)",
                   "lambda of the surface delta."),
               above(0.0)),
       key("surface_tension.normalise_delta", T::boolean, "", "the css force: true; otherwise false",

@@ -30,9 +30,9 @@ const std::vector<std::string>& choices(const char* path) {
   return find_key(path)->choices;
 }
 
-// Every combination of detection, normals, curvature (where at), delta, band and force, as the
-// schema lists them: the accepted ones make a plan (make_plan throws where a stage reads a
-// field that no stage writes), and each writes its force's inputs.
+// Every combination of detection, normals, curvature (where at), delta (but with the balanced
+// force), band and force, as the schema lists them: the accepted ones make a plan (make_plan
+// throws where a stage reads a field that no stage writes), and each writes its force's inputs.
 TEST(Plan, EveryAcceptedInterfaceChoiceReadsOnlyWrittenFields) {
   const std::string file = write_scene("every_choice", drop);
   int accepted = 0, refused = 0;
@@ -44,8 +44,12 @@ TEST(Plan, EveryAcceptedInterfaceChoiceReadsOnlyWrittenFields) {
         for (const auto& delta : choices("surface_tension.delta"))
           for (const auto& band : choices("surface_tension.band"))
             for (const auto& force : choices("surface_tension.force")) {
+              // the balanced force has no delta: its combinations are made once
+              const bool balanced = force == "balanced";
+              if (balanced && delta != choices("surface_tension.delta").front())
+                continue;
               std::vector<std::vector<std::string>> curvatures = {{}};
-              if (force == "csf") {
+              if (force != "css") {
                 curvatures.clear();
                 for (const auto& curvature : choices("surface_tension.curvature"))
                   for (const auto& at : choices("surface_tension.curvature_at"))
@@ -55,8 +59,9 @@ TEST(Plan, EveryAcceptedInterfaceChoiceReadsOnlyWrittenFields) {
               for (const auto& curvature : curvatures) {
                 std::vector<std::string> set = {
                     "surface_tension.detection=" + detection, "surface_tension.normals=" + normals,
-                    "surface_tension.delta=" + delta, "surface_tension.band=" + band,
-                    "surface_tension.force=" + force};
+                    "surface_tension.band=" + band, "surface_tension.force=" + force};
+                if (!balanced)
+                  set.push_back("surface_tension.delta=" + delta);
                 if (detection == "combined")
                   set.push_back("detection.combined_with=" + with);
                 set.insert(set.end(), curvature.begin(), curvature.end());
@@ -74,9 +79,10 @@ TEST(Plan, EveryAcceptedInterfaceChoiceReadsOnlyWrittenFields) {
                 SCOPED_TRACE(joined);
                 Plan plan;
                 ASSERT_NO_THROW(plan = make_plan(scene));
-                for (const char* f : {"nhat", "delta", "band"})
+                for (const char* f : {"nhat", "band"})
                   EXPECT_TRUE(plan.has_field(f)) << f;
-                EXPECT_EQ(plan.has_field("curvature"), force == "csf");
+                EXPECT_EQ(plan.has_field("delta"), !balanced);
+                EXPECT_EQ(plan.has_field("curvature"), force != "css");
               }
             }
     }

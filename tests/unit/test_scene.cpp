@@ -547,7 +547,11 @@ TEST(Scene, PresetsNameTheChoicesOfTheirKeys) {
     EXPECT_NE(find_key("surface_tension.method")->doc.find(p.description), std::string::npos);
     EXPECT_TRUE(accepts("surface_tension.detection", p.detection));
     EXPECT_TRUE(accepts("surface_tension.normals", p.normals));
-    EXPECT_TRUE(accepts("surface_tension.delta", p.delta));
+    // the balanced force has no delta
+    EXPECT_EQ(std::string(p.delta).empty(), std::string(p.force) == "balanced");
+    if (*p.delta) {
+      EXPECT_TRUE(accepts("surface_tension.delta", p.delta));
+    }
     EXPECT_TRUE(accepts("surface_tension.band", p.band));
     EXPECT_TRUE(accepts("surface_tension.force", p.force));
     EXPECT_EQ(std::string(p.curvature).empty(), std::string(p.force) == "css");
@@ -570,7 +574,7 @@ TEST(Scene, PresetsNameTheChoicesOfTheirKeys) {
     }
   }
   EXPECT_EQ(find_key("surface_tension.detection")->default_text,
-            "A, B, css: kernel_summation; C: cover_vector");
+            "A, B, css, balanced: kernel_summation; C: cover_vector");
 }
 
 // geometry.corner_radius rounds a rectangle's corners and a box's edges and corners: the filled

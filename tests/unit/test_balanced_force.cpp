@@ -1,0 +1,203 @@
+// The balanced surface force (surface_tension.force = "balanced", kernels/surface_force.hpp): a
+// uniform pressure sigma kappa meets it with its exact opposite at every particle of a jittered
+// drop of uneven masses and densities, whatever the reference pressure; its curvature is the
+// band's Shepard average; the scene reader and the plan give it no delta.
+#include "core/host_fields.hpp"
+#include "core/neighbor_grid.hpp"
+#include "core/plan.hpp"
+#include "kernels/equation_of_state.hpp"
+#include "kernels/momentum.hpp"
+#include "kernels/surface_force.hpp"
+#include "momentum_fixture.hpp"
+#include "scene_fixture.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace tensio;
+
+constexpr double sigma = 0.072;
+
+// A disk (sphere) of radius 6 dx (4 dx) from the lattice, jittered by 0.2 dx, with masses within
+// 10 % of rho0 dx^d and densities from `density` to `density` + `spread` (seeded).
+template <int Dim>
+Particles<Dim> jittered_drop(double dx, double density, double spread) {
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> jitter(-0.2 * dx, 0.2 * dx), unit(0.0, 1.0);
+  const int per_radius = Dim == 2 ? 6 : 4;
+  std::vector<double> x, v, rho, m;
+  const int kz = Dim == 3 ? per_radius : 0;
+  for (int k = -kz; k <= kz; ++k)
+    for (int j = -per_radius; j <= per_radius; ++j)
+      for (int i = -per_radius; i <= per_radius; ++i) {
+        if (i * i + j * j + k * k > per_radius * per_radius)
+          continue;
+        const int c[3] = {i, j, k};
+        for (int d = 0; d < Dim; ++d) {
+          x.push_back(c[d] * dx + jitter(gen));
+          v.push_back(0.0);
+        }
+        rho.push_back(density + spread * unit(gen));
+        m.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * unit(gen)));
+      }
+  Particles<Dim> p = test::particles_from<Dim>(x, v, rho, m);
+  p.allocate_derived({{"p", FieldKind::scalar},
+                      {"volume", FieldKind::scalar},
+                      {"curvature", FieldKind::scalar},
+                      {"band", FieldKind::index}});
+  return p;
+}
+
+struct Accelerations {
+  std::vector<double> pressure_only; // the pressure term alone
+  std::vector<double> total;         // with the balanced force
+};
+
+// The pressure term with p_ref, then the balanced force with the curvature `kappa` on the particles
+// that `band` marks (host arrays by particle index after binning).
+template <int Dim>
+Accelerations accelerations(Particles<Dim>& p, double dx, double p_ref,
+                            const std::vector<double>& kappa, const std::vector<int>& band) {
+  const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(3.0 * dx);
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = -20 * dx;
+    hi[d] = 20 * dx;
+  }
+  NeighborGrid<Dim> grid(lo, hi, kernel.support_radius);
+  grid.bin(p);
+  equation_of_state::pressure({1000.0, 5.0, 7.0}, p.m, p.rho, p.scalar("p"), p.scalar("volume"),
+                              p.n);
+  momentum::Terms<Dim> terms;
+  terms.reference_pressure = p_ref;
+  momentum::acceleration(grid.neighbors(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
+                         p.scalar("p"), p.a, p.n);
+  Accelerations out;
+  out.pressure_only = to_host("a", p.a).real;
+  from_host(HostField{"curvature", 1, false, kappa, {}}, p.scalar("curvature"));
+  from_host(HostField{"band", 1, true, {}, band}, p.index("band"));
+  surface_force::add_balanced_csf_acceleration(grid.neighbors(), kernel, sigma, p_ref, p.x,
+                                               p.scalar("curvature"), p.index("band"), p.m,
+                                               p.scalar("volume"), p.a, p.n);
+  out.total = to_host("a", p.a).real;
+  return out;
+}
+
+// rho uniform, so that p is one value P; kappa = P / sigma on every particle: the pressure term,
+// large where the support is cut and on the jittered interior, is cancelled at every particle.
+template <int Dim>
+void expect_uniform_pressure_balanced(double p_ref_over_p) {
+  const double dx = 1e-4;
+  Particles<Dim> p = jittered_drop<Dim>(dx, 1010.0, 0.0);
+  const double P = 1000.0 * 25.0 / 7.0 * (std::pow(1.010, 7.0) - 1.0); // Tait, c0 = 5, gamma 7
+  const std::vector<double> kappa(p.n, P / sigma);
+  const std::vector<int> band(p.n, 1);
+  const Accelerations a = accelerations(p, dx, p_ref_over_p * P, kappa, band);
+  double largest = 0.0, residual = 0.0;
+  for (std::size_t k = 0; k < a.total.size(); ++k) {
+    largest = std::max(largest, std::fabs(a.pressure_only[k]));
+    residual = std::max(residual, std::fabs(a.total[k]));
+  }
+  EXPECT_GT(largest, 1.0) << "the pressure term alone accelerates the drop's edge (m/s^2)";
+  EXPECT_LT(residual, 1e-12 * P / (1000.0 * dx)) << "of the pressure term's " << largest;
+}
+
+TEST(BalancedForce, UniformLaplacePressureIsInBalanceAtEveryParticle2D) {
+  expect_uniform_pressure_balanced<2>(0.0);
+  expect_uniform_pressure_balanced<2>(0.8);
+}
+TEST(BalancedForce, UniformLaplacePressureIsInBalanceAtEveryParticle3D) {
+  expect_uniform_pressure_balanced<3>(0.0);
+  expect_uniform_pressure_balanced<3>(1.3);
+}
+
+// With a curvature that varies, the force on band particle i is (sigma kappa_bar_i - p_ref)
+// sum_j (V_i^2 + V_j^2) grad W_ij / m_i, kappa_bar_i = sum_{j in band, j = i too} V_j W_ij
+// kappa_j / sum V_j W_ij (kernels/surface_force.hpp): checked against the same sums on the host;
+// particles outside the band get nothing.
+TEST(BalancedForce, TakesTheBandsShepardAveragedCurvature) {
+  constexpr int Dim = 2;
+  const double dx = 1e-4, p_ref = 30.0;
+  Particles<Dim> p = jittered_drop<Dim>(dx, 1000.0, 40.0);
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> spread(0.5, 1.5);
+  std::vector<double> kappa(p.n);
+  std::vector<int> band(p.n);
+  for (int i = 0; i < p.n; ++i) {
+    kappa[i] = 588.0 * spread(gen);
+    band[i] = i % 3 != 0;
+  }
+  // kappa and band are indexed after binning; the draws above are as good in any order
+  const Accelerations a = accelerations(p, dx, p_ref, kappa, band);
+  const auto x = to_host("x", p.x).real;
+  const auto m = to_host("m", p.m).real;
+  const auto rho = to_host("rho", p.rho).real;
+  const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(3.0 * dx);
+  int checked = 0;
+  for (int i = 0; i < p.n; ++i) {
+    double sum[Dim] = {0.0, 0.0};
+    const double vi = m[i] / rho[i];
+    double weighted = kernel.value(0.0) * vi * kappa[i], weight = kernel.value(0.0) * vi;
+    for (int j = 0; j < p.n; ++j) {
+      if (j == i)
+        continue;
+      const double rx = x[2 * i] - x[2 * j], ry = x[2 * i + 1] - x[2 * j + 1];
+      const double r = std::hypot(rx, ry);
+      if (!(r < kernel.support_radius))
+        continue;
+      const double vj = m[j] / rho[j];
+      const double f = (vi * vi + vj * vj) * kernel.derivative(r) / r;
+      sum[0] += f * rx;
+      sum[1] += f * ry;
+      if (band[j] != 0) {
+        weighted += kernel.value(r) * vj * kappa[j];
+        weight += kernel.value(r) * vj;
+      }
+    }
+    const double scale = band[i] != 0 ? (sigma * weighted / weight - p_ref) / m[i] : 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      const double force = a.total[2 * i + d] - a.pressure_only[2 * i + d];
+      EXPECT_NEAR(force, scale * sum[d],
+                  1e-9 * std::fabs(scale) * (std::fabs(sum[0]) + std::fabs(sum[1])) + 1e-12)
+          << "particle " << i << " component " << d;
+    }
+    checked += band[i] != 0;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+const std::string disk = "[case]\ndimension = 2\nreference = \"laplace\"\n[geometry]\nshape = "
+                         "\"disk\"\nradius = 1.0e-3\ndx = 1.0e-4\n[run]\nt_end = 1.0\n";
+const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+                           "normals = \"color_gradient_corrected\"\ncurvature = \"sirotkin\"\n"
+                           "band = \"transition\"\nforce = \"balanced\"\n";
+
+// The balanced force takes the pressure operator's sum in place of a delta: the plan has no delta
+// stage or field and keeps the curvature; a delta, lambda or its normalisation, or walls (whose
+// contact angle acts on a delta), are refused, naming the keys.
+TEST(BalancedForce, RunsNoDeltaStageAndRefusesTheDeltasKeys) {
+  const Scene s = test::scene_from_text("balanced", disk + custom);
+  EXPECT_EQ(s.surface_tension.force, "balanced");
+  const Plan plan = make_plan(s);
+  EXPECT_FALSE(plan.has_stage(StageId::surface_delta));
+  EXPECT_FALSE(plan.has_field("delta"));
+  EXPECT_TRUE(plan.has_stage(StageId::curvature));
+  EXPECT_NE(plan.describe().find("balanced CSF"), std::string::npos) << plan.describe();
+  for (const char* key : {"surface_tension.delta=gradient", "surface_tension.coefficient=3",
+                          "surface_tension.normalise_delta=true"}) {
+    const std::string k = std::string(key).substr(0, std::string(key).find('='));
+    test::expect_refused("balanced_delta", disk + custom, {key}, k + " and surface_tension.force");
+  }
+  test::expect_refused("balanced_walls", disk + custom,
+                       {"walls.type=box", "walls.min=[-2e-3, -2e-3]", "walls.max=[2e-3, 2e-3]",
+                        "walls.contact_angle=90"},
+                       "walls.type and surface_tension.force");
+}
+
+} // namespace
