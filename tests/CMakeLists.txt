@@ -168,6 +168,9 @@ add_test(NAME tools.sweep_runs_resumes_and_refuses_bad_files
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_sweep.py $<TARGET_FILE:tensio>
     tests/sweep/tiny.toml ${_out}/sweep
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME tools.mode_energy_splits_a_drops_motion
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_mode_energy.py
+    $<TARGET_FILE:tensio> ${_out}/mode_energy)
 add_test(NAME tools.pysph_compare_reads_a_ladder_and_runs_tensios_scenes
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_pysph_compare.py
     $<TARGET_FILE:tensio> ${_out}/pysph_compare)
