@@ -107,13 +107,14 @@ void add_balanced_csf_acceleration(const NeighborList& neighbors,
                                    const ScalarField& kappa, const IndexField& in_band,
                                    const ScalarField& m, const ScalarField& volume,
                                    const VectorField<Dim>& a, int n) {
+  const double w_zero = kernel.value(0.0);
   Kokkos::parallel_for(
       "tensio::surface_force::balanced_csf", each_particle(n), KOKKOS_LAMBDA(const int i) {
         if (in_band(i) == 0)
           return;
         const double volume_i_squared = volume(i) * volume(i);
         Vec<Dim> sum = Vec<Dim>::zero();
-        const double w0 = kernel.value(0.0) * volume(i);
+        const double w0 = w_zero * volume(i);
         double kappa_sum = w0 * kappa(i), weight = w0;
         for_each_neighbor(
             neighbors, x, i, load<Dim>(x, i),

@@ -3,10 +3,7 @@
 // drop of uneven masses and densities, whatever the reference pressure; its curvature is the
 // band's Shepard average; the scene reader and the plan give it no delta.
 #include "core/host_fields.hpp"
-#include "core/neighbor_grid.hpp"
 #include "core/plan.hpp"
-#include "kernels/equation_of_state.hpp"
-#include "kernels/momentum.hpp"
 #include "kernels/surface_force.hpp"
 #include "momentum_fixture.hpp"
 #include "scene_fixture.hpp"
@@ -32,20 +29,14 @@ Particles<Dim> jittered_drop(double dx, double density, double spread) {
   std::uniform_real_distribution<double> jitter(-0.2 * dx, 0.2 * dx), unit(0.0, 1.0);
   const int per_radius = Dim == 2 ? 6 : 4;
   std::vector<double> x, v, rho, m;
-  const int kz = Dim == 3 ? per_radius : 0;
-  for (int k = -kz; k <= kz; ++k)
-    for (int j = -per_radius; j <= per_radius; ++j)
-      for (int i = -per_radius; i <= per_radius; ++i) {
-        if (i * i + j * j + k * k > per_radius * per_radius)
-          continue;
-        const int c[3] = {i, j, k};
-        for (int d = 0; d < Dim; ++d) {
-          x.push_back(c[d] * dx + jitter(gen));
-          v.push_back(0.0);
-        }
-        rho.push_back(density + spread * unit(gen));
-        m.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * unit(gen)));
-      }
+  for (const auto& c : test::lattice_ball<Dim>(per_radius)) {
+    for (int d = 0; d < Dim; ++d) {
+      x.push_back(c[d] * dx + jitter(gen));
+      v.push_back(0.0);
+    }
+    rho.push_back(density + spread * unit(gen));
+    m.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * unit(gen)));
+  }
   Particles<Dim> p = test::particles_from<Dim>(x, v, rho, m);
   p.allocate_derived({{"p", FieldKind::scalar},
                       {"volume", FieldKind::scalar},
@@ -64,20 +55,10 @@ struct Accelerations {
 template <int Dim>
 Accelerations accelerations(Particles<Dim>& p, double dx, double p_ref,
                             const std::vector<double>& kappa, const std::vector<int>& band) {
-  const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(3.0 * dx);
-  Vec<Dim> lo, hi;
-  for (int d = 0; d < Dim; ++d) {
-    lo[d] = -20 * dx;
-    hi[d] = 20 * dx;
-  }
-  NeighborGrid<Dim> grid(lo, hi, kernel.support_radius);
-  grid.bin(p);
-  equation_of_state::pressure({1000.0, 5.0, 7.0}, p.m, p.rho, p.scalar("p"), p.scalar("volume"),
-                              p.n);
+  const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(dx); // r_c = 3 dx
   momentum::Terms<Dim> terms;
   terms.reference_pressure = p_ref;
-  momentum::acceleration(grid.neighbors(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
-                         p.scalar("p"), p.a, p.n);
+  const NeighborGrid<Dim> grid = test::accelerate(p, kernel, terms, 20 * dx);
   Accelerations out;
   out.pressure_only = to_host("a", p.a).real;
   from_host(HostField{"curvature", 1, false, kappa, {}}, p.scalar("curvature"));
@@ -138,7 +119,7 @@ TEST(BalancedForce, TakesTheBandsShepardAveragedCurvature) {
   const auto x = to_host("x", p.x).real;
   const auto m = to_host("m", p.m).real;
   const auto rho = to_host("rho", p.rho).real;
-  const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(3.0 * dx);
+  const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(dx);
   int checked = 0;
   for (int i = 0; i < p.n; ++i) {
     double sum[Dim] = {0.0, 0.0};

@@ -21,20 +21,14 @@ Particles<Dim> disordered_blob(int per_radius, double dx, unsigned seed) {
   std::uniform_real_distribution<double> jitter(-0.2 * dx, 0.2 * dx), speed(-1.0, 1.0),
       density(950.0, 1080.0);
   std::vector<double> x, v, rho, m;
-  const int kz = Dim == 3 ? per_radius : 0;
-  for (int k = -kz; k <= kz; ++k)
-    for (int j = -per_radius; j <= per_radius; ++j)
-      for (int i = -per_radius; i <= per_radius; ++i) {
-        if (i * i + j * j + k * k > per_radius * per_radius)
-          continue;
-        const int c[3] = {i, j, k};
-        for (int d = 0; d < Dim; ++d) {
-          x.push_back(c[d] * dx + jitter(gen));
-          v.push_back(speed(gen));
-        }
-        rho.push_back(density(gen));
-        m.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * (rho.size() % 5) / 4.0));
-      }
+  for (const auto& c : test::lattice_ball<Dim>(per_radius)) {
+    for (int d = 0; d < Dim; ++d) {
+      x.push_back(c[d] * dx + jitter(gen));
+      v.push_back(speed(gen));
+    }
+    rho.push_back(density(gen));
+    m.push_back(1000.0 * std::pow(dx, Dim) * (0.9 + 0.2 * (rho.size() % 5) / 4.0));
+  }
   return test::particles_from<Dim>(x, v, rho, m);
 }
 

@@ -21,23 +21,18 @@ using namespace tensio;
 template <int Dim>
 Particles<Dim> strained_drop(int per_radius, double dx, const double (&g)[3][3]) {
   std::vector<double> x, v, rho, m;
-  const int kz = Dim == 3 ? per_radius : 0;
-  for (int k = -kz; k <= kz; ++k)
-    for (int j = -per_radius; j <= per_radius; ++j)
-      for (int i = -per_radius; i <= per_radius; ++i) {
-        if (i * i + j * j + k * k > per_radius * per_radius)
-          continue;
-        const double c[3] = {i * dx, j * dx, k * dx};
-        for (int a = 0; a < Dim; ++a) {
-          x.push_back(c[a]);
-          double va = 0.0;
-          for (int b = 0; b < Dim; ++b)
-            va += g[a][b] * c[b];
-          v.push_back(va);
-        }
-        rho.push_back(1000.0);
-        m.push_back(1000.0 * std::pow(dx, Dim));
-      }
+  for (const auto& point : test::lattice_ball<Dim>(per_radius)) {
+    const double c[3] = {point[0] * dx, point[1] * dx, point[2] * dx};
+    for (int a = 0; a < Dim; ++a) {
+      x.push_back(c[a]);
+      double va = 0.0;
+      for (int b = 0; b < Dim; ++b)
+        va += g[a][b] * c[b];
+      v.push_back(va);
+    }
+    rho.push_back(1000.0);
+    m.push_back(1000.0 * std::pow(dx, Dim));
+  }
   return test::particles_from<Dim>(x, v, rho, m);
 }
 
