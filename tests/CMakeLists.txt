@@ -103,6 +103,19 @@ add_test(NAME cli.determinism_across_threads_balanced_force
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/balanced_force.toml -DOUT=${_out}/determinism_balanced_force
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+# the balanced force's reference pressure sigma / R = 72 Pa is the equation of state's background
+# pressure, reported in the summary
+add_test(NAME cli.balanced_force_background_pressure.run
+  COMMAND $<TARGET_FILE:tensio> run ${_data}/balanced_force.toml --quiet --overwrite
+    --out ${_out}/balanced_background --set run.t_end=2e-4)
+add_test(NAME cli.balanced_force_background_pressure.check
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_summary.py
+    ${_out}/balanced_background "status == completed" "fluid.background_pressure > 71.999"
+    "fluid.background_pressure < 72.001")
+set_tests_properties(cli.balanced_force_background_pressure.run PROPERTIES
+  FIXTURES_SETUP balanced_background)
+set_tests_properties(cli.balanced_force_background_pressure.check PROPERTIES
+  FIXTURES_REQUIRED balanced_background)
 add_test(NAME cli.determinism_across_threads_wall_adhesion
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/sessile_short.toml -DOUT=${_out}/determinism_wall_adhesion

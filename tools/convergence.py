@@ -37,7 +37,7 @@ import sweep  # noqa: E402
 STUDY = [
     ("static_drop", "bench/convergence/static_drop.toml", 1.7e-3,
      # second level measured: A 6.3 %, A_unit45 10.8 %, A_consistent 4.05 %, css 3.32 %,
-     # balanced 6.23 %
+     # balanced 6.34 %
      {"error": ("Laplace pressure error", 0.005,
                 {"A": 0.075, "A_unit45": 0.13, "A_consistent": 0.05, "css": 0.045,
                  "balanced": 0.075})}),
@@ -53,16 +53,19 @@ STUDY = [
      # A_central: period 1.62 %, decay rate 79.2 % high (87 % on the coarsest)
      # A_central_c2: period 2.23 %; decay rate 25 % and then 92 % high on the two coarsest
      # levels, so no bound on it
-     # balanced: period 1.24 %, decay rate 40 % low (66 % on the coarsest: the Laplacian viscous
-     # form's missing half, no longer offset by the scheme's own dissipation)
-     # balanced_central: period 1.35 %, decay rate 10.9 % low (48 % on the coarsest)
+     # balanced: period 2.17 %, decay rate 38.6 % low (64.7 % on the coarsest: the Laplacian
+     # viscous form's missing half, no longer offset by the scheme's own dissipation)
+     # balanced_central: period 2.28 %, decay rate 8.8 % low (46.7 % on the coarsest)
+     # (balanced's periods were 1.24 and 1.35 % short before the equation of state took its
+     # background pressure, which removed the 1 % the Laplace pressure's compression added to
+     # every level: cases/CONVERGENCE.md, bench/convergence/FINDINGS.md)
      {"error_period_error": ("period error", 0.005,
                              {"A": 0.025, "A_unit45": 0.06, "A_consistent": 0.03,
-                              "A_central": 0.025, "A_central_c2": 0.03, "balanced": 0.02,
-                              "balanced_central": 0.02}),
+                              "A_central": 0.025, "A_central_c2": 0.03, "balanced": 0.03,
+                              "balanced_central": 0.03}),
       "error_decay_rate_error": ("decay rate error", 0.10,
                                  {"A": 0.85, "A_consistent": 0.85, "A_central": 0.85,
-                                  "balanced": 0.5, "balanced_central": 0.15})}),
+                                  "balanced": 0.5, "balanced_central": 0.12})}),
     ("rounded_square", "bench/convergence/rounded_square.toml",
      math.sqrt((6.25e-6 + 12.5e-6 + math.pi * 1.5625e-6) / math.pi),
      # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %; css stops as
@@ -248,7 +251,8 @@ def report(tables, results, plot_path, work, out, tensio_threads):
         "surface's pressure condition p = sigma kappa written in the momentum equation's own "
         "pressure operator, (sigma kappa_i - p_ref) sum_j (V_i^2 + V_j^2) grad W_ij on the band, "
         "with the curvature averaged over the band and the reference pressure p_ref (the Laplace "
-        "pressure of the liquid's volume) taken out of the pressure term: a uniform Laplace "
+        "pressure of the liquid's volume) taken out of the pressure term and made the equation "
+        "of state's background pressure (a drop at rest is at rho0): a uniform Laplace "
         "pressure balances it at every particle, and the pressure term's zeroth-order error no "
         "longer scales with the Laplace pressure; `balanced_central`, on the oscillating and "
         "square drops, is balanced with the central viscous form. "

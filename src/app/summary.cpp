@@ -1,5 +1,7 @@
 #include "app/summary.hpp"
 
+#include "core/reference_pressure.hpp"
+
 #include "kernels/built_kernels.hpp"
 #include "kernels/compat.hpp"
 
@@ -44,7 +46,12 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
                  {"support_over_dx", s.support_over_dx}};
   j["dx"] = s.dx;
   j["neighbours"] = {{"skin_over_dx", s.skin_over_dx}, {"list_builds", run.list_builds}};
-  j["fluid"] = {{"rho0", s.rho0}, {"mu", s.mu}, {"sigma", s.sigma}};
+  // the equation of state's background pressure: p_ref under the balanced force, else 0
+  j["fluid"] = {
+      {"rho0", s.rho0},
+      {"mu", s.mu},
+      {"sigma", s.sigma},
+      {"background_pressure", s.surface_tension.balanced() ? laplace_reference_pressure(s) : 0.0}};
   j["surface_tension"] = {{"method", s.surface_tension.method}};
   const std::vector<double> centre(s.center.begin(), s.center.begin() + s.dimension);
   j["geometry"] = {{"shape", s.shape}, {"center", centre}};

@@ -252,7 +252,11 @@ Plan make_plan(const Scene& s) {
     terms += ", gravity";
   const Stage binning = stage(StageId::binning, "binning", "cells of r_c, stable sort");
   std::ostringstream tait;
-  tait << "Tait, gamma " << s.gamma << (s.negative_pressure ? "" : ", p >= 0");
+  const bool balanced = s.surface_tension.balanced();
+  tait << "Tait, gamma " << s.gamma << (balanced ? ", background p_ref" : "")
+       << (s.negative_pressure ? ""
+           : balanced          ? ", p >= p_ref"
+                               : ", p >= 0");
   const Stage eos =
       stage(StageId::equation_of_state, "equation_of_state", tait.str(), {}, {F::p, F::volume});
   const Stage momentum =

@@ -118,7 +118,7 @@ private:
   void interface_stage(StageId id);
   void bind_fields();
   void load_walls(const InitialState& initial);
-  // rho0, or the Tait density of the Laplace pressure (geometry.initial_pressure)
+  // the Tait density of p = 0 or of the Laplace pressure (geometry.initial_pressure)
   double initial_density() const;
   void run_stages(const std::vector<Stage>& stages);
   void run_stage(const Stage& stage);

@@ -60,6 +60,7 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
   terms_.gravity = detail::to_vec<Dim>(scene.gravity);
   if (interface_.force == surface_force::Force::balanced)
     terms_.reference_pressure = laplace_reference_pressure(scene);
+  eos_.p_background = terms_.reference_pressure;
   limits_.h = scene.h;
   limits_.c0 = c0;
   limits_.rho0 = scene.rho0;
@@ -72,15 +73,13 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
   contact_angle_ = {std::cos(theta), std::sin(theta), scene.dx, scene.support_radius};
 }
 
-// The Tait equation solved for the density of p = (d - 1) sigma / R, the Laplace pressure of a
-// disk (d = 2) or sphere (d = 3) at rest: rho = rho0 (1 + gamma p / (rho0 c0^2))^(1 / gamma).
+// The Tait density of the start's pressure: p = 0, or (d - 1) sigma / R, the Laplace pressure
+// of a disk (d = 2) or sphere (d = 3) at rest (about rho0 under the balanced force, whose
+// background pressure is the Laplace pressure of the liquid's volume).
 template <int Dim, class Shape>
 double Simulation<Dim, Shape>::initial_density() const {
-  if (scene_.initial_pressure != "laplace")
-    return scene_.rho0;
-  const double p = (Dim - 1) * scene_.sigma / scene_.radius;
-  return scene_.rho0 *
-         std::pow(1.0 + eos_.gamma * p / (scene_.rho0 * eos_.c0 * eos_.c0), 1.0 / eos_.gamma);
+  return eos_.density(
+      scene_.initial_pressure == "laplace" ? (Dim - 1) * scene_.sigma / scene_.radius : 0.0);
 }
 
 template <int Dim, class Shape>

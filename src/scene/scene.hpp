@@ -54,6 +54,8 @@ struct SurfaceTension {
   bool needs_curvature() const { return active() && force != "css"; }
   // the balanced force takes the pressure operator's sum in place of a delta
   bool needs_delta() const { return active() && force != "balanced"; }
+  // the balanced force: its reference pressure is the equation of state's background pressure
+  bool balanced() const { return active() && force == "balanced"; }
   bool needs_correction_matrix() const {
     return normals == "color_gradient_corrected" || curvature == "sirotkin";
   }

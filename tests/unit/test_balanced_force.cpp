@@ -1,11 +1,16 @@
 // The balanced surface force (surface_tension.force = "balanced", kernels/surface_force.hpp): a
 // uniform pressure sigma kappa meets it with its exact opposite at every particle of a jittered
 // drop of uneven masses and densities, whatever the reference pressure; its curvature is the
-// band's Shepard average; the scene reader and the plan give it no delta.
+// band's Shepard average; the scene reader and the plan give it no delta; the equation of state's
+// background pressure is its reference pressure.
 #include "core/host_fields.hpp"
 #include "core/plan.hpp"
+#include "core/reference_pressure.hpp"
+#include "core/simulation.hpp"
+#include "kernels/equation_of_state.hpp"
 #include "kernels/surface_force.hpp"
 #include "momentum_fixture.hpp"
+#include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -179,6 +184,49 @@ TEST(BalancedForce, RunsNoDeltaStageAndRefusesTheDeltasKeys) {
                        {"walls.type=box", "walls.min=[-2e-3, -2e-3]", "walls.max=[2e-3, 2e-3]",
                         "walls.contact_angle=90"},
                        "walls.type and surface_tension.force");
+}
+
+// The equation of state with a background pressure p_b: p = p_b at rho0, its density inverts its
+// pressure, and the floor of a liquid without tension holds p >= p_b.
+TEST(BalancedForce, TaitWithABackgroundPressure) {
+  equation_of_state::Tait eos{1000.0, 2.0, 7.0, -1e300, 42.0};
+  EXPECT_EQ(eos.pressure(1000.0), 42.0);
+  EXPECT_EQ(eos.density(42.0), 1000.0);
+  for (double p : {-10.0, 0.0, 60.0, 400.0})
+    EXPECT_NEAR(eos.pressure(eos.density(p)), p, 1e-9 * (1.0 + std::fabs(p)));
+  eos.p_min = 0.0;
+  EXPECT_EQ(eos.pressure(990.0), 42.0);
+  EXPECT_GT(eos.pressure(1001.0), 42.0);
+}
+
+// The first density of every particle (host arrays of the state after set-up).
+std::vector<double> start_densities(const Scene& scene) {
+  const Plan plan = make_plan(scene);
+  Simulation<2, smoothing::Spiky3> sim(scene, plan, scene.c0);
+  sim.load(make_initial_state(scene));
+  sim.run_setup();
+  return find_field(sim.state_fields(), "rho")->real;
+}
+
+// The liquid is at rho0 at its reference pressure: a drop started at its Laplace pressure under
+// the balanced force starts at rho0, so that its volumes m / rho0 fill the disk, while with
+// method A's force (no background) the same start compresses it to the Tait density of sigma / R.
+TEST(BalancedForce, ADropAtItsLaplacePressureIsAtRho0) {
+  const std::vector<std::string> laplace = {"geometry.lattice=concentric",
+                                            "geometry.initial_pressure=laplace", "fluid.c0=2.0"};
+  const Scene balanced = test::scene_from_text("balanced_start", disk + custom, laplace);
+  const double p_ref = laplace_reference_pressure(balanced);
+  EXPECT_NEAR(p_ref, 0.072 / 1.0e-3, 1e-12 * p_ref);
+  for (double rho : start_densities(balanced))
+    ASSERT_NEAR(rho, 1000.0, 1e-12 * 1000.0);
+  std::vector<std::string> method_a = laplace;
+  method_a.push_back("surface_tension.force=csf");
+  method_a.push_back("surface_tension.delta=gradient");
+  const Scene a = test::scene_from_text("csf_start", disk + custom, method_a);
+  const equation_of_state::Tait tait{1000.0, 2.0, 7.0};
+  for (double rho : start_densities(a))
+    ASSERT_EQ(rho, tait.density(0.072 / 1.0e-3));
+  EXPECT_GT(tait.density(0.072 / 1.0e-3), 1000.0 * (1.0 + 0.5 * 72.0 / 4000.0));
 }
 
 } // namespace
