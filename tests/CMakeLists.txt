@@ -129,6 +129,11 @@ add_test(NAME cli.restart_is_bitwise
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/base.toml -DOUT=${_out}/restart -DT=0.002 -DT2=0.004
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.cmake)
+# the balanced force: its reference (and background) pressure comes from the scene, not the state
+add_test(NAME cli.restart_is_bitwise_balanced_force
+  COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
+    -DSCENE=${_data}/balanced_force.toml -DOUT=${_out}/restart_balanced -DT=0.0015 -DT2=0.003
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/restart.cmake)
 # with a Verlet skin: the restart rebuilds the lists from the checkpoint's binned positions
 add_test(NAME cli.restart_is_bitwise_with_skin
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
