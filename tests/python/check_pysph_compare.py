@@ -12,18 +12,13 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import pysph_compare as pc  # noqa: E402
+from checks import check  # noqa: E402
 
 
 def level(wall, error, status="completed", signed=None):
     # finer levels take longer: dx = 1 / wall
     return {"dx": 1.0 / wall, "wall_seconds": wall, "error": error, "status": status,
             "signed_error": error if signed is None else signed}
-
-
-def check(condition, message):
-    if not condition:
-        print("FAILED:", message)
-        sys.exit(1)
 
 
 def main():

@@ -6,12 +6,12 @@
 #include "core/host_fields.hpp"
 #include "core/plan.hpp"
 #include "core/reference_pressure.hpp"
-#include "core/simulation.hpp"
 #include "kernels/equation_of_state.hpp"
 #include "kernels/surface_force.hpp"
 #include "momentum_fixture.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
+#include "setup_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -201,11 +201,7 @@ TEST(BalancedForce, TaitWithABackgroundPressure) {
 
 // The first density of every particle (host arrays of the state after set-up).
 std::vector<double> start_densities(const Scene& scene) {
-  const Plan plan = make_plan(scene);
-  Simulation<2, smoothing::Spiky3> sim(scene, plan, scene.c0);
-  sim.load(make_initial_state(scene));
-  sim.run_setup();
-  return find_field(sim.state_fields(), "rho")->real;
+  return find_field(test::after_setup<2>(scene, make_initial_state(scene)), "rho")->real;
 }
 
 // The liquid is at rho0 at its reference pressure: a drop started at its Laplace pressure under

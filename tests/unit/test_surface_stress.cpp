@@ -7,6 +7,7 @@
 #include "core/simulation.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
+#include "setup_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -47,17 +48,6 @@ std::string scientific(double v) {
   return s.str();
 }
 
-// The state after the setup stages of a run of the scene from `initial`: with v = 0 and p = 0,
-// its acceleration is the surface force alone.
-template <int Dim>
-HostFields after_setup(const Scene& scene, const InitialState& initial) {
-  const Plan plan = make_plan(scene); // the simulation keeps a reference
-  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, scene.c0);
-  sim.load(initial);
-  sim.run_setup();
-  return sim.state_fields();
-}
-
 struct ForceSum {
   double sum = 0.0;   // |sum_i m_i a_i|
   double scale = 0.0; // sum_i |m_i a_i|
@@ -69,7 +59,7 @@ template <int Dim>
 ForceSum surface_force_sum(const std::string& method) {
   const Scene scene =
       test::scene_from_text(method + "_" + std::to_string(Dim), drop_scene(Dim, method));
-  const HostFields state = after_setup<Dim>(scene, jittered_start(scene));
+  const HostFields state = test::after_setup<Dim>(scene, jittered_start(scene));
   const auto& a = find_field(state, "a")->real;
   const auto& m = find_field(state, "m")->real;
   Vec<Dim> total = Vec<Dim>::zero();
@@ -164,7 +154,7 @@ TEST(SurfaceStress, ADiameterCarriesTwiceTheTension) {
          << "dx = " << dx << "\nlattice = \"concentric\"\n[fluid]\nsigma = 0.072\nc0 = 4.0\n"
          << "[surface_tension]\nmethod = \"css\"\n[run]\nt_end = 1.0\n";
     const Scene scene = test::scene_from_text("diameter", text.str());
-    const HostFields state = after_setup<2>(scene, make_initial_state(scene));
+    const HostFields state = test::after_setup<2>(scene, make_initial_state(scene));
     const auto& a = find_field(state, "a")->real;
     const auto& x = find_field(state, "x")->real;
     const auto& m = find_field(state, "m")->real;
@@ -187,7 +177,7 @@ TEST(SurfaceStress, AFlatSurfaceFeelsNoForce) {
       "flat_css", "[case]\nreference = \"laplace\"\n[geometry]\nshape = \"rectangle\"\nsize = "
                   "[4.0e-3, 2.0e-3]\ndx = 1.0e-4\n[fluid]\nsigma = 0.072\nc0 = 4.0\n"
                   "[surface_tension]\nmethod = \"css\"\n[run]\nt_end = 1.0\n");
-  const HostFields state = after_setup<2>(scene, make_initial_state(scene));
+  const HostFields state = test::after_setup<2>(scene, make_initial_state(scene));
   const auto& a = find_field(state, "a")->real;
   const auto& x = find_field(state, "x")->real;
   const double scale = 0.072 / (1000.0 * 1e-4 * 1e-4);

@@ -8,6 +8,7 @@
 #include "references/sessile_drop.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
+#include "setup_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -38,11 +39,7 @@ std::string sessile_scene(int dim, double angle) {
 // The fields after the setup stages of the scene (the drop at rest: p = 0, v = 0).
 template <int Dim>
 HostFields after_setup(const Scene& scene) {
-  const Plan plan = make_plan(scene); // the simulation keeps a reference
-  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, scene.c0);
-  sim.load(make_initial_state(scene));
-  sim.run_setup();
-  return sim.output_fields();
+  return test::after_setup<Dim>(scene, make_initial_state(scene), test::SetupFields::output);
 }
 
 template <int Dim>
