@@ -47,11 +47,10 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
   j["dx"] = s.dx;
   j["neighbours"] = {{"skin_over_dx", s.skin_over_dx}, {"list_builds", run.list_builds}};
   // the equation of state's background pressure: p_ref under the balanced force, else 0
-  j["fluid"] = {
-      {"rho0", s.rho0},
-      {"mu", s.mu},
-      {"sigma", s.sigma},
-      {"background_pressure", s.surface_tension.balanced() ? laplace_reference_pressure(s) : 0.0}};
+  j["fluid"] = {{"rho0", s.rho0},
+                {"mu", s.mu},
+                {"sigma", s.sigma},
+                {"background_pressure", reference_pressure(s)}};
   j["surface_tension"] = {{"method", s.surface_tension.method}};
   const std::vector<double> centre(s.center.begin(), s.center.begin() + s.dimension);
   j["geometry"] = {{"shape", s.shape}, {"center", centre}};

@@ -23,4 +23,10 @@ inline double laplace_reference_pressure(const Scene& scene) {
   return (scene.dimension - 1) * scene.sigma / radius;
 }
 
+// The pressure term's reference pressure and the equation of state's background pressure: the
+// Laplace pressure above under the balanced force, 0 under every other.
+inline double reference_pressure(const Scene& scene) {
+  return scene.surface_tension.balanced() ? laplace_reference_pressure(scene) : 0.0;
+}
+
 } // namespace tensio

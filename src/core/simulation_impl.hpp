@@ -58,8 +58,7 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
                                           : pair_terms::ViscousForm::laplacian;
   diffusion_ = scene.density_diffusion * scene.h * c0;
   terms_.gravity = detail::to_vec<Dim>(scene.gravity);
-  if (interface_.force == surface_force::Force::balanced)
-    terms_.reference_pressure = laplace_reference_pressure(scene);
+  terms_.reference_pressure = reference_pressure(scene);
   eos_.p_background = terms_.reference_pressure;
   limits_.h = scene.h;
   limits_.c0 = c0;
