@@ -59,17 +59,39 @@ void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& 
       });
 }
 
+// Insertion sort of row i's first `length` entries by id: a row holds tens to a few hundred
+// neighbours, gathered cell by cell, each cell's in memory order.
+KOKKOS_INLINE_FUNCTION void order_row_by_id(const NeighborIndex& index, const IndexField& id,
+                                            const int i, const int length) {
+  for (int k = 1; k < length; ++k) {
+    const int j = index(i, k);
+    const int id_j = id(j);
+    int m = k - 1;
+    while (m >= 0 && id(index(i, m)) > id_j) {
+      index(i, m + 1) = index(i, m);
+      --m;
+    }
+    index(i, m + 1) = j;
+  }
+}
+
 // The neighbour list (neighbor_list.hpp) of n query points among the particles binned on grid
-// (positions x), in one search: each query's neighbours in the cells' order, as many as its row
-// holds, and their number. With Pairs::same_set the queries are those particles themselves.
-// Returns the longest row's count, so that the caller can widen list.index and call again when
-// a row was cut short.
+// (positions x), in one search: each query's neighbours, as many as its row holds, and their
+// number. With Pairs::same_set the queries are those particles themselves. Each row is then put
+// in the order of the neighbours' ids (id(j), ascending), so that every sum over a row is taken
+// in an order that depends on which particles are neighbours and on nothing else: not on where
+// the particles lie in memory (which a Verlet skin changes, re-sorting only when it rebuilds),
+// nor on the cell they were binned in, nor on the cells' size (r_c + skin). An empty id leaves
+// the rows in the cells' order. Returns the longest row's count, so that
+// the caller can widen list.index and call again when a row was cut short.
 template <Pairs P, int Dim>
 int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
-                   const VectorField<Dim>& queries, const NeighborList& list, int n) {
+                   const VectorField<Dim>& queries, const IndexField& id, const NeighborList& list,
+                   int n) {
   const IndexField count = list.count;
   const NeighborIndex index = list.index;
   const int capacity = static_cast<int>(index.extent(1));
+  const bool by_id = id.extent(0) > 0;
   int longest = 0;
   Kokkos::parallel_reduce(
       "tensio::binning::neighbour_list", each_particle(n),
@@ -86,6 +108,8 @@ int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                                    });
         count(i) = k;
         most = k > most ? k : most;
+        if (by_id)
+          order_row_by_id(index, id, i, k < capacity ? k : capacity);
       },
       Kokkos::Max<int>(longest));
   return n > 0 ? longest : 0; // an empty range reduces to Max's identity, the lowest int

@@ -4,7 +4,8 @@
 //   dv_i/dt = 1/m_i sum_j (V_i^2 + V_j^2) [ -p~_ij grad W_ij + eta~_ij v_ij / r dW/dr ] + g
 // with p~_ij = (rho_j p_i + rho_i p_j) / (rho_i + rho_j), eta~_ij = 2 eta_i eta_j / (eta_i + eta_j)
 // (= eta for one liquid), v_ij = v_i - v_j; with viscosity.form = "central" the viscous pair term
-// is Monaghan's central one (kernels/pair_terms.hpp). Each pair term is antisymmetric in i and j,
+// is Monaghan's central one, and with viscosity.artificial > 0 Monaghan's artificial viscosity is
+// added (kernels/pair_terms.hpp). Each pair term is antisymmetric in i and j,
 // so the internal forces sum to zero. The pressures enter as p - p_ref (Terms::reference_pressure):
 // over a full support a constant drops out, and across a free surface the balanced surface force
 // supplies the missing neighbours' pressure (kernels/surface_force.hpp).
@@ -22,24 +23,33 @@ struct Terms {
   // p_ref, subtracted from every pressure of the pressure term (0 but with the balanced surface
   // force: src/core/reference_pressure.hpp)
   double reference_pressure = 0.0;
+  // alpha c0 h of the artificial viscosity (viscosity.artificial); 0 leaves it out
+  double artificial_viscosity = 0.0;
+  double h = 0.0; // the smoothing length of the artificial viscosity
 };
 
-template <int Dim, class Shape, pair_terms::ViscousForm Form>
+template <int Dim, class Shape, pair_terms::ViscousForm Form, bool Artificial>
 void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                        const Terms<Dim>& terms, const VectorField<Dim>& x,
                        const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
                        const ScalarField& volume, const ScalarField& p, const VectorField<Dim>& a,
                        int n) {
   using pair_terms::ViscousForm;
-  const char* label = Form == ViscousForm::central ? "tensio::momentum::pressure_viscous_central"
-                      : Form == ViscousForm::laplacian ? "tensio::momentum::pressure_viscous"
-                                                       : "tensio::momentum::pressure";
+  const char* labels[2][3] = {{"tensio::momentum::pressure", "tensio::momentum::pressure_viscous",
+                               "tensio::momentum::pressure_viscous_central"},
+                              {"tensio::momentum::pressure_artificial",
+                               "tensio::momentum::pressure_viscous_artificial",
+                               "tensio::momentum::pressure_viscous_central_artificial"}};
+  const char* label = labels[Artificial][static_cast<int>(Form)];
   const double eta = terms.eta;
   const Vec<Dim> gravity = terms.gravity;
   const double p_ref = terms.reference_pressure;
+  const double alpha_c0_h = terms.artificial_viscosity, h2 = terms.h * terms.h;
   Kokkos::parallel_for(
       label, each_particle(n), KOKKOS_LAMBDA(const int i) {
-        [[maybe_unused]] const double eta_ij = eta; // captured here, not inside if constexpr
+        // captured here, not inside if constexpr
+        [[maybe_unused]] const double eta_ij = eta;
+        [[maybe_unused]] const double artificial = alpha_c0_h, h_squared = h2;
         const Vec<Dim> xi = load<Dim>(x, i);
         const Vec<Dim> vi = load<Dim>(v, i);
         const double rho_i = rho(i);
@@ -57,9 +67,31 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
               if constexpr (Form != ViscousForm::none)
                 force += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, dwdr, r,
                                                               vi - load<Dim>(v, j), rij);
+              if constexpr (Artificial)
+                force += pair_terms::artificial<Dim>(artificial, h_squared, m(i), m(j), rho_i,
+                                                     rho_j, dwdr, r, vi - load<Dim>(v, j), rij) *
+                         rij;
             });
         store<Dim>(a, i, (1.0 / m(i)) * force + gravity);
       });
+}
+
+template <int Dim, class Shape, bool Artificial>
+void acceleration_with(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
+                       const Terms<Dim>& terms, const VectorField<Dim>& x,
+                       const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
+                       const ScalarField& volume, const ScalarField& p, const VectorField<Dim>& a,
+                       int n) {
+  using pair_terms::ViscousForm;
+  if (terms.eta <= 0.0)
+    acceleration_impl<Dim, Shape, ViscousForm::none, Artificial>(neighbors, kernel, terms, x, v, m,
+                                                                 rho, volume, p, a, n);
+  else if (terms.form == ViscousForm::central)
+    acceleration_impl<Dim, Shape, ViscousForm::central, Artificial>(neighbors, kernel, terms, x, v,
+                                                                    m, rho, volume, p, a, n);
+  else
+    acceleration_impl<Dim, Shape, ViscousForm::laplacian, Artificial>(neighbors, kernel, terms, x,
+                                                                      v, m, rho, volume, p, a, n);
 }
 
 template <int Dim, class Shape>
@@ -67,16 +99,10 @@ void acceleration(const NeighborList& neighbors, const smoothing::Kernel<Shape, 
                   const Terms<Dim>& terms, const VectorField<Dim>& x, const VectorField<Dim>& v,
                   const ScalarField& m, const ScalarField& rho, const ScalarField& volume,
                   const ScalarField& p, const VectorField<Dim>& a, int n) {
-  using pair_terms::ViscousForm;
-  if (terms.eta <= 0.0)
-    acceleration_impl<Dim, Shape, ViscousForm::none>(neighbors, kernel, terms, x, v, m, rho, volume,
-                                                     p, a, n);
-  else if (terms.form == ViscousForm::central)
-    acceleration_impl<Dim, Shape, ViscousForm::central>(neighbors, kernel, terms, x, v, m, rho,
-                                                        volume, p, a, n);
+  if (terms.artificial_viscosity > 0.0)
+    acceleration_with<Dim, Shape, true>(neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
   else
-    acceleration_impl<Dim, Shape, ViscousForm::laplacian>(neighbors, kernel, terms, x, v, m, rho,
-                                                          volume, p, a, n);
+    acceleration_with<Dim, Shape, false>(neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
 }
 
 } // namespace tensio::momentum

@@ -2,8 +2,9 @@
 // The neighbour list: for each particle i of one set, the particles j of a set (the same one or
 // another) that were within the list's reach r_c + skin of i when it was built, in rows of a
 // fixed capacity (the 2D layout of Cabana's VerletList): the candidates of i are index(i, 0) ..
-// index(i, count(i) - 1), in the cells' order (cell by cell, then by sorted index; see
-// cell_grid.hpp). The index's layout is the memory space's default, so that a row is contiguous on
+// index(i, count(i) - 1), in the order of the neighbours' ids (binning.hpp), so that a sum over
+// a row does not depend on where the particles lie in memory, on when the list was built, nor on
+// the cells' size. The index's layout is the memory space's default, so that a row is contiguous on
 // a CPU and a GPU's threads read their rows' k-th entries together. One search of the cells fills
 // the rows and finds the longest (binning.hpp), where a compressed layout counts in one search
 // and fills in a second. The binning stage builds the lists: the liquid's own and, with walls,

@@ -11,7 +11,14 @@
 // Phys. 68, 1703; Espanol & Revenga 2003; README.md, "The models"), which viscosity.form =
 // "central" uses instead of the viscous factor of v_ij;
 //   divergence  V_j (v_i - v_j) . grad W_ij
-// is the pair's share of d rho_i / dt / rho_i.
+// is the pair's share of d rho_i / dt / rho_i;
+//   artificial  -m_i m_j Pi_ij dW/dr / r,  Pi_ij = -alpha c0 h mu_ij / rho_ij,
+//               mu_ij = h (v_ij . r_ij) / (r^2 + 0.01 h^2) where v_ij . r_ij < 0, else 0,
+// with rho_ij = (rho_i + rho_j) / 2, is the factor of r_ij of Monaghan's artificial viscosity
+// (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, 543, eq. 4.1), which viscosity.artificial
+// adds: it acts on approaching pairs only and grows as 1 / r, so that two particles of a free jet
+// at p = 0, where the pressure term has nothing to push them apart, do not pass through each
+// other.
 #include "kernels/vec.hpp"
 
 #include <Kokkos_Core.hpp>
@@ -46,6 +53,18 @@ KOKKOS_INLINE_FUNCTION Vec<Dim> viscous_force(double volumes, double eta, double
     return viscous_central<Dim>(volumes, eta, dwdr, r, v_ij, r_ij) * r_ij;
   else
     return viscous(volumes, eta, dwdr, r) * v_ij;
+}
+
+// alpha_c0_h = alpha c0 h, h2 = h^2.
+template <int Dim>
+KOKKOS_INLINE_FUNCTION double artificial(double alpha_c0_h, double h2, double m_i, double m_j,
+                                         double rho_i, double rho_j, double dwdr, double r,
+                                         const Vec<Dim>& v_ij, const Vec<Dim>& r_ij) {
+  const double approach = dot(v_ij, r_ij);
+  if (approach >= 0.0)
+    return 0.0;
+  const double pi_ij = -alpha_c0_h * approach / ((r * r + 0.01 * h2) * 0.5 * (rho_i + rho_j));
+  return -m_i * m_j * pi_ij * dwdr / r;
 }
 
 template <int Dim>

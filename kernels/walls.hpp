@@ -28,7 +28,8 @@ struct WallSet {
   NeighborList wall_neighbors;   // for each liquid particle, the wall particles within r_c
   NeighborList liquid_neighbors; // for each wall particle, the liquid particles within r_c
   VectorField<Dim> x;
-  VectorField<Dim> v;      // extrapolated no-slip velocity
+  IndexField id;      // the wall particle's place in the scene's list: the order of the lists' rows
+  VectorField<Dim> v; // extrapolated no-slip velocity
   VectorField<Dim> mirror; // extrapolated velocity with its normal component mirrored
   VectorField<Dim> normal; // unit normal into the liquid
   ScalarField p, rho;

@@ -69,9 +69,11 @@ STUDY = [
     ("rounded_square", "bench/convergence/rounded_square.toml",
      math.sqrt((6.25e-6 + 12.5e-6 + math.pi * 1.5625e-6) / math.pi),
      # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %; css stops as
-     # unstable, and balanced on the coarsest level (116 ms)
-     {"error": ("Laplace pressure error", 0.005,
-                {"A": 0.13, "A_consistent": 0.065, "balanced_central": 0.12})}),
+     # unstable, and balanced on the coarsest level (116 ms). A_consistent has no bound: its
+     # coarsest level (R/dx = 6.9) completes in 8 of 25 runs with run.cfl between 0.23 and 0.27
+     # with the cells' order of the neighbours and in 3 of 25 with the ids' order, so whether it
+     # completes is a draw (bench/convergence/FINDINGS.md)
+     {"error": ("Laplace pressure error", 0.005, {"A": 0.13, "balanced_central": 0.12})}),
     ("static_sphere", "bench/convergence/static_sphere.toml", 1.7e-3,
      {"error": ("Laplace pressure error", None, {})}),
     ("oscillating_sphere", "bench/convergence/oscillating_sphere.toml", 1.7e-3,

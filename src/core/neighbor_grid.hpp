@@ -54,7 +54,8 @@ public:
     binning::cell_keys(grid_, particles.binned(), key_, n);
     binning::sort_by_cell(grid_, key_, count_, perm_, n);
     particles.permute_state(perm_);
-    list_.template build<Pairs::same_set>(grid_, particles.binned(), particles.binned(), n);
+    list_.template build<Pairs::same_set>(grid_, particles.binned(), particles.binned(),
+                                          particles.id, n);
   }
 
   // Sorts a set of positions by cell (particles with nothing but a position, such as walls).

@@ -15,11 +15,12 @@ public:
   // name: the Views' labels are tensio::binning::<name>_count and _index
   explicit NeighborListStorage(std::string name) : name_(std::move(name)) {}
 
-  // The neighbours among the particles binned on grid (positions x) of n query points: those
-  // within the grid's reach r_c + skin, of which the loops take those within r_c (with a skin).
+  // The neighbours among the particles binned on grid (positions x, ids id) of n query points:
+  // those within the grid's reach r_c + skin, of which the loops take those within r_c (with a
+  // skin), each row in the order of their ids (in the cells' order where id is empty).
   template <Pairs P>
   const NeighborList& build(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
-                            const VectorField<Dim>& queries, int n) {
+                            const VectorField<Dim>& queries, const IndexField& id, int n) {
     if (static_cast<int>(list_.count.extent(0)) != n)
       list_.count = allocate<IndexField>(label("_count").c_str(), n);
     const int capacity = static_cast<int>(list_.index.extent(1));
@@ -30,10 +31,10 @@ public:
     list_.cutoff_squared = grid.reach_squared > grid.cutoff_squared
                                ? grid.cutoff_squared
                                : std::numeric_limits<double>::infinity();
-    const int longest = binning::neighbour_list<P>(grid, x, queries, list_, n);
+    const int longest = binning::neighbour_list<P>(grid, x, queries, id, list_, n);
     if (longest > capacity) {
       reallocate_index(n, longest + longest / 8 + 1);
-      binning::neighbour_list<P>(grid, x, queries, list_, n);
+      binning::neighbour_list<P>(grid, x, queries, id, list_, n);
     }
     return list_;
   }

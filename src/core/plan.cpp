@@ -245,6 +245,11 @@ Plan make_plan(const Scene& s) {
   std::string terms = "pressure";
   if (s.mu > 0.0 && !s.implicit_viscosity())
     terms += ", viscous";
+  if (s.artificial_viscosity > 0.0) {
+    std::ostringstream alpha;
+    alpha << ", artificial viscosity alpha " << s.artificial_viscosity;
+    terms += alpha.str();
+  }
   bool gravity = false;
   for (double g : s.gravity)
     gravity = gravity || g != 0.0;

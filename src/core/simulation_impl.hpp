@@ -57,6 +57,8 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
   terms_.form = scene.central_viscosity() ? pair_terms::ViscousForm::central
                                           : pair_terms::ViscousForm::laplacian;
   diffusion_ = scene.density_diffusion * scene.h * c0;
+  terms_.artificial_viscosity = scene.artificial_viscosity * c0 * scene.h;
+  terms_.h = scene.h;
   terms_.gravity = detail::to_vec<Dim>(scene.gravity);
   terms_.reference_pressure = reference_pressure(scene);
   eos_.p_background = terms_.reference_pressure;
@@ -139,6 +141,8 @@ void Simulation<Dim, Shape>::load_walls(const InitialState& initial) {
   auto sorted_normal = allocate<VectorField<Dim>>("wall_normal", walls_.n);
   binning::gather(walls_.normal, sorted_normal, bins.permutation(), walls_.n);
   walls_.normal = sorted_normal;
+  walls_.id = allocate<IndexField>("wall_id", walls_.n);
+  Kokkos::deep_copy(walls_.id, bins.permutation());
   walls_.mirror = VectorField<Dim>("wall_mirror", walls_.n);
   wall_grid_ = bins.grid();
   walls_.v = VectorField<Dim>("wall_v", walls_.n);
@@ -335,9 +339,9 @@ void Simulation<Dim, Shape>::bin() {
     return;
   const auto& x = p.binned();
   walls_.wall_neighbors =
-      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, x, p.n);
+      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, x, walls_.id, p.n);
   walls_.liquid_neighbors =
-      liquid_neighbors_.template build<Pairs::other_set>(grid_.grid(), x, walls_.x, walls_.n);
+      liquid_neighbors_.template build<Pairs::other_set>(grid_.grid(), x, walls_.x, p.id, walls_.n);
 }
 
 // The surface-tension stages of a run (methods.md, steps 1 to 5), on the plan's fields.

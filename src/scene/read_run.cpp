@@ -124,6 +124,10 @@ void read_viscosity(Reader& r, Scene& s) {
     r.fail_pair("viscosity.form", "walls.type",
                 "the central form is not implemented at walls (their no-slip term is the "
                 "Laplacian form's)");
+  s.artificial_viscosity = r.number("viscosity.artificial");
+  if (s.artificial_viscosity > 0.0 && !s.integrate)
+    r.fail_pair("viscosity.artificial", "run.integrate",
+                "the artificial viscosity is a force; a scene without time integration has none");
   s.viscosity_tolerance = r.number("viscosity.tolerance");
   s.viscosity_max_iterations = r.integer("viscosity.max_iterations");
   if (!s.implicit_viscosity()) {

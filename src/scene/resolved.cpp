@@ -93,6 +93,7 @@ ResolvedKeys state_keys(const Scene& s) {
       {"neighbours.skin_over_dx", exact(s.skin_over_dx)},
       {"viscosity.integration", s.viscosity_integration},
       {"viscosity.form", s.viscosity_form},
+      {"viscosity.artificial", exact(s.artificial_viscosity)},
       {"viscosity.tolerance", exact(s.viscosity_tolerance)},
       {"viscosity.max_iterations", std::to_string(s.viscosity_max_iterations)},
   };

@@ -173,6 +173,7 @@ struct Scene {
   // [viscosity]
   std::string viscosity_integration; // or "implicit" (backward Euler, CG)
   std::string viscosity_form;        // "laplacian" (eq. 2) or "central" (Monaghan)
+  double artificial_viscosity{};     // Monaghan's alpha, 0: none
   double viscosity_tolerance{};      // CG's relative residual
   long viscosity_max_iterations{};
   bool implicit_viscosity() const { return viscosity_integration == "implicit"; }

@@ -228,13 +228,12 @@ std::vector<KeySpec> make_keys() {
       bounded(key("neighbours.skin_over_dx", T::number, "", "0",
                   "Verlet skin over dx: the neighbour list holds the pairs within r_c + skin and "
                   "is rebuilt (with the sort by cell) only once a particle has moved skin / 2 "
-                  "since the last build; the loops take the pairs within r_c, so a run differs "
-                  "from one without the skin (0: a list at every step) only in the order of its "
-                  "sums. 0.15 is the fastest of 0.1 to 1 (1.18x on the 2D square and 3D cube "
-                  "drops at 1e5 particles, 1.33x on the oscillating drop, 1.5x on the dam break; "
-                  "bench/results/cpu/skin.md). 0 by default: method A's square drop at the "
-                  "paper's dx (cases/square_droplet.toml) is so close to its stability limit "
-                  "that the order of the sums decides whether it completes."),
+                  "since the last build; the loops take the pairs within r_c in the order of "
+                  "their ids, so a run is bitwise the run without the skin (0: a list at every "
+                  "step), but with shifting (within 1e-5 dx) and implicit viscosity (1e-9 dx). "
+                  "0.15 is the fastest of 0.1 to 1 (1.18x on the 2D square and 3D cube drops at "
+                  "1e5 particles, 1.33x on the oscillating drop, 1.5x on the dam break; "
+                  "bench/results/cpu/skin.md)."),
               at_least(0.0), at_most(max_skin_over_dx)),
 
       with_choices(
@@ -421,6 +420,14 @@ std::vector<KeySpec> make_keys() {
               "dW/dr / r^3, which dissipates 2 eta e:e like the Navier-Stokes stress, at a free "
               "surface too (README.md, \"The models\"; explicit steps, no walls)."),
           {"laplacian", "central"}),
+      bounded(key("viscosity.artificial", T::number, "", "0",
+                  "alpha of Monaghan's (1992) artificial viscosity, added to the momentum "
+                  "equation for approaching pairs: Pi_ij = -alpha c0 h mu_ij / rho_ij, mu_ij = h "
+                  "v_ij . r_ij / (r^2 + 0.01 h^2) (kernels/pair_terms.hpp). It keeps two "
+                  "particles of a free jet at p = 0 from passing through each other "
+                  "(cases/dam_break.toml, 0.01 as in DualSPHysics's dam breaks); 0: none, the "
+                  "paper's model. Between liquid particles only, not at walls."),
+              at_least(0.0), at_most(1.0)),
       bounded(key("viscosity.tolerance", T::number, "", "1e-8",
                   "Relative residual |M v* - A v| / |M v*| at which CG stops."),
               above(0.0), at_most(1e-2)),

@@ -1,5 +1,7 @@
-// The momentum equation: internal forces of an isolated blob sum to zero, a blob in free fall
-// has centre-of-mass acceleration g, and a lattice block at rest with rho = rho0 stays at rest.
+// The momentum equation: internal forces of an isolated blob sum to zero (with the artificial
+// viscosity too), which pushes approaching pairs apart and leaves receding ones alone, a blob in
+// free fall has centre-of-mass acceleration g, and a lattice block at rest with rho = rho0 stays
+// at rest.
 #include "core/host_fields.hpp"
 #include "core/simulation.hpp"
 #include "momentum_fixture.hpp"
@@ -34,13 +36,15 @@ Particles<Dim> disordered_blob(int per_radius, double dx, unsigned seed) {
 
 // sum_i m_i a_i and sum_i m_i |a_i - g| (the scale that round-off is measured against)
 template <int Dim, class Shape>
-std::pair<Vec<Dim>, double> total_force(const Vec<Dim>& g, double eta) {
+std::pair<Vec<Dim>, double> total_force(const Vec<Dim>& g, double eta, double alpha = 0.0) {
   const double dx = 1e-4;
   Particles<Dim> p = disordered_blob<Dim>(Dim == 2 ? 12 : 6, dx, 5);
   const smoothing::Kernel<Shape, Dim> kernel(1.5 * dx);
   momentum::Terms<Dim> terms;
   terms.eta = eta;
   terms.gravity = g;
+  terms.h = kernel.support_radius;
+  terms.artificial_viscosity = alpha * 5.0 * terms.h; // alpha c0 h, c0 of the fixture
   test::accelerate(p, kernel, terms, 20 * dx);
   const auto a = to_host("a", p.a).real;
   const auto m = to_host("m", p.m).real;
@@ -59,8 +63,8 @@ std::pair<Vec<Dim>, double> total_force(const Vec<Dim>& g, double eta) {
 }
 
 template <int Dim>
-void expect_internal_forces_cancel() {
-  const auto [sum, scale] = total_force<Dim, smoothing::Spiky3>(Vec<Dim>::zero(), 0.01);
+void expect_internal_forces_cancel(double alpha = 0.0) {
+  const auto [sum, scale] = total_force<Dim, smoothing::Spiky3>(Vec<Dim>::zero(), 0.01, alpha);
   EXPECT_GT(scale, 0.0);
   for (int d = 0; d < Dim; ++d)
     EXPECT_LT(std::fabs(sum[d]), 1e-13 * scale) << "component " << d;
@@ -71,6 +75,38 @@ TEST(Momentum, InternalForcesSumToZero2D) {
 }
 TEST(Momentum, InternalForcesSumToZero3D) {
   expect_internal_forces_cancel<3>();
+}
+
+TEST(Momentum, InternalForcesSumToZeroWithArtificialViscosity2D) {
+  expect_internal_forces_cancel<2>(0.1);
+}
+TEST(Momentum, InternalForcesSumToZeroWithArtificialViscosity3D) {
+  expect_internal_forces_cancel<3>(0.1);
+}
+
+// Two particles half a spacing apart at rho0 (p = 0: no pressure force) and no viscosity: the
+// artificial viscosity pushes them apart, equal and opposite, when they approach, and does
+// nothing when they recede.
+std::vector<double> pair_acceleration(double speed) {
+  const double dx = 1e-3;
+  Particles<2> p = test::particles_from<2>({0.0, 0.0, 0.5 * dx, 0.0}, {speed, 0.0, -speed, 0.0},
+                                           {1000.0, 1000.0}, {1.0e-3, 1.0e-3});
+  const smoothing::Kernel<smoothing::Spiky3, 2> kernel(3.0 * dx);
+  momentum::Terms<2> terms;
+  terms.h = kernel.support_radius;
+  terms.artificial_viscosity = 0.01 * 5.0 * terms.h;
+  test::accelerate(p, kernel, terms, 20 * dx);
+  return to_host("a", p.a).real;
+}
+
+TEST(Momentum, ArtificialViscosityPushesApproachingPairsApartOnly) {
+  const auto approaching = pair_acceleration(0.1);
+  EXPECT_LT(approaching[0], 0.0);
+  EXPECT_DOUBLE_EQ(approaching[2], -approaching[0]);
+  EXPECT_EQ(approaching[1], 0.0);
+  EXPECT_EQ(approaching[3], 0.0);
+  for (double a : pair_acceleration(-0.1))
+    EXPECT_EQ(a, 0.0);
 }
 
 template <int Dim>

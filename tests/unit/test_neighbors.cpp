@@ -1,7 +1,7 @@
 // The neighbour lists equal brute force (random and lattice layouts, particles exactly on cell
 // faces, 2D and 3D; within one set and between two, as between the liquid and the walls; with a
-// Verlet skin, after the particles have moved), and binning permutes every state field
-// consistently.
+// Verlet skin, after the particles have moved), each row in the order of the neighbours' ids
+// whatever the particles' order in memory, and binning permutes every state field consistently.
 #include "core/host_fields.hpp"
 #include "core/neighbor_grid.hpp"
 
@@ -152,6 +152,61 @@ TEST(NeighborSearch, PairsExactlyAtTheCutoff3D) {
 // The list between two sets (queries against points binned on a grid, as the walls' lists)
 // equals brute force, in the same order; rebuilt with twice the cutoff, its rows outgrow their
 // capacity, which widens, and the list again equals brute force.
+// Each particle's row, as the ids of its neighbours in the loops' order, by the particle's id.
+template <int Dim>
+std::vector<std::vector<int>> grid_rows(const NeighborGrid<Dim>& g, const Particles<Dim>& p) {
+  const NeighborList list = g.neighbors();
+  const auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
+  const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
+  const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p.id);
+  std::vector<std::vector<int>> rows(p.n);
+  for (int i = 0; i < p.n; ++i)
+    for (int k = 0; k < count(i); ++k)
+      rows[id(i)].push_back(id(index(i, k)));
+  return rows;
+}
+
+// The rows are in the order of the neighbours' ids, so the sums over them do not depend on the
+// order of the particles in memory: the same particles loaded in the reverse order (each keeping
+// its id) give every particle the same row.
+template <int Dim>
+void expect_rows_in_id_order(unsigned seed, double cutoff) {
+  const int n = 1200;
+  const std::vector<double> x = random_layout<Dim>(n, 0.0, 1.0, seed);
+  std::vector<double> reversed(x.size());
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < Dim; ++d)
+      reversed[(n - 1 - i) * Dim + d] = x[i * Dim + d];
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = 0.0;
+    hi[d] = 1.0;
+  }
+  Particles<Dim> forward = make_particles<Dim>(x);
+  Particles<Dim> backward = make_particles<Dim>(reversed);
+  const auto id = backward.id;
+  Kokkos::parallel_for(
+      "test::reverse_ids", each_particle(n), KOKKOS_LAMBDA(const int i) { id(i) = n - 1 - i; });
+  NeighborGrid<Dim> grid_f(lo, hi, cutoff), grid_b(lo, hi, cutoff);
+  grid_f.bin(forward);
+  grid_b.bin(backward);
+  const auto rows = grid_rows(grid_f, forward);
+  long pairs = 0;
+  for (int i = 0; i < n; ++i) {
+    ASSERT_TRUE(std::is_sorted(rows[i].begin(), rows[i].end())) << "particle " << i;
+    pairs += static_cast<long>(rows[i].size());
+  }
+  EXPECT_GT(pairs, 10 * n);
+  EXPECT_EQ(grid_rows(grid_b, backward), rows);
+}
+
+TEST(NeighborSearch, RowsInTheOrderOfTheIds2D) {
+  expect_rows_in_id_order<2>(5, 0.061);
+}
+TEST(NeighborSearch, RowsInTheOrderOfTheIds3D) {
+  expect_rows_in_id_order<3>(9, 0.17);
+}
+
 template <int Dim>
 void expect_brute_force_between(unsigned seed, double cutoff) {
   const int points = 900, queries = 700;
@@ -170,7 +225,8 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
   const auto expect_list = [&](double radius, int& capacity) {
     NeighborGrid<Dim> grid(lo, hi, radius);
     grid.bin(x, points); // x is now sorted by cell
-    const NeighborList list = storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
+    const NeighborList list =
+        storage.template build<Pairs::other_set>(grid.grid(), x, xq, IndexField(), queries);
     const auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
     const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
     const std::vector<double> sorted = to_host("points", x).real;
@@ -201,7 +257,7 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
     EXPECT_GE(static_cast<int>(list.index.extent(1)), longest);
     // a second build over the same points reuses the storage and gives the same list
     const NeighborList again =
-        storage.template build<Pairs::other_set>(grid.grid(), x, xq, queries);
+        storage.template build<Pairs::other_set>(grid.grid(), x, xq, IndexField(), queries);
     EXPECT_EQ(again.index.data(), list.index.data());
     capacity = static_cast<int>(list.index.extent(1));
   };

@@ -1,8 +1,11 @@
 // The Verlet skin (neighbours.skin_over_dx): a run with it rebuilds the neighbour list on fewer
-// steps than it takes, and after 100 steps every particle is within 1e-9 dx of where the same
-// run without the skin (a list at every step) puts it: on an oscillating drop with method A, with
-// implicit viscosity (whose matrix takes the list's rows), on a tank of moving water (the lists
-// between the liquid and the walls); with shifting, between skins.
+// steps than it takes, and after 100 steps every particle is bitwise where the same run without
+// the skin (a list at every step) puts it: the rows are in the order of the ids
+// (kernels/binning.hpp), so every sum over neighbours is taken in the same order although the
+// skin re-sorts the particles only when it rebuilds. On an oscillating drop with method A and on
+// a tank of moving water (the lists between the liquid and the walls); with shifting, between
+// skins. With implicit viscosity within 1e-9 dx: the solver's dot products run over the particles
+// in memory order.
 #include "core/host_fields.hpp"
 #include "core/simulation_impl.hpp"
 #include "scene/initial_state.hpp"
@@ -62,9 +65,10 @@ Outcome run_with_skin(const std::string& name, const std::string& text, const st
   return run_steps(test::scene_from_text(name, text, {"neighbours.skin_over_dx=" + skin}));
 }
 
-// The runs with skins 0.15 and 0.5 against the run with reference_skin.
+// The runs with skins 0.15 and 0.5 against the run with reference_skin, every position within
+// tolerance dx of it (0: bitwise).
 void expect_skin_changes_nothing(const std::string& name, const std::string& text,
-                                 const std::string& reference_skin = "0") {
+                                 const std::string& reference_skin = "0", double tolerance = 0.0) {
   const Outcome reference = run_with_skin(name, text, reference_skin);
   if (reference_skin == "0") {
     EXPECT_EQ(reference.list_builds, steps + 1);
@@ -76,7 +80,7 @@ void expect_skin_changes_nothing(const std::string& name, const std::string& tex
     const Outcome skinned = run_with_skin(name, text, skin);
     EXPECT_LT(skinned.list_builds, steps / 2) << "skin " << skin;
     EXPECT_GT(skinned.list_builds, 1) << "skin " << skin << ": the particles never moved skin / 2";
-    EXPECT_LE(largest_difference(skinned, reference), 1e-9 * dx) << "skin " << skin;
+    EXPECT_LE(largest_difference(skinned, reference), tolerance * dx) << "skin " << skin;
   }
 }
 
@@ -91,15 +95,15 @@ TEST(VerletSkin, OscillatingDropMovesAsWithAListEveryStep) {
 }
 
 TEST(VerletSkin, ImplicitViscosityMovesAsWithAListEveryStep) {
-  expect_skin_changes_nothing("skin_implicit",
-                              oscillating_drop + "[viscosity]\nintegration = \"implicit\"\n");
+  expect_skin_changes_nothing(
+      "skin_implicit", oscillating_drop + "[viscosity]\nintegration = \"implicit\"\n", "0", 1e-9);
 }
 
 // Shifting runs after the drift, on the list of the last binning: without a skin it takes the
 // listed pairs, some of which the drift moved beyond r_c, and misses those it moved within (at
 // the edge of the support, where the kernel is small); with a skin it takes the pairs within r_c
-// at its own positions. So the skins agree with each other to round-off, and a list at every
-// step stays within 1e-5 dx of them.
+// at its own positions. So the skins agree with each other bitwise, and a list at every step
+// stays within 1e-5 dx of them.
 TEST(VerletSkin, ShiftingMovesAsWithAnySkin) {
   const std::string text = oscillating_drop + "[shifting]\nmethod = \"fickian\"\n";
   expect_skin_changes_nothing("skin_shifting", text, "0.15");
