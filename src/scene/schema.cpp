@@ -225,14 +225,15 @@ std::vector<KeySpec> make_keys() {
           "field is exact on the Cartesian lattice of spacing dx (spiky3 at r_c = 3 dx is 3.7 % "
           "weak in 2D and 1 % in 3D, at every resolution; smooth kernels within 1 %)."),
 
-      bounded(key("neighbours.skin_over_dx", T::number, "", "0",
+      bounded(key("neighbours.skin_over_dx", T::number, "", "0.15",
                   "Verlet skin over dx: the neighbour list holds the pairs within r_c + skin and "
                   "is rebuilt (with the sort by cell) only once a particle has moved skin / 2 "
                   "since the last build; the loops take the pairs within r_c in the order of "
                   "their ids, so a run is bitwise the run without the skin (0: a list at every "
                   "step), but with shifting (within 1e-5 dx) and implicit viscosity (1e-9 dx). "
-                  "0.15 is the fastest of 0.1 to 1 (1.18x on the 2D square and 3D cube drops at "
-                  "1e5 particles, 1.33x on the oscillating drop, 1.5x on the dam break; "
+                  "0.15, the default, is within 2 % of the fastest of 0.1 to 0.3 on each case "
+                  "(1.15x on the 2D square drop and 1.19x on the 3D cube drop at 1e5 particles, "
+                  "1.24x on the oscillating drop, 1.32x on the dam break, against skin 0; "
                   "bench/results/cpu/skin.md)."),
               at_least(0.0), at_most(max_skin_over_dx)),
 

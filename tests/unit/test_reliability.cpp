@@ -137,10 +137,11 @@ TEST(Reliability, ScenesOverTheirBudgetAreRefusedAtOnce) {
             std::string::npos)
       << huge;
   EXPECT_NE(huge.find("over run.max_particles, whose default"), std::string::npos) << huge;
-  // a domain of +-1e9 m: too many grid cells, named at the domain's key
+  // a domain of +-1e9 m: too many grid cells (of r_c + the default skin, 3.15 dx), named at the
+  // domain's key
   const std::string domain =
       check_errors("domain", disk + "[domain]\nmin = [-1e9, -1e9]\nmax = [1e9, 1e9]\n");
-  EXPECT_NE(domain.find("domain.toml:8:1: domain.min: the domain holds 4.44e+25 cells"),
+  EXPECT_NE(domain.find("domain.toml:8:1: domain.min: the domain holds 4.03e+25 cells"),
             std::string::npos)
       << domain;
   // walls of a million layers are out of the schema's range; a vast box of walls is over budget
