@@ -52,6 +52,7 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
         [[maybe_unused]] const double artificial = alpha_c0_h, h_squared = h2;
         const Vec<Dim> xi = load<Dim>(x, i);
         const Vec<Dim> vi = load<Dim>(v, i);
+        const double m_i = m(i); // read here, not first inside if constexpr
         const double rho_i = rho(i);
         const double p_i = p(i) - p_ref;
         const double volume_i = volume(i);
@@ -68,11 +69,11 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
                 force += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, dwdr, r,
                                                               vi - load<Dim>(v, j), rij);
               if constexpr (Artificial)
-                force += pair_terms::artificial<Dim>(artificial, h_squared, m(i), m(j), rho_i,
-                                                     rho_j, dwdr, r, vi - load<Dim>(v, j), rij) *
+                force += pair_terms::artificial<Dim>(artificial, h_squared, m_i, m(j), rho_i, rho_j,
+                                                     dwdr, r, vi - load<Dim>(v, j), rij) *
                          rij;
             });
-        store<Dim>(a, i, (1.0 / m(i)) * force + gravity);
+        store<Dim>(a, i, (1.0 / m_i) * force + gravity);
       });
 }
 
