@@ -13,6 +13,8 @@
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
+#include <type_traits>
+
 namespace tensio::momentum {
 
 template <int Dim>
@@ -77,33 +79,29 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
       });
 }
 
-template <int Dim, class Shape, bool Artificial>
-void acceleration_with(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                       const Terms<Dim>& terms, const VectorField<Dim>& x,
-                       const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
-                       const ScalarField& volume, const ScalarField& p, const VectorField<Dim>& a,
-                       int n) {
-  using pair_terms::ViscousForm;
-  if (terms.eta <= 0.0)
-    acceleration_impl<Dim, Shape, ViscousForm::none, Artificial>(neighbors, kernel, terms, x, v, m,
-                                                                 rho, volume, p, a, n);
-  else if (terms.form == ViscousForm::central)
-    acceleration_impl<Dim, Shape, ViscousForm::central, Artificial>(neighbors, kernel, terms, x, v,
-                                                                    m, rho, volume, p, a, n);
-  else
-    acceleration_impl<Dim, Shape, ViscousForm::laplacian, Artificial>(neighbors, kernel, terms, x,
-                                                                      v, m, rho, volume, p, a, n);
-}
-
 template <int Dim, class Shape>
 void acceleration(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                   const Terms<Dim>& terms, const VectorField<Dim>& x, const VectorField<Dim>& v,
                   const ScalarField& m, const ScalarField& rho, const ScalarField& volume,
                   const ScalarField& p, const VectorField<Dim>& a, int n) {
+  using pair_terms::ViscousForm;
+  // the instance of the scene's viscous form (none without viscosity) and artificial viscosity
+  const auto with = [&](auto form, auto artificial) {
+    acceleration_impl<Dim, Shape, decltype(form)::value, decltype(artificial)::value>(
+        neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
+  };
+  const auto with_form = [&](auto artificial) {
+    if (terms.eta <= 0.0)
+      with(std::integral_constant<ViscousForm, ViscousForm::none>{}, artificial);
+    else if (terms.form == ViscousForm::central)
+      with(std::integral_constant<ViscousForm, ViscousForm::central>{}, artificial);
+    else
+      with(std::integral_constant<ViscousForm, ViscousForm::laplacian>{}, artificial);
+  };
   if (terms.artificial_viscosity > 0.0)
-    acceleration_with<Dim, Shape, true>(neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
+    with_form(std::true_type{});
   else
-    acceleration_with<Dim, Shape, false>(neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
+    with_form(std::false_type{});
 }
 
 } // namespace tensio::momentum
