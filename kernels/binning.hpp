@@ -81,9 +81,8 @@ KOKKOS_INLINE_FUNCTION void order_row_by_id(const NeighborIndex& index, const In
 // in the order of the neighbours' ids (id(j), ascending), so that every sum over a row is taken
 // in an order that depends on which particles are neighbours and on nothing else: not on where
 // the particles lie in memory (which a Verlet skin changes, re-sorting only when it rebuilds),
-// nor on the cell they were binned in, nor on the cells' size (r_c + skin). An empty id leaves
-// the rows in the cells' order. Returns the longest row's count, so that
-// the caller can widen list.index and call again when a row was cut short.
+// nor on the cell they were binned in, nor on the cells' size (r_c + skin). Returns the longest
+// row's count, so that the caller can widen list.index and call again when a row was cut short.
 template <Pairs P, int Dim>
 int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                    const VectorField<Dim>& queries, const IndexField& id, const NeighborList& list,
@@ -91,7 +90,6 @@ int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
   const IndexField count = list.count;
   const NeighborIndex index = list.index;
   const int capacity = static_cast<int>(index.extent(1));
-  const bool by_id = id.extent(0) > 0;
   int longest = 0;
   Kokkos::parallel_reduce(
       "tensio::binning::neighbour_list", each_particle(n),
@@ -108,8 +106,7 @@ int neighbour_list(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                                    });
         count(i) = k;
         most = k > most ? k : most;
-        if (by_id)
-          order_row_by_id(index, id, i, k < capacity ? k : capacity);
+        order_row_by_id(index, id, i, k < capacity ? k : capacity);
       },
       Kokkos::Max<int>(longest));
   return n > 0 ? longest : 0; // an empty range reduces to Max's identity, the lowest int

@@ -17,7 +17,7 @@ public:
 
   // The neighbours among the particles binned on grid (positions x, ids id) of n query points:
   // those within the grid's reach r_c + skin, of which the loops take those within r_c (with a
-  // skin), each row in the order of their ids (in the cells' order where id is empty).
+  // skin), each row in the order of their ids.
   template <Pairs P>
   const NeighborList& build(const CellGrid<Dim>& grid, const VectorField<Dim>& x,
                             const VectorField<Dim>& queries, const IndexField& id, int n) {

@@ -221,12 +221,16 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
   auto xq = allocate<VectorField<Dim>>("queries", queries);
   from_host(HostField{"queries", Dim, false, q, {}}, xq);
   NeighborListStorage<Dim> storage("between");
+  // ids in the sorted order, so that a row in the ids' order ascends in the sorted index
+  const auto id = allocate<IndexField>("ids", points);
+  Kokkos::parallel_for(
+      "test::ids", each_particle(points), KOKKOS_LAMBDA(const int j) { id(j) = j; });
   // a build with `radius` equals brute force; capacity: its rows'
   const auto expect_list = [&](double radius, int& capacity) {
     NeighborGrid<Dim> grid(lo, hi, radius);
     grid.bin(x, points); // x is now sorted by cell
     const NeighborList list =
-        storage.template build<Pairs::other_set>(grid.grid(), x, xq, IndexField(), queries);
+        storage.template build<Pairs::other_set>(grid.grid(), x, xq, id, queries);
     const auto count = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
     const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
     const std::vector<double> sorted = to_host("points", x).real;
@@ -257,7 +261,7 @@ void expect_brute_force_between(unsigned seed, double cutoff) {
     EXPECT_GE(static_cast<int>(list.index.extent(1)), longest);
     // a second build over the same points reuses the storage and gives the same list
     const NeighborList again =
-        storage.template build<Pairs::other_set>(grid.grid(), x, xq, IndexField(), queries);
+        storage.template build<Pairs::other_set>(grid.grid(), x, xq, id, queries);
     EXPECT_EQ(again.index.data(), list.index.data());
     capacity = static_cast<int>(list.index.extent(1));
   };
