@@ -22,6 +22,8 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Runs on several processes (src/parallel): Debian's Open MPI, its C interface only.
+find_package(MPI REQUIRED COMPONENTS C)
 
 # The compute stages: header-only templates on dimension and smoothing kernel.
 add_library(tensio_kernels INTERFACE)

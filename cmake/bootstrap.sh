@@ -13,8 +13,8 @@ jobs=${TENSIO_JOBS:-$(nproc)}
 log() { printf 'tensio bootstrap: %s\n' "$*" >&2; }
 
 common=(cmake ninja-build g++ make pkg-config dpkg-dev libeigen3-dev libhdf5-dev libgtest-dev
-  libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev
-  python3 python3-numpy python3-h5py python3-matplotlib)
+  libtomlplusplus-dev libcli11-dev libfmt-dev nlohmann-json3-dev libbenchmark-dev libopenmpi-dev
+  openmpi-bin python3 python3-numpy python3-h5py python3-matplotlib)
 case $backend in
 serial | openmp) extra=(paraview python3-paraview xvfb xauth) ;; # the ParaView reader test
 cuda) extra=(nvidia-cuda-toolkit g++-11) ;;

@@ -11,19 +11,24 @@
 
 namespace tensio::binning {
 
+// The cell of each particle; those from `owned` on are ghosts (grid.parts = 2), whose keys follow
+// the owned particles' (cell c of a ghost: key total + c).
 template <int Dim>
-void cell_keys(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const IndexField& key, int n) {
+void cell_keys(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const IndexField& key, int n,
+               int owned) {
+  const int ghost_shift = grid.total;
   Kokkos::parallel_for(
-      "tensio::binning::cell_key", each_particle(n),
-      KOKKOS_LAMBDA(const int i) { key(i) = grid.key(load<Dim>(x, i)); });
+      "tensio::binning::cell_key", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        key(i) = grid.key(load<Dim>(x, i)) + (i < owned ? 0 : ghost_shift);
+      });
 }
 
 // Fills grid.cell_start (cell offsets) and perm (perm(k) = index before sorting of the k-th
-// particle after sorting). count must hold grid.total + 1 entries.
+// particle after sorting). count must hold grid.parts * grid.total + 1 entries.
 template <int Dim>
 void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& count,
                   const IndexField& perm, int n) {
-  const int total = grid.total;
+  const int total = grid.parts * grid.total;
   const IndexField start = grid.cell_start;
   Kokkos::deep_copy(count, 0);
   Kokkos::parallel_for(

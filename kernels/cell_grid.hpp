@@ -17,7 +17,10 @@ struct CellGrid {
   double cutoff_squared = 0.0; // r_c^2: the radius of the pairs the lists hand to the loops
   int cells[Dim] = {};
   int total = 0;
-  IndexField cell_start; // total + 1 offsets into the sorted particle order
+  // 1, or 2 on a rank with ghosts (parallel/halo.hpp): the owned particles sorted by cell, then
+  // the ghosts sorted by cell, whose cell c has the offsets of cell total + c
+  int parts = 1;
+  IndexField cell_start; // parts * total + 1 offsets into the sorted particle order
 
   // The cell coordinate of position x along d, clamped into the grid (the state check stops a
   // run whose particles leave the domain, so clamping never hides a lost particle).
@@ -38,7 +41,8 @@ struct CellGrid {
 enum class Pairs { same_set, other_set };
 
 // Calls f(j, inside) for every particle j of the grid in the cells adjacent to xi, in a fixed
-// order (cell by cell, then by sorted index), with inside = |xi - r_j| < r_c + skin (and, with
+// order (cell by cell, then by sorted index; on a rank with ghosts, the owned particles' cells
+// and then the ghosts'), with inside = |xi - r_j| < r_c + skin (and, with
 // Pairs::same_set, where xi is the grid's particle i, j != i). Branch-free for the caller: about
 // two in three candidates are outside, in no order a branch predictor can learn.
 template <Pairs P, int Dim, class X, class F>
@@ -66,15 +70,18 @@ KOKKOS_INLINE_FUNCTION void for_each_cell_candidate(const CellGrid<Dim>& grid, c
       base = cz * cells_y + cy;
     }
     base *= cells_x;
-    const int begin = grid.cell_start(base + x_lo);
-    const int end = grid.cell_start(base + x_hi + 1);
-    for (int j = begin; j < end; ++j) {
-      double r2 = 0.0;
-      for (int d = 0; d < Dim; ++d) {
-        const double r = xi[d] - x(j, d);
-        r2 += r * r;
+    for (int part = 0; part < grid.parts; ++part) {
+      const int first = part * grid.total + base;
+      const int begin = grid.cell_start(first + x_lo);
+      const int end = grid.cell_start(first + x_hi + 1);
+      for (int j = begin; j < end; ++j) {
+        double r2 = 0.0;
+        for (int d = 0; d < Dim; ++d) {
+          const double r = xi[d] - x(j, d);
+          r2 += r * r;
+        }
+        f(j, r2 < reach_squared && (P == Pairs::other_set || j != i));
       }
-      f(j, r2 < reach_squared && (P == Pairs::other_set || j != i));
     }
   }
 }

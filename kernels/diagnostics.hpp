@@ -52,7 +52,7 @@ Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const S
           s = v2;
       },
       Kokkos::Max<double>(max_speed2));
-  t.max_speed = std::sqrt(max_speed2);
+  t.max_speed = n > 0 ? std::sqrt(max_speed2) : 0.0;
   for (int d = 0; d < Dim; ++d) {
     double moment = 0.0, lo = 0.0, hi = 0.0;
     Kokkos::parallel_reduce(

@@ -41,7 +41,7 @@ double max_norm(const VectorField<Dim>& f, int n, const char* label) {
           m = s;
       },
       Kokkos::Max<double>(largest_squared));
-  return std::sqrt(largest_squared);
+  return n > 0 ? std::sqrt(largest_squared) : 0.0; // none (a rank without particles): 0
 }
 
 // The smallest of the limits, and which one it was.

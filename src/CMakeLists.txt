@@ -34,6 +34,18 @@ if(TENSIO_BACKEND STREQUAL "CUDA")
   target_compile_options(tensio_fits PRIVATE --host-only)
 endif()
 
+# The ranks of a run: the only code that includes mpi.h (no MPI reaches the kernels or a GPU
+# compiler).
+add_library(tensio_parallel STATIC parallel/ranks.cpp parallel/slabs.cpp)
+target_include_directories(tensio_parallel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tensio_parallel PRIVATE MPI::MPI_C)
+# the C interface only: no deprecated C++ bindings from mpi.h
+target_compile_definitions(tensio_parallel PRIVATE OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+tensio_warnings(tensio_parallel)
+if(TENSIO_BACKEND STREQUAL "CUDA")
+  target_compile_options(tensio_parallel PRIVATE --host-only)
+endif()
+
 # One file per (dimension, kernel) instance, so that they compile in parallel; the kernels are
 # TENSIO_KERNELS' (cmake/TensioKernels.cmake).
 set(_instances)
@@ -68,9 +80,11 @@ add_library(tensio_core STATIC
   core/stage_times.cpp
   io/checkpoint.cpp
   io/hdf5_file.cpp
-  io/snapshots.cpp)
+  io/snapshots.cpp
+  parallel/gather.cpp)
 target_include_directories(tensio_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(tensio_core PUBLIC tensio_kernels tensio_scene tensio_fits ${HDF5_C_LIBRARIES})
+target_link_libraries(tensio_core PUBLIC tensio_kernels tensio_scene tensio_fits tensio_parallel
+                                         ${HDF5_C_LIBRARIES})
 tensio_warnings(tensio_core)
 
 add_executable(tensio app/main.cpp)

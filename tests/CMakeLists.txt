@@ -16,6 +16,7 @@ add_executable(tensio_unit_tests
   unit/test_puddle.cpp
   unit/test_reliability.cpp
   unit/test_scene.cpp
+  unit/test_slabs.cpp
   unit/test_smoothing_kernels.cpp
   unit/test_surface_stress.cpp
   unit/test_verlet_skin.cpp
@@ -143,6 +144,31 @@ add_test(NAME cli.determinism_across_threads_with_skin
   COMMAND ${CMAKE_COMMAND} -DTENSIO=$<TARGET_FILE:tensio> -DCOMPARE=$<TARGET_FILE:h5compare>
     -DSCENE=${_data}/interface_shifting.toml -DOUT=${_out}/determinism_skin
     -DSET=neighbours.skin_over_dx=0.15 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+# Runs on several ranks (issue 19): bitwise equal to one rank, matched by particle id
+# (tests/python/check_ranks.py). Two ranks on the 2-core machine, one OpenMP thread each.
+set(_ranks /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_ranks.py
+  $<TARGET_FILE:tensio> ${MPIEXEC_EXECUTABLE})
+add_test(NAME mpi.two_ranks_bitwise_oscillating_drop_method_a
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_drop
+    --ranks 2 --set run.t_end=0.004 --expect-migration)
+add_test(NAME mpi.two_ranks_bitwise_dam_break_with_walls
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/dam_break.toml ${_out}/ranks_dam_break
+    --ranks 2 --set run.t_end=0.03)
+add_test(NAME mpi.two_ranks_bitwise_free_fall_migrates
+  COMMAND ${_ranks} ${_data}/base.toml ${_out}/ranks_base --ranks 2 --expect-migration)
+add_test(NAME mpi.two_ranks_restart_from_a_one_rank_checkpoint
+  COMMAND ${_ranks} ${_data}/base.toml ${_out}/ranks_restart --ranks 2 --restart-at 0.002)
+# R / dx = 4: three columns of cells for four ranks
+add_test(NAME mpi.four_ranks_one_without_particles
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_empty
+    --ranks 4 --set geometry.dx=4e-4 --set run.t_end=0.003 --expect-empty)
+add_test(NAME mpi.three_ranks_bitwise_cube_drop
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/cube_droplet.toml ${_out}/ranks_cube
+    --ranks 3 --set run.t_end=5e-4)
+set_tests_properties(mpi.two_ranks_bitwise_oscillating_drop_method_a
+  mpi.two_ranks_bitwise_dam_break_with_walls mpi.two_ranks_bitwise_free_fall_migrates
+  mpi.two_ranks_restart_from_a_one_rank_checkpoint mpi.four_ranks_one_without_particles
+  mpi.three_ranks_bitwise_cube_drop PROPERTIES LABELS mpi)
 add_test(NAME cli.run_writes_outputs
   COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset

@@ -6,6 +6,7 @@
 #include "app/summary.hpp"
 #include "core/plan.hpp"
 #include "kernels/compat.hpp"
+#include "parallel/ranks.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/parse.hpp"
 #include "scene/schema.hpp"
@@ -56,21 +57,31 @@ void print_scene_errors(const tensio::SceneError& e) {
 }
 
 // Runs a command and turns its errors into the documented exit statuses: 2 for bad input
-// (every scene error printed), 1 for anything else.
+// (every scene error printed), 1 for anything else. On several ranks every rank reads the same
+// input and meets the same refusal, which the first prints; any other error ends every rank, as
+// the others may be waiting for the one that failed.
 template <class Command>
 int guarded(Command command) {
+  const bool prints = tensio::parallel::root();
   try {
     return command();
   } catch (const tensio::SceneError& e) {
-    print_scene_errors(e);
+    if (prints)
+      print_scene_errors(e);
     return tensio::exit_bad_input;
   } catch (const tensio::RefusedRun& e) {
-    std::fprintf(stderr, "error: %s\ntensio: the run is refused; nothing was run or written\n",
-                 e.what());
+    if (prints)
+      std::fprintf(stderr, "error: %s\ntensio: the run is refused; nothing was run or written\n",
+                   e.what());
     return tensio::exit_bad_input;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "tensio: %s\n", e.what());
-    return tensio::exit_error;
+    if (!tensio::parallel::distributed()) {
+      std::fprintf(stderr, "tensio: %s\n", e.what());
+      return tensio::exit_error;
+    }
+    std::fprintf(stderr, "tensio: rank %d of %d: %s\n", tensio::parallel::rank(),
+                 tensio::parallel::size(), e.what());
+    tensio::parallel::abort(tensio::exit_error);
   }
 }
 
@@ -89,6 +100,8 @@ void print_header(const tensio::Prepared& p) {
 } // namespace
 
 int main(int argc, char** argv) {
+  // MPI when a launcher started the program (mpirun -np N tensio run ...), before anything else
+  tensio::parallel::Session ranks(&argc, &argv);
   CLI::App app{"Tensio: SPH for free-surface flows with surface tension, on Kokkos"};
   app.require_subcommand(1);
   app.set_version_flag("--version", version);
@@ -144,6 +157,8 @@ int main(int argc, char** argv) {
       std::stringstream list(particles);
       for (std::string item; std::getline(list, item, ',');)
         bench_options.particles.push_back(std::stod(item));
+      if (tensio::parallel::distributed())
+        throw tensio::RefusedRun("tensio bench runs on one rank (without mpirun)");
       KokkosSession kokkos(threads);
       return tensio::run_bench(bench_options);
     });
@@ -165,16 +180,18 @@ int main(int argc, char** argv) {
         tensio::prepare(file, overrides, tensio::run_memory(),
                         only_check ? tensio::Lattice::count : tensio::Lattice::make);
     if (only_check) {
-      print_header(p);
-      std::fprintf(stderr, "tensio: %s is valid\n", file.c_str());
+      if (tensio::parallel::root()) {
+        print_header(p);
+        std::fprintf(stderr, "tensio: %s is valid\n", file.c_str());
+      }
       return 0;
     }
     tensio::RunOptions options;
     options.out_dir = out_dir.empty() ? "results/" + p.scene.name : out_dir;
     options.restart = restart;
-    options.quiet = quiet;
+    options.quiet = quiet || !tensio::parallel::root(); // the first rank speaks for all
     options.overwrite = overwrite;
-    if (!quiet)
+    if (!options.quiet)
       print_header(p);
     KokkosSession kokkos(threads);
     return tensio::dispatch_run(p.scene, p.plan, p.initial, p.c0, options);

@@ -47,12 +47,43 @@ inline void report_unstable(const Failure& f, bool checkpoint_written, const std
                checkpoint_written ? "" : " (no checkpoint was due yet)");
 }
 
+// What a run on several ranks cannot do yet (issue 19), refused before anything is written.
+inline void check_distributable(const Scene& scene, const Plan& plan) {
+  const auto refuse = [&](const std::string& what) {
+    throw RefusedRun(what + " on " + std::to_string(parallel::size()) +
+                     " ranks: not yet (runs on several ranks have no implicit viscosity and no "
+                     "geometry-only analysis); run it on one rank");
+  };
+  if (plan.has_stage(StageId::implicit_viscosity))
+    refuse("viscosity.integration = \"implicit\"");
+  if (!scene.integrate || plan.has_stage(StageId::interface_analysis))
+    refuse("a geometry-only analysis");
+}
+
+// Makes the output directory the run's, on the first rank; every rank learns whether it could.
+inline void claim_on_root(const std::filesystem::path& dir, const Scene& scene, bool restarting,
+                          bool overwrite) {
+  std::string refused;
+  if (parallel::root()) {
+    try {
+      claim_output_dir(dir, scene.name, restarting, overwrite);
+    } catch (const RefusedRun& e) {
+      refused = e.what();
+    }
+  }
+  if (parallel::max(refused.empty() ? 0.0 : 1.0) == 0.0)
+    return;
+  throw RefusedRun(parallel::root() ? refused : "");
+}
+
 } // namespace detail
 
 template <int Dim, class Shape>
 int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, double c0,
              const RunOptions& options) {
   const std::filesystem::path dir(options.out_dir);
+  if (parallel::distributed())
+    detail::check_distributable(scene, plan);
   Simulation<Dim, Shape> sim(scene, plan, c0);
   Metrics metrics(scene);
   const bool restarting = !options.restart.empty();
@@ -60,7 +91,7 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   if (restarting)
     resumed = read_restart(sim, scene, options.restart, metrics);
   // everything above only read: from here on the output directory is the run's
-  claim_output_dir(dir, scene.name, restarting, options.overwrite);
+  detail::claim_on_root(dir, scene, restarting, options.overwrite);
 
   if (restarting) {
     sim.load(resumed.state, initial, resumed.time, resumed.step);
@@ -119,14 +150,25 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   }
   if (!scene.integrate) // a geometry-only plan's work is its analysis
     record.wall_seconds = record.wall_seconds_total = outputs.wall_before() + outputs.wall();
-  write_json((dir / "summary.json").string(),
-             make_summary(scene, plan, record, metrics.summary(&final_fields)));
+  record.ranks.count = parallel::size();
+  record.ranks.library = parallel::library();
+  record.ranks.migration_seconds = parallel::max(sim.halo().migration_seconds());
+  record.ranks.halo_seconds = parallel::max(sim.halo().refresh_seconds());
+  record.ranks.halo_values = parallel::max(sim.halo().halo_values_sent());
+  record.ranks.ghosts = static_cast<int>(parallel::max(static_cast<double>(sim.halo().ghosts())));
+  record.ranks.migrated = parallel::sum(sim.halo().migrated());
+  record.ranks.halo_exchanges = sim.halo().refreshes();
+  record.ranks.empty = static_cast<int>(parallel::sum(sim.owned() == 0 ? 1L : 0L));
+  const auto summary = make_summary(scene, plan, record, metrics.summary(&final_fields));
+  if (parallel::root())
+    write_json((dir / "summary.json").string(), summary);
 
   if (failed) {
-    detail::report_unstable(sim.failure(), outputs.checkpoint_written(), dir.string());
+    if (parallel::root())
+      detail::report_unstable(sim.failure(), outputs.checkpoint_written(), dir.string());
     return exit_unstable;
   }
-  if (!options.quiet)
+  if (!options.quiet && parallel::root())
     std::fprintf(stderr,
                  "tensio: %s completed: %ld steps, t = %.6e s, %.2f s wall, %.3e "
                  "particle-steps/s; outputs in %s\n",

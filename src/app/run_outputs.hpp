@@ -51,13 +51,17 @@ public:
   RunOutputs(const std::filesystem::path& dir, const Scene& scene, const Plan& plan,
              Simulation<Dim, Shape>& sim, Metrics& metrics, const Checkpoint* resumed,
              const std::string& restart_file)
-      : dir_(dir), scene_(scene), sim_(sim), metrics_(metrics), snapshots_(dir.string(), Dim),
-        outputs_(0.0, scene.output_interval), diagnostic_rows_(0.0, scene.diagnostics_interval),
+      : dir_(dir), scene_(scene), sim_(sim), metrics_(metrics),
+        snapshots_(dir.string(), Dim, parallel::root()), outputs_(0.0, scene.output_interval),
+        diagnostic_rows_(0.0, scene.diagnostics_interval),
         checkpoints_(scene.checkpoint_interval, scene.checkpoint_interval),
         last_row_step_(resumed ? metrics.last_step() : -1) {
     // diagnostics.csv: the rows of the series so far (a restart writes the checkpoint's again),
     // then one a row as they come; flushed at every checkpoint
-    csv_.open((dir / "diagnostics.csv").string());
+    // On several ranks every rank computes the same rows and snapshots (from the gathered fields),
+    // and the first writes them.
+    if (parallel::root())
+      csv_.open((dir / "diagnostics.csv").string());
     csv_ << metrics.csv_rows();
     if (resumed) {
       snapshots_.resume(resumed->snapshots);
@@ -77,7 +81,7 @@ public:
     }
     if (plan.has_stage(StageId::implicit_viscosity))
       open_solver_log(resumed, restart_file);
-    if (scene.has_walls() && scene.snapshots)
+    if (scene.has_walls() && scene.snapshots && parallel::root())
       write_static_particles(dir.string(), "walls", sim.wall_positions(), Dim);
     start_ = std::chrono::steady_clock::now();
   }
@@ -228,7 +232,8 @@ private:
     c.wall_seconds = wall_before_ + wall();
     c.snapshots = snapshots_.entries();
     c.state = sim_.state_fields();
-    write_checkpoint((dir_ / "checkpoint.h5").string(), c);
+    if (parallel::root())
+      write_checkpoint((dir_ / "checkpoint.h5").string(), c);
   }
 
   std::filesystem::path dir_;

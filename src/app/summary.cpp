@@ -68,6 +68,17 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
                                                                 run.particles / run.wall_seconds
                                                           : 0.0;
   j.update(execution_json());
+  const double steps = run.steps_here > 0 ? static_cast<double>(run.steps_here) : 1.0;
+  j["ranks"] = {{"count", run.ranks.count},
+                {"mpi", run.ranks.library},
+                {"threads_per_rank", compat::concurrency()},
+                {"migration_seconds_per_step", run.ranks.migration_seconds / steps},
+                {"halo_seconds_per_step", run.ranks.halo_seconds / steps},
+                {"halo_values_per_step", run.ranks.halo_values / steps},
+                {"halo_exchanges_per_step", static_cast<double>(run.ranks.halo_exchanges) / steps},
+                {"ghosts", run.ranks.ghosts},
+                {"migrated", run.ranks.migrated},
+                {"empty", run.ranks.empty}};
   j["plan"] = plan_json(plan);
   nlohmann::json stages = nlohmann::json::object();
   if (run.stage_times)

@@ -24,6 +24,18 @@ struct RunRecord {
   std::string restarted_from;
   long list_builds = 0; // binnings that sorted and built the neighbour lists, in this process
   const StageTimes* stage_times = nullptr;
+  // The processes (MPI ranks) and what their exchanges cost: the most of any rank, per step.
+  struct Ranks {
+    int count = 1;
+    std::string library = "none";
+    double migration_seconds = 0.0; // rebuilding the decomposition: migration and ghosts
+    double halo_seconds = 0.0;      // refreshing the ghosts' fields
+    double halo_values = 0.0;       // values a rank sent to refresh them
+    long halo_exchanges = 0;        // refreshes of the ghosts (each one MPI_Alltoallv)
+    int ghosts = 0;                 // at the last rebuild
+    long migrated = 0;              // particles that moved to another rank, over the run
+    int empty = 0;                  // ranks that owned no particle at the end
+  } ranks;
 };
 
 nlohmann::json plan_json(const Plan& plan);

@@ -44,18 +44,21 @@ public:
   static constexpr double max_cells = max_grid_cells;
 
   // Sorts the particles by the cells of their binned positions, stably, sets the cell offsets
-  // and builds the neighbour list from those positions.
+  // and builds the neighbour list from those positions. On a rank with ghosts (particles.owned <
+  // particles.n) the owned particles stay first: the list's rows are theirs, and its neighbours
+  // are owned and ghost particles.
   void bin(Particles<Dim>& particles) {
     const int n = particles.n;
+    set_parts(particles.owned < n ? 2 : 1);
     if (static_cast<int>(key_.extent(0)) != n) {
       key_ = allocate<IndexField>("tensio::binning::key", n);
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
     }
-    binning::cell_keys(grid_, particles.binned(), key_, n);
+    binning::cell_keys(grid_, particles.binned(), key_, n, particles.owned);
     binning::sort_by_cell(grid_, key_, count_, perm_, n);
     particles.permute_state(perm_);
     list_.template build<Pairs::same_set>(grid_, particles.binned(), particles.binned(),
-                                          particles.id, n);
+                                          particles.id, particles.owned);
   }
 
   // Sorts a set of positions by cell (particles with nothing but a position, such as walls).
@@ -64,7 +67,8 @@ public:
       key_ = allocate<IndexField>("tensio::binning::key", n);
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
     }
-    binning::cell_keys(grid_, x, key_, n);
+    set_parts(1);
+    binning::cell_keys(grid_, x, key_, n, n);
     binning::sort_by_cell(grid_, key_, count_, perm_, n);
     auto sorted = allocate<VectorField<Dim>>(x.label().c_str(), n);
     binning::gather(x, sorted, perm_, n);
@@ -78,6 +82,15 @@ public:
   const IndexField& permutation() const { return perm_; }
 
 private:
+  // the owned particles alone, or owned then ghosts: the offsets of each part's cells
+  void set_parts(int parts) {
+    if (grid_.parts == parts)
+      return;
+    grid_.parts = parts;
+    grid_.cell_start = allocate<IndexField>("tensio::binning::cell_start", parts * grid_.total + 1);
+    count_ = allocate<IndexField>("tensio::binning::count", parts * grid_.total + 1);
+  }
+
   CellGrid<Dim> grid_;
   IndexField key_, count_, perm_;
   NeighborListStorage<Dim> list_{"neighbours"};

@@ -16,6 +16,9 @@ namespace tensio {
 template <int Dim>
 struct Particles {
   int n = 0;
+  // The particles the stages compute, [0, owned); on a rank of a run on several, the ghosts
+  // (copies of other ranks' particles, parallel/halo.hpp) follow them, [owned, n).
+  int owned = 0;
 
   // state
   IndexField id; // persistent particle number, 0..n-1 at start: follows a particle through sorts
@@ -94,6 +97,7 @@ struct Particles {
 
   void allocate_state(int count) {
     n = count;
+    owned = count;
     id = allocate<IndexField>("id", n);
     x = allocate<VectorField<Dim>>("x", n);
     v = allocate<VectorField<Dim>>("v", n);

@@ -20,6 +20,8 @@
 #include "kernels/time_step.hpp"
 #include "kernels/walls.hpp"
 #include "kernels/wetting.hpp"
+#include "parallel/gather.hpp"
+#include "parallel/halo.hpp"
 #include "scene/initial_state.hpp"
 #include "scene/scene.hpp"
 
@@ -73,7 +75,10 @@ public:
   // Seconds per stage, with stage timing (run.stage_timing, or time_stages); empty without.
   const StageTimes& stage_times() const { return times_; }
   void time_stages() { timed_ = true; }
-  int count() const { return particles_.n; }
+  // The run's particles, on all ranks.
+  int count() const { return count_; }
+  // The particles this rank computes (count() on one rank).
+  int owned() const { return particles_.owned; }
   double sound_speed() const { return eos_.c0; }
   // lambda of the surface delta: the scene's, or computed (surface_tension.normalise_delta)
   double delta_coefficient() const { return interface_.lambda; }
@@ -95,11 +100,14 @@ public:
   const implicit_viscosity::Report& viscous_solve() const { return viscous_solve_; }
   long viscous_solves() const { return viscous_solves_; }
 
+  // The state and output fields of every particle on the host (on several ranks: gathered on
+  // each, in the order of the ids).
   HostFields state_fields();
   HostFields output_fields();
-  diagnostics::Totals<Dim> totals() const {
-    return diagnostics::totals<Dim>(particles_.x, particles_.v, particles_.m, particles_.n);
-  }
+  // Over the particles of all ranks.
+  diagnostics::Totals<Dim> totals() const;
+  // The decomposition of a run on several ranks (inactive on one).
+  const parallel::Halo<Dim>& halo() const { return halo_; }
   Particles<Dim>& particles() { return particles_; }
   // The plan's derived fields, typed (bound when the particles are loaded).
   const StepFields<Dim>& fields() const { return fields_; }
@@ -123,7 +131,15 @@ private:
   void run_stages(const std::vector<Stage>& stages);
   void run_stage(const Stage& stage);
   void check_state();
+  // The particle a state check stopped the run for, chosen alike on every rank.
+  Failure culprit(const state_check::Finding& found) const;
   void solve_viscosity();
+  // On several ranks: the ghosts' copies of what a stage reads, refreshed where a stage since the
+  // last refresh has written it, and which fields a stage leaves stale.
+  void update_ghosts(const Stage& stage);
+  void mark_written(const Stage& stage);
+  template <class F>
+  void for_owned_fields(bool output, F&& f);
 
   const Scene& scene_;
   const Plan& plan_;
@@ -136,6 +152,9 @@ private:
   double diffusion_ = 0.0;              // delta h c0 of the density diffusion
   Vec<Dim> domain_lo_, domain_hi_;
   Particles<Dim> particles_;
+  int count_ = 0; // on all ranks
+  parallel::Halo<Dim> halo_;
+  std::vector<std::string> fresh_; // the fields whose ghost copies are current
   StepFields<Dim> fields_;
   InterfaceAnalysisFields<Dim> analysis_;
   NeighborGrid<Dim> grid_;

@@ -8,6 +8,8 @@
 #include "core/reference_pressure.hpp"
 #include "core/simulation.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <string>
 
@@ -110,6 +112,9 @@ void Simulation<Dim, Shape>::load(const InitialState& initial) {
   p.allocate_derived(plan_.fields);
   bind_fields();
   load_walls(initial);
+  count_ = p.n;
+  if (halo_.active()) // every rank loaded every particle: the first binning keeps its own
+    halo_.replicated();
   time_ = 0.0;
   steps_ = 0;
   survey_ = {};
@@ -169,26 +174,71 @@ void Simulation<Dim, Shape>::load(const HostFields& state, const InitialState& i
   p.allocate_derived(plan_.fields);
   bind_fields();
   load_walls(initial);
+  count_ = p.n;
+  if (halo_.active())
+    halo_.replicated();
   time_ = time;
   steps_ = step;
   survey_ = {};
   binned_restored_ = p.keeps_binned;
 }
 
+// f(name, view) for every state field (output: every output field), over the owned particles.
+template <int Dim, class Shape>
+template <class F>
+void Simulation<Dim, Shape>::for_owned_fields(bool output, F&& f) {
+  auto& p = particles_;
+  const auto owned = [&](const char* name, auto& view) {
+    if (p.owned == p.n)
+      return f(name, view);
+    const auto rows = std::make_pair(0, p.owned);
+    using View = std::decay_t<decltype(view)>;
+    if constexpr (View::rank == 1)
+      f(name, Kokkos::subview(view, rows));
+    else
+      f(name, Kokkos::subview(view, rows, Kokkos::ALL));
+  };
+  if (output)
+    p.for_each_output_field(owned);
+  else
+    p.for_each_state_field(owned);
+}
+
 template <int Dim, class Shape>
 HostFields Simulation<Dim, Shape>::state_fields() {
   HostFields out;
-  particles_.for_each_state_field(
-      [&](const char* name, auto& view) { out.push_back(to_host(name, view)); });
-  return out;
+  for_owned_fields(false,
+                   [&](const char* name, const auto& view) { out.push_back(to_host(name, view)); });
+  return halo_.active() ? parallel::gather_by_id(out) : out;
 }
 
 template <int Dim, class Shape>
 HostFields Simulation<Dim, Shape>::output_fields() {
   HostFields out;
-  particles_.for_each_output_field(
-      [&](const char* name, auto& view) { out.push_back(to_host(name, view)); });
-  return out;
+  for_owned_fields(true,
+                   [&](const char* name, const auto& view) { out.push_back(to_host(name, view)); });
+  return halo_.active() ? parallel::gather_by_id(out) : out;
+}
+
+template <int Dim, class Shape>
+diagnostics::Totals<Dim> Simulation<Dim, Shape>::totals() const {
+  const auto& p = particles_;
+  auto t = diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned);
+  if (!halo_.active())
+    return t;
+  std::vector<double> sums{t.mass, t.kinetic_energy};
+  for (int d = 0; d < Dim; ++d)
+    sums.push_back(t.center_of_mass[d] * t.mass);
+  parallel::sum(sums);
+  t.mass = sums[0];
+  t.kinetic_energy = sums[1];
+  t.max_speed = parallel::max(t.max_speed);
+  for (int d = 0; d < Dim; ++d) {
+    t.center_of_mass[d] = sums[2 + d] / t.mass;
+    t.lower[d] = parallel::min(p.owned > 0 ? t.lower[d] : 1e300);
+    t.upper[d] = parallel::max(p.owned > 0 ? t.upper[d] : -1e300);
+  }
+  return t;
 }
 
 template <int Dim, class Shape>
@@ -219,6 +269,8 @@ void Simulation<Dim, Shape>::run_output_stages() {
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::run_stages(const std::vector<Stage>& stages) {
   for (const auto& stage : stages) {
+    if (halo_.active())
+      update_ghosts(stage);
     if (timed_) {
       Kokkos::Timer timer;
       {
@@ -231,6 +283,8 @@ void Simulation<Dim, Shape>::run_stages(const std::vector<Stage>& stages) {
       compat::ProfilingRegion region("tensio::" + stage.name);
       run_stage(stage);
     }
+    if (halo_.active())
+      mark_written(stage);
     if (failure_.failed)
       return;
   }
@@ -240,7 +294,7 @@ template <int Dim, class Shape>
 void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   auto& p = particles_;
   const auto& f = fields_;
-  const int n = p.n;
+  const int n = p.owned;
   switch (stage.id) {
   case StageId::binning:
     bin();
@@ -253,9 +307,10 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
       // the maxima of the last state check, where v and a have not changed since (the first
       // step, and the first after a restart, take their own passes)
       if (!survey_.valid) {
-        survey_.max_speed = time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed");
+        survey_.max_speed =
+            parallel::max(time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed"));
         survey_.max_acceleration =
-            time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration");
+            parallel::max(time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration"));
       }
       const auto choice = time_step::choose(limits_, survey_.max_speed, survey_.max_acceleration);
       dt_ = choice.dt;
@@ -334,12 +389,19 @@ void Simulation<Dim, Shape>::bin() {
     binned_restored_ = false;
   }
   ++list_builds_;
+  if (halo_.active()) {
+    halo_.rebuild(p, grid_.grid(), walls_.n > 0 ? 2 : 1);
+    bind_fields();
+    fresh_ = {"id", "x", "v", "a", "rho", "m"};
+  }
   grid_.bin(p);
+  if (halo_.active())
+    halo_.follow(grid_.permutation(), p.n);
   if (walls_.n == 0)
     return;
   const auto& x = p.binned();
   walls_.wall_neighbors =
-      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, x, walls_.id, p.n);
+      wall_neighbors_.template build<Pairs::other_set>(wall_grid_, walls_.x, x, walls_.id, p.owned);
   walls_.liquid_neighbors =
       liquid_neighbors_.template build<Pairs::other_set>(grid_.grid(), x, walls_.x, p.id, walls_.n);
 }
@@ -349,7 +411,7 @@ template <int Dim, class Shape>
 void Simulation<Dim, Shape>::interface_stage(StageId id) {
   auto& p = particles_;
   const auto& f = fields_;
-  const int n = p.n;
+  const int n = p.owned;
   const auto& neighbors = grid_.neighbors();
   const auto& m = interface_;
   switch (id) {
@@ -363,8 +425,9 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
                         f.cover, n);
     break;
   case StageId::correction_matrix:
-    fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
-                                                       f.correction, m.min_det, n);
+    fallbacks_ =
+        static_cast<int>(parallel::sum(static_cast<long>(correction::inverse_correction_matrix(
+            neighbors, kernel_, p.x, f.volume, f.correction, m.min_det, n))));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
@@ -438,38 +501,135 @@ void Simulation<Dim, Shape>::solve_viscosity() {
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::check_state() {
   auto& p = particles_;
+  const int n = p.owned;
   const double ratio = scene_.max_density_ratio;
   const state_check::Classify<Dim> why{
       p.x, p.v, p.rho, domain_lo_, domain_hi_, scene_.rho0 / ratio, scene_.rho0 * ratio};
-  const auto s = state_check::survey<Dim>(why, p.a, p.m, p.n, p.x_binned);
+  auto s = state_check::survey<Dim>(why, p.a, p.m, n, p.x_binned);
+  if (halo_.active()) { // maxima are exact over ranks; the energy's sum is not
+    s.max_speed_squared = parallel::max(s.max_speed_squared);
+    s.max_acceleration_squared = parallel::max(s.max_acceleration_squared);
+    s.max_displacement_squared = parallel::max(s.max_displacement_squared);
+    s.kinetic_energy = parallel::sum(s.kinetic_energy);
+  }
   survey_ = {std::sqrt(s.max_speed_squared), std::sqrt(s.max_acceleration_squared),
              std::sqrt(s.max_displacement_squared), true};
   state_check::Finding found;
-  if (s.first_bad < p.n)
+  if (s.first_bad < n)
     found = {s.first_bad, state_check::reason<Dim>(why, s.first_bad)};
-  if (found.index < 0 && scene_.energy_check) {
+  Failure stop = culprit(found);
+  if (!stop.failed && scene_.energy_check) {
     if (kinetic_energy_limit_ < 0.0) // the first check sets the budget from the initial motion
       kinetic_energy_limit_ =
           kinetic_energy_limit(scene_, eos_.c0, totals().mass, s.kinetic_energy);
     if (s.kinetic_energy > kinetic_energy_limit_)
-      found = {state_check::fastest<Dim>(p.v, s.max_speed_squared, p.n),
-               state_check::kinetic_energy};
+      stop = culprit(
+          {state_check::fastest<Dim>(p.v, s.max_speed_squared, n), state_check::kinetic_energy});
   }
-  if (found.index < 0)
+  if (!stop.failed)
     return;
-  failure_.failed = true;
+  failure_ = stop;
   failure_.step = steps_ + 1;
   failure_.time = time_ + dt_;
-  failure_.reason = detail::reason_text(found.reason);
-  const auto id = Kokkos::create_mirror_view_and_copy(
-      Kokkos::HostSpace(), Kokkos::subview(p.id, std::make_pair(found.index, found.index + 1)));
-  const auto x = Kokkos::create_mirror_view_and_copy(
-      Kokkos::HostSpace(),
-      Kokkos::subview(p.x, std::make_pair(found.index, found.index + 1), Kokkos::ALL));
-  failure_.particle_id = id(0);
-  failure_.position.clear();
-  for (int d = 0; d < Dim; ++d)
-    failure_.position.push_back(x(0, d));
+}
+
+// found: this rank's bad particle (index -1: none). On several ranks, the one of lowest id among
+// the ranks' findings, with its reason and position from its owner.
+template <int Dim, class Shape>
+Failure Simulation<Dim, Shape>::culprit(const state_check::Finding& found) const {
+  const auto& p = particles_;
+  Failure f;
+  std::vector<double> where(1 + Dim, 0.0); // reason, position
+  int id = INT_MAX;
+  if (found.index >= 0) {
+    const auto one = std::make_pair(found.index, found.index + 1);
+    const auto ids =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p.id, one));
+    const auto x = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(),
+                                                       Kokkos::subview(p.x, one, Kokkos::ALL));
+    id = ids(0);
+    where[0] = found.reason;
+    for (int d = 0; d < Dim; ++d)
+      where[1 + d] = x(0, d);
+  }
+  if (halo_.active()) {
+    const int first = static_cast<int>(parallel::min(static_cast<double>(id)));
+    if (id != first)
+      std::fill(where.begin(), where.end(), 0.0);
+    parallel::sum(where); // the owner's values, plus zeros
+    id = first;
+  }
+  if (id == INT_MAX)
+    return f;
+  f.failed = true;
+  f.reason = detail::reason_text(static_cast<int>(where[0]));
+  f.particle_id = id;
+  f.position.assign(where.begin() + 1, where.end());
+  return f;
+}
+
+// The fields a stage reads from its neighbours (besides the state it reads, x, v, rho and m)
+// are those of its Stage::reads; a stage that reads only its own particle's fields needs none.
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::update_ghosts(const Stage& stage) {
+  switch (stage.id) {
+  case StageId::binning:
+  case StageId::time_step:
+  case StageId::kick:
+  case StageId::drift:
+  case StageId::state_check:
+  case StageId::equation_of_state:
+    return;
+  default:
+    break;
+  }
+  std::vector<std::string> stale;
+  const auto need = [&](const std::string& name) {
+    if (std::find(fresh_.begin(), fresh_.end(), name) == fresh_.end() &&
+        std::find(stale.begin(), stale.end(), name) == stale.end())
+      stale.push_back(name);
+  };
+  for (const char* state : {"x", "v", "rho", "m"})
+    need(state);
+  for (const auto& name : stage.reads)
+    need(name);
+  halo_.refresh(particles_, stale);
+  fresh_.insert(fresh_.end(), stale.begin(), stale.end());
+}
+
+// What a stage writes, of the derived fields (Stage::writes) and of the state, is current on the
+// owned particles only.
+template <int Dim, class Shape>
+void Simulation<Dim, Shape>::mark_written(const Stage& stage) {
+  std::vector<std::string> written;
+  for (const auto& w : stage.writes)
+    written.push_back(w.name);
+  switch (stage.id) {
+  case StageId::kick:
+  case StageId::implicit_viscosity:
+    written.push_back("v");
+    break;
+  case StageId::drift:
+    written.insert(written.end(), {"x", "rho"});
+    break;
+  case StageId::shifting:
+    written.push_back("x");
+    break;
+  case StageId::momentum:
+  case StageId::surface_force:
+  case StageId::contact_force:
+  case StageId::wall_momentum:
+    written.push_back("a");
+    break;
+  default:
+    break;
+  }
+  fresh_.erase(std::remove_if(fresh_.begin(), fresh_.end(),
+                              [&](const std::string& name) {
+                                return std::find(written.begin(), written.end(), name) !=
+                                       written.end();
+                              }),
+               fresh_.end());
 }
 
 } // namespace tensio

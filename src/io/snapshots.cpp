@@ -33,8 +33,8 @@ std::string polyvertex(int n, const std::string& file, const std::string& indent
 
 } // namespace
 
-SnapshotWriter::SnapshotWriter(std::string directory, int dimension)
-    : directory_(std::move(directory)), dimension_(dimension) {}
+SnapshotWriter::SnapshotWriter(std::string directory, int dimension, bool writes)
+    : directory_(std::move(directory)), dimension_(dimension), writes_(writes) {}
 
 std::string SnapshotWriter::file_name(int index) {
   char name[32];
@@ -54,6 +54,11 @@ void SnapshotWriter::resume(const std::vector<SnapshotEntry>& earlier) {
 
 void SnapshotWriter::write(const HostFields& fields, long step, double time) {
   const int index = entries_.empty() ? 0 : entries_.back().index + 1;
+  if (!writes_) {
+    entries_.push_back({index, step, time});
+    counts_.push_back(fields.empty() ? 0 : fields.front().count());
+    return;
+  }
   const std::string path = (std::filesystem::path(directory_) / file_name(index)).string();
   {
     Hdf5File file = Hdf5File::create(path + ".part");

@@ -17,7 +17,9 @@ struct SnapshotEntry {
 
 class SnapshotWriter {
 public:
-  SnapshotWriter(std::string directory, int dimension);
+  // writes = false: the index is kept and nothing is written (a rank other than the first of a
+  // run on several, whose first rank writes the gathered fields)
+  SnapshotWriter(std::string directory, int dimension, bool writes = true);
   // Continues an index after a restart: entries whose files exist in the directory are kept.
   void resume(const std::vector<SnapshotEntry>& earlier);
   void write(const HostFields& fields, long step, double time);
@@ -34,6 +36,7 @@ private:
 
   std::string directory_;
   int dimension_;
+  bool writes_;
   int particles_ = 0;
   std::vector<FieldShape> shapes_;
   std::vector<SnapshotEntry> entries_;

@@ -207,6 +207,74 @@ TEST(NeighborSearch, RowsInTheOrderOfTheIds3D) {
   expect_rows_in_id_order<3>(9, 0.17);
 }
 
+// On a rank of a run on several (src/parallel/halo.hpp) the owned particles come first and the
+// ghosts after them: the binning keeps them apart (the owned sorted by cell, then the ghosts),
+// the list has rows for the owned particles only, and each row is the row that particle has
+// among all the particles, ghosts included, in the same order of ids.
+template <int Dim>
+void expect_owned_rows_reach_the_ghosts(unsigned seed, double cutoff) {
+  const int n = 1500;
+  const std::vector<double> x = random_layout<Dim>(n, 0.0, 1.0, seed);
+  Vec<Dim> lo, hi;
+  for (int d = 0; d < Dim; ++d) {
+    lo[d] = 0.0;
+    hi[d] = 1.0;
+  }
+  Particles<Dim> all = make_particles<Dim>(x);
+  NeighborGrid<Dim> grid_all(lo, hi, cutoff);
+  grid_all.bin(all);
+  const auto rows = grid_rows(grid_all, all);
+  // this rank's slab: x < 0.5; its ghosts: within two cutoffs beyond (more than the rows need)
+  std::vector<double> owned_then_ghosts;
+  std::vector<int> ids, ghost_ids;
+  for (int pass = 0; pass < 2; ++pass)
+    for (int i = 0; i < n; ++i) {
+      const double xi = x[i * Dim];
+      const bool owned = xi < 0.5, ghost = !owned && xi < 0.5 + 2 * cutoff;
+      if ((pass == 0 && owned) || (pass == 1 && ghost)) {
+        owned_then_ghosts.insert(owned_then_ghosts.end(), x.begin() + i * Dim,
+                                 x.begin() + (i + 1) * Dim);
+        ids.push_back(i);
+        if (ghost)
+          ghost_ids.push_back(i);
+      }
+    }
+  const int count = static_cast<int>(ids.size());
+  const int owned = count - static_cast<int>(ghost_ids.size());
+  Particles<Dim> rank = make_particles<Dim>(owned_then_ghosts);
+  from_host(HostField{"id", 1, true, {}, ids}, rank.id);
+  rank.owned = owned;
+  NeighborGrid<Dim> grid(lo, hi, cutoff);
+  grid.bin(rank);
+  const NeighborList list = grid.neighbors();
+  ASSERT_EQ(static_cast<int>(list.count.extent(0)), owned);
+  const auto count_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.count);
+  const auto index = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), list.index);
+  const auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rank.id);
+  std::vector<int> after(ghost_ids.size());
+  for (int k = owned; k < count; ++k)
+    after[k - owned] = id(k);
+  std::sort(after.begin(), after.end());
+  EXPECT_EQ(after, ghost_ids) << "the ghosts stay after the owned particles";
+  long ghost_neighbours = 0;
+  for (int i = 0; i < owned; ++i) {
+    std::vector<int> row;
+    for (int k = 0; k < count_h(i); ++k) {
+      row.push_back(id(index(i, k)));
+      ghost_neighbours += index(i, k) >= owned ? 1 : 0;
+    }
+    ASSERT_EQ(row, rows[id(i)]) << "particle " << id(i);
+  }
+  EXPECT_GT(ghost_neighbours, 0);
+}
+
+TEST(NeighborSearch, OwnedRowsReachTheGhosts2D) {
+  expect_owned_rows_reach_the_ghosts<2>(13, 0.061);
+}
+TEST(NeighborSearch, OwnedRowsReachTheGhosts3D) {
+  expect_owned_rows_reach_the_ghosts<3>(17, 0.17);
+}
+
 template <int Dim>
 void expect_brute_force_between(unsigned seed, double cutoff) {
   const int points = 900, queries = 700;

@@ -1,0 +1,27 @@
+#pragma once
+// The decomposition: slabs of whole cell columns along x, one per rank, balanced by particle
+// count. The cells are at least r_c + skin wide, so a particle's neighbours lie in its own column
+// and the two beside it: a rank needs, of every other rank, the particles of the columns next to
+// its own slab (its ghosts).
+#include <vector>
+
+namespace tensio::parallel {
+
+struct Slabs {
+  // rank r owns the columns [first[r], first[r + 1]); first.front() = 0, first.back() = columns
+  std::vector<int> first;
+
+  int ranks() const { return static_cast<int>(first.size()) - 1; }
+  int begin(int r) const { return first[r]; }
+  int end(int r) const { return first[r + 1]; }
+  bool empty(int r) const { return first[r] == first[r + 1]; }
+  // The rank whose slab holds the column.
+  int owner(int column) const;
+};
+
+// Slabs over the columns whose particle counts are per_column: rank r's slab starts at the first
+// column before which at least r / ranks of the particles lie (exact integer arithmetic, so every
+// rank computes the same slabs).
+Slabs balance_slabs(const std::vector<long>& per_column, int ranks);
+
+} // namespace tensio::parallel

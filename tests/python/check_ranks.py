@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""A run on several ranks against the same run on one (issue 19): the final checkpoints' state
+(positions, velocities, accelerations, densities, masses, matched by particle id) must be
+bitwise equal, and the summary must say how many ranks ran, what migrated and which were empty.
+
+Usage: check_ranks.py TENSIO MPIEXEC SCENE OUT --ranks N [--set key=value ...]
+         [--expect-migration] [--expect-empty] [--restart-at T]
+With --restart-at T the one-rank run also writes a checkpoint at T, from which the N-rank run
+restarts: a restart on N ranks from a one-rank checkpoint must end where the one-rank run does."""
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+import h5py
+import numpy as np
+
+STATE = ("x", "v", "a", "rho", "m")
+
+
+def run(command, env):
+    print("+", " ".join(command), flush=True)
+    done = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                          text=True)
+    if done.returncode != 0:
+        print(done.stdout)
+        sys.exit(f"check_ranks: exit status {done.returncode}")
+
+
+def state(directory):
+    with h5py.File(os.path.join(directory, "checkpoint.h5"), "r") as f:
+        ids = np.array(f["id"])
+        order = np.argsort(ids)
+        fields = {name: np.array(f[name])[order] for name in STATE}
+        fields["id"] = ids[order]
+        fields["step"] = int(f.attrs["step"]) if "step" in f.attrs else None
+    return fields
+
+
+def snapshots(directory):
+    return sorted(n for n in os.listdir(directory)
+                  if n.startswith("particles_") and n.endswith(".h5"))
+
+
+def same_snapshots(one, many):
+    """The same snapshots, indexed alike, whose last holds every field of the one-rank run's,
+    equal by particle id (connectivity, the vertex numbers, aside)."""
+    a, b = snapshots(one), snapshots(many)
+    if a != b:
+        print(f"snapshots differ: {a} against {b}")
+        return False
+    if not a:
+        return True
+    with h5py.File(os.path.join(one, a[-1]), "r") as f, h5py.File(os.path.join(many, a[-1]),
+                                                                    "r") as g:
+        fa, fb = np.argsort(np.array(f["id"])), np.argsort(np.array(g["id"]))
+        names = sorted(set(f.keys()) - {"connectivity"})
+        differ = [n for n in names
+                  if n not in g or not np.array_equal(np.array(f[n])[fa], np.array(g[n])[fb])]
+    with open(os.path.join(many, "particles.xdmf")) as f:
+        index = f.read()
+    indexed = sum(name in index for name in b)
+    print(f"snapshots: {len(a)}, the last with {len(names)} fields"
+          f"{', differing: ' + ', '.join(differ) if differ else ', all equal by id'}")
+    return not differ and indexed == len(b)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("tensio")
+    parser.add_argument("mpiexec")
+    parser.add_argument("scene")
+    parser.add_argument("out")
+    parser.add_argument("--ranks", type=int, required=True)
+    parser.add_argument("--set", action="append", default=[])
+    parser.add_argument("--expect-migration", action="store_true")
+    parser.add_argument("--expect-empty", action="store_true")
+    parser.add_argument("--restart-at", type=float)
+    args = parser.parse_args()
+
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    # In the sanitizer build, Open MPI's own allocations that outlive MPI_Finalize (many in the
+    # components it unloads, whose frames LeakSanitizer cannot name to suppress them) are not
+    # this code's leaks: the runs on several ranks check memory errors and undefined behaviour,
+    # the one-rank runs (no MPI) check leaks too.
+    ranks_env = dict(env)
+    if "ASAN_OPTIONS" in env:
+        ranks_env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"] + ":detect_leaks=0"
+    shutil.rmtree(args.out, ignore_errors=True)
+    sets = [x for s in args.set for x in ("--set", s)]
+    one, many, early = (os.path.join(args.out, d) for d in ("one_rank", "ranks", "early"))
+    common = ["--quiet", "--threads", "1"]
+    run([args.tensio, "run", args.scene, "--out", one, *common, *sets], env)
+    # unbound: CTest runs two tests at a time, whose ranks would otherwise share the cores
+    # that each launcher binds its first ranks to
+    ranks = [args.mpiexec, "-np", str(args.ranks), "--oversubscribe", "--bind-to", "none",
+             args.tensio, "run", args.scene]
+    if args.restart_at is None:
+        run([*ranks, "--out", many, *common, *sets], ranks_env)
+    else:
+        run([args.tensio, "run", args.scene, "--out", early, *common, *sets, "--set",
+             f"run.t_end={args.restart_at}"], env)
+        run([*ranks, "--out", early, "--restart", os.path.join(early, "checkpoint.h5"), *common,
+             *sets], ranks_env)
+        many = early
+
+    a, b = state(one), state(many)
+    failed = False
+    if not np.array_equal(a["id"], b["id"]):
+        sys.exit("check_ranks: the runs hold different particles")
+    for name in STATE:
+        same = np.array_equal(a[name], b[name])
+        worst = 0.0 if same else float(np.max(np.abs(a[name] - b[name])))
+        print(f"{name}: {'bitwise equal' if same else f'differs, by up to {worst:.3e}'}")
+        failed |= not same
+    failed |= not same_snapshots(one, many)
+    with open(os.path.join(many, "summary.json")) as f:
+        summary = json.load(f)
+    r = summary["ranks"]
+    print(f"ranks {r['count']}, ghosts {r['ghosts']}, migrated {r['migrated']}, "
+          f"empty {r['empty']}, status {summary['status']}, steps {summary['steps']}")
+    checks = [(summary["status"] == "completed", "the run completed"),
+              (r["count"] == args.ranks, f"ran on {args.ranks} ranks")]
+    if args.expect_migration:
+        checks.append((r["migrated"] > 0, "particles migrated between ranks"))
+    if args.expect_empty:
+        checks.append((r["empty"] > 0, "a rank owned no particle"))
+    for ok, what in checks:
+        if not ok:
+            print(f"check_ranks: expected: {what}")
+            failed = True
+    sys.exit(1 if failed else 0)
+
+
+if __name__ == "__main__":
+    main()
