@@ -165,10 +165,17 @@ add_test(NAME mpi.four_ranks_one_without_particles
 add_test(NAME mpi.three_ranks_bitwise_cube_drop
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/cube_droplet.toml ${_out}/ranks_cube
     --ranks 3 --set run.t_end=5e-4)
+# the css force normalises its delta on a flat slab, which every rank computes whole
+add_test(NAME mpi.three_ranks_bitwise_surface_stress
+  COMMAND ${_ranks} ${_data}/surface_stress.toml ${_out}/ranks_css --ranks 3)
+add_test(NAME mpi.two_ranks_bitwise_balanced_force
+  COMMAND ${_ranks} ${_data}/balanced_force.toml ${_out}/ranks_balanced --ranks 2
+    --set run.t_end=0.0015)
 set_tests_properties(mpi.two_ranks_bitwise_oscillating_drop_method_a
   mpi.two_ranks_bitwise_dam_break_with_walls mpi.two_ranks_bitwise_free_fall_migrates
   mpi.two_ranks_restart_from_a_one_rank_checkpoint mpi.four_ranks_one_without_particles
-  mpi.three_ranks_bitwise_cube_drop PROPERTIES LABELS mpi)
+  mpi.three_ranks_bitwise_cube_drop mpi.three_ranks_bitwise_surface_stress
+  mpi.two_ranks_bitwise_balanced_force PROPERTIES LABELS mpi)
 add_test(NAME cli.run_writes_outputs
   COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset

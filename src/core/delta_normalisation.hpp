@@ -104,6 +104,7 @@ double flat_surface_lambda(const Scene& scene) {
   const Scene slab = flat_surface_slab(scene);
   const Plan plan = make_plan(slab);
   Simulation<Dim, Shape> sim(slab, plan, 1.0);
+  sim.run_locally(); // every rank computes the whole slab, as one rank does
   sim.load(make_initial_state(slab));
   sim.run_setup();
   auto& p = sim.particles();

@@ -132,6 +132,9 @@ struct Particles {
     spare_ = state;
   }
 
+  // The state fields' Views, for the kernels that move whole particles.
+  binning::StateViews<Dim> state_views() const { return {id, x, v, a, x_binned, rho, m}; }
+
 private:
   template <class F>
   void for_each_motion_field(F&& f) {
@@ -159,8 +162,6 @@ private:
     return matrices;
   }
   const std::map<std::string, IndexField>& fields_of(const IndexField*) const { return indices; }
-
-  binning::StateViews<Dim> state_views() const { return {id, x, v, a, x_binned, rho, m}; }
 
   binning::StateViews<Dim> spare_; // the state's other buffers, which binning permutes into
 };

@@ -108,6 +108,8 @@ public:
   diagnostics::Totals<Dim> totals() const;
   // The decomposition of a run on several ranks (inactive on one).
   const parallel::Halo<Dim>& halo() const { return halo_; }
+  // This rank alone runs the simulation, whole, as on one rank (before load): a helper run.
+  void run_locally() { halo_.local(); }
   Particles<Dim>& particles() { return particles_; }
   // The plan's derived fields, typed (bound when the particles are loaded).
   const StepFields<Dim>& fields() const { return fields_; }

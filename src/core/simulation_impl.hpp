@@ -307,10 +307,13 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
       // the maxima of the last state check, where v and a have not changed since (the first
       // step, and the first after a restart, take their own passes)
       if (!survey_.valid) {
-        survey_.max_speed =
-            parallel::max(time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed"));
-        survey_.max_acceleration =
-            parallel::max(time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration"));
+        std::vector<double> most{
+            time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed"),
+            time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration")};
+        if (halo_.active())
+          parallel::max(most);
+        survey_.max_speed = most[0];
+        survey_.max_acceleration = most[1];
       }
       const auto choice = time_step::choose(limits_, survey_.max_speed, survey_.max_acceleration);
       dt_ = choice.dt;
@@ -425,9 +428,10 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
                         f.cover, n);
     break;
   case StageId::correction_matrix:
-    fallbacks_ =
-        static_cast<int>(parallel::sum(static_cast<long>(correction::inverse_correction_matrix(
-            neighbors, kernel_, p.x, f.volume, f.correction, m.min_det, n))));
+    fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
+                                                       f.correction, m.min_det, n);
+    if (halo_.active())
+      fallbacks_ = static_cast<int>(parallel::sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
@@ -507,9 +511,12 @@ void Simulation<Dim, Shape>::check_state() {
       p.x, p.v, p.rho, domain_lo_, domain_hi_, scene_.rho0 / ratio, scene_.rho0 * ratio};
   auto s = state_check::survey<Dim>(why, p.a, p.m, n, p.x_binned);
   if (halo_.active()) { // maxima are exact over ranks; the energy's sum is not
-    s.max_speed_squared = parallel::max(s.max_speed_squared);
-    s.max_acceleration_squared = parallel::max(s.max_acceleration_squared);
-    s.max_displacement_squared = parallel::max(s.max_displacement_squared);
+    std::vector<double> most{s.max_speed_squared, s.max_acceleration_squared,
+                             s.max_displacement_squared};
+    parallel::max(most);
+    s.max_speed_squared = most[0];
+    s.max_acceleration_squared = most[1];
+    s.max_displacement_squared = most[2];
     s.kinetic_energy = parallel::sum(s.kinetic_energy);
   }
   survey_ = {std::sqrt(s.max_speed_squared), std::sqrt(s.max_acceleration_squared),

@@ -2,8 +2,6 @@
 
 #include "parallel/ranks.hpp"
 
-#include <algorithm>
-#include <numeric>
 #include <stdexcept>
 
 namespace tensio::parallel {
@@ -12,11 +10,16 @@ HostFields gather_by_id(const HostFields& mine) {
   const HostField* id = find_field(mine, "id");
   if (id == nullptr || !id->integral)
     throw std::logic_error("gather_by_id: the fields have no integer 'id'");
+  // the ids of a run are 0 .. count - 1, each once: particle k of the gathered order goes to
+  // place ids[k]
   const std::vector<int> ids = all_gather(id->integer);
-  std::vector<std::size_t> order(ids.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(),
-            [&](std::size_t a, std::size_t b) { return ids[a] < ids[b]; });
+  std::vector<std::size_t> order(ids.size(), ids.size());
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    const auto at = static_cast<std::size_t>(ids[k]);
+    if (ids[k] < 0 || at >= ids.size() || order[at] != ids.size())
+      throw std::logic_error("gather_by_id: the ranks' ids are not 0 .. count - 1, each once");
+    order[at] = k;
+  }
   HostFields all;
   for (const HostField& f : mine) {
     HostField g = f;

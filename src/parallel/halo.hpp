@@ -6,7 +6,9 @@
 // owned particle sums over the same neighbours, in the same order, as on one rank.
 // - rebuild(), at every build of the lists (where the binned positions were just taken): drops
 //   the ghosts, balances the slabs by particle count, migrates the particles that left a slab to
-//   their new owner, and sends every rank the ghosts it needs, with all their state. With a
+//   their new owner, and sends every rank the ghosts it needs, with all their state. The
+//   particles are chosen and moved on the device (state_rows.hpp); the host sees the counts per
+//   column and the packed rows of the particles that migrate or become ghosts. With a
 //   Verlet skin the lists are rebuilt once a particle has moved skin / 2, so between two builds
 //   no particle comes within r_c of one that its rank holds neither as owned nor as ghost.
 // - follow(), after the binning has sorted owned and ghost particles: where each now lies.
@@ -16,6 +18,7 @@
 #include "kernels/cell_grid.hpp"
 #include "parallel/ranks.hpp"
 #include "parallel/slabs.hpp"
+#include "parallel/state_rows.hpp"
 
 #include <Kokkos_Timer.hpp>
 
@@ -82,7 +85,11 @@ void unpack(const View& field, const IndexField& index, const Buffer& buffer, in
 template <int Dim>
 class Halo {
 public:
-  bool active() const { return size() > 1; }
+  // On several ranks, unless made local.
+  bool active() const { return active_; }
+  // This rank alone runs the simulation (a helper run every rank makes whole, such as the flat
+  // surface of the delta's normalisation): no slabs, no ghosts, no collectives.
+  void local() { active_ = false; }
   // Every rank holds every particle (a start, or a checkpoint read by all): the next rebuild
   // keeps each rank's own and sends nothing.
   void replicated() { replicated_ = true; }
@@ -109,13 +116,11 @@ public:
   long refreshes() const { return refreshes_; }
 
 private:
-  // the state of a particle, packed: id, rho, m, x, v, a and (with a skin) the binned x
-  static int width(bool binned) { return 3 + 3 * Dim + (binned ? Dim : 0); }
-
   template <class F>
   static void visit(Particles<Dim>& p, const std::string& name, F&& f);
 
   Slabs slabs_;
+  bool active_ = size() > 1;
   bool replicated_ = false;
   int ghosts_ = 0;
   long migrated_ = 0;
@@ -123,9 +128,13 @@ private:
   // the owned particles each rank receives as ghosts (indices here, by rank), and where each
   // ghost from each rank lies (in the order they came)
   std::vector<int> send_counts_, recv_counts_;
-  std::vector<int> send_host_, ghost_host_;
-  IndexField send_index_, ghost_index_;
+  // the particles this rank sends as ghosts, by rank: before the binning's sort and after it
+  IndexField send_before_, send_index_;
+  IndexField ghost_index_; // where each ghost lies, in the order they came
+  // the refreshes' buffers and their host mirrors (the same memory on a host backend), grown
+  // when a refresh needs more
   detail::Buffer send_buffer_, recv_buffer_;
+  detail::Buffer::HostMirror host_send_, host_recv_;
   double migration_seconds_ = 0.0, refresh_seconds_ = 0.0, values_sent_ = 0.0;
 };
 
@@ -159,141 +168,115 @@ template <int Dim>
 void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth) {
   Kokkos::Timer timer;
   const bool binned = p.keeps_binned;
-  const int w = width(binned);
+  const int w = rows::width<Dim>(binned);
   const int me = rank(), ranks = size();
   const int owned = p.owned;
-  const auto h = [&](const auto& view) {
-    return Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
-  };
-  const auto id = h(p.id);
-  const auto rho = h(p.rho), m = h(p.m);
-  const auto x = h(p.x), v = h(p.v), a = h(p.a);
-  const auto xb = binned ? h(p.x_binned) : x;
-  const auto pack_particle = [&](int i, std::vector<double>& out) {
-    out.push_back(id(i));
-    out.push_back(rho(i));
-    out.push_back(m(i));
-    for (const auto* f : {&x, &v, &a})
-      for (int d = 0; d < Dim; ++d)
-        out.push_back((*f)(i, d));
-    if (binned)
-      for (int d = 0; d < Dim; ++d)
-        out.push_back(xb(i, d));
-  };
-  // the column of a packed particle, from its binned position
-  const int binned_at = binned ? 3 + 3 * Dim : 3;
-  const auto column = [&](const double* row) { return grid.coordinate(row[binned_at], 0); };
+  const binning::StateViews<Dim> state = p.state_views();
 
   // the slabs, from the particles per column of every rank (all of them already here when
   // replicated)
-  std::vector<long> per_column(static_cast<std::size_t>(grid.cells[0]), 0);
-  for (int i = 0; i < owned; ++i)
-    ++per_column[grid.coordinate(xb(i, 0), 0)];
+  const IndexField column = rows::columns(grid, p.binned(), owned);
+  std::vector<long> per_column = rows::per_column(column, owned, grid.cells[0]);
   if (!replicated_)
     sum(per_column);
   slabs_ = balance_slabs(per_column, ranks);
 
-  // migration: the particles that left this rank's slab go to their owner (replicated: every
-  // rank keeps its own and drops the rest, which their owners hold)
-  std::vector<double> mine, leaving;
-  std::vector<std::vector<double>> to(ranks);
-  for (int i = 0; i < owned; ++i) {
-    const int o = slabs_.owner(grid.coordinate(xb(i, 0), 0));
-    if (o == me)
-      pack_particle(i, mine);
-    else if (!replicated_)
-      pack_particle(i, to[o]);
+  // migration: the particles that left this rank's slab go to their owner, grouped by rank in
+  // index order (replicated: every rank keeps its own and drops the rest, which their owners
+  // hold)
+  const IndexField owner = rows::owners(column, slabs_.first, owned);
+  const IndexField kept = rows::select("tensio::halo::kept", owned, rows::OwnedBy{owner, me, true});
+  std::vector<double> leaving;
+  std::vector<int> counts(ranks, 0), came;
+  if (!replicated_) {
+    const IndexField moving =
+        rows::select("tensio::halo::leaving", owned, rows::OwnedBy{owner, me, false});
+    const std::vector<double> moved = rows::to_host(rows::pack(state, binned, moving));
+    const int binned_at = binned ? 3 + 3 * Dim : 3; // the packed binned x
+    for (int r = 0; r < ranks; ++r)
+      for (std::size_t k = 0; k < moved.size(); k += w)
+        if (slabs_.owner(grid.coordinate(moved[k + binned_at], 0)) == r) {
+          leaving.insert(leaving.end(), moved.begin() + k, moved.begin() + k + w);
+          counts[r] += w;
+        }
+    migrated_ += static_cast<long>(moving.extent(0));
   }
-  std::vector<int> counts(ranks), came;
-  for (int r = 0; r < ranks; ++r) {
-    counts[r] = static_cast<int>(to[r].size());
-    leaving.insert(leaving.end(), to[r].begin(), to[r].end());
-  }
-  migrated_ += static_cast<long>(leaving.size()) / w;
-  const auto arrived = exchange(leaving, counts, came);
-  mine.insert(mine.end(), arrived.begin(), arrived.end());
+  const std::vector<double> arrived = exchange(leaving, counts, came);
   replicated_ = false;
-  const int now_owned = static_cast<int>(mine.size()) / w;
+  const int kept_count = static_cast<int>(kept.extent(0));
+  const int now_owned = kept_count + static_cast<int>(arrived.size()) / w;
+  Particles<Dim> mine;
+  mine.keeps_binned = binned;
+  mine.allocate_state(now_owned);
+  const binning::StateViews<Dim> mine_state = mine.state_views();
+  rows::copy(state, kept, kept_count, mine_state, binned, 0);
+  rows::unpack(arrived, mine_state, binned, kept_count);
 
-  // ghosts: this rank's particles in the `depth` columns beside another rank's slab
-  std::vector<double> outgoing;
+  // ghosts: this rank's particles in the `depth` columns beside another rank's slab, chosen on
+  // the host among those near this slab's edges
+  const IndexField mine_column = rows::columns(grid, mine.binned(), now_owned);
+  const IndexField near =
+      rows::select("tensio::halo::near_edges", now_owned,
+                   rows::NearEdges{mine_column, slabs_.begin(me), slabs_.end(me), depth});
+  IndexField near_column = allocate<IndexField>("tensio::halo::near_column", near.extent(0));
+  Kokkos::parallel_for(
+      "tensio::halo::near_column", each_particle(static_cast<int>(near.extent(0))),
+      KOKKOS_LAMBDA(const int k) { near_column(k) = mine_column(near(k)); });
+  const auto near_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), near);
+  const auto near_column_h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), near_column);
   send_counts_.assign(ranks, 0);
-  send_host_.clear();
+  std::vector<int> send;
   for (int r = 0; r < ranks; ++r) {
     if (r == me || slabs_.empty(r))
       continue;
-    for (int k = 0; k < now_owned; ++k) {
-      const int c = column(&mine[static_cast<std::size_t>(k) * w]);
+    for (std::size_t k = 0; k < near_h.extent(0); ++k) {
+      const int c = near_column_h(k);
       if (c >= slabs_.begin(r) - depth && c < slabs_.end(r) + depth) {
-        send_host_.push_back(k);
-        outgoing.insert(outgoing.end(), mine.begin() + static_cast<long>(k) * w,
-                        mine.begin() + static_cast<long>(k + 1) * w);
+        send.push_back(near_h(k));
         ++send_counts_[r];
       }
     }
   }
+  send_before_ = allocate<IndexField>("tensio::halo::send_before", send.size());
+  Kokkos::deep_copy(
+      send_before_,
+      Kokkos::View<const int*, Kokkos::HostSpace, Kokkos::MemoryTraits<Kokkos::Unmanaged>>(
+          send.data(), send.size()));
   std::vector<int> value_counts(ranks);
   for (int r = 0; r < ranks; ++r)
     value_counts[r] = send_counts_[r] * w;
-  const auto ghost_rows = exchange(outgoing, value_counts, recv_counts_);
+  const std::vector<double> ghost_rows = exchange(
+      rows::to_host(rows::pack(mine_state, binned, send_before_)), value_counts, recv_counts_);
   for (auto& c : recv_counts_)
     c /= w;
   ghosts_ = static_cast<int>(ghost_rows.size()) / w;
-  mine.insert(mine.end(), ghost_rows.begin(), ghost_rows.end());
 
   // the new state: owned, then ghosts; the derived fields follow the new count
-  const int total = now_owned + ghosts_;
-  p.allocate_state(total);
+  p.allocate_state(now_owned + ghosts_);
   p.owned = now_owned;
-  auto hid = Kokkos::create_mirror_view(Kokkos::HostSpace(), p.id);
-  auto hrho = Kokkos::create_mirror_view(Kokkos::HostSpace(), p.rho);
-  auto hm = Kokkos::create_mirror_view(Kokkos::HostSpace(), p.m);
-  auto hx = Kokkos::create_mirror_view(Kokkos::HostSpace(), p.x);
-  auto hv = Kokkos::create_mirror_view(Kokkos::HostSpace(), p.v);
-  auto ha = Kokkos::create_mirror_view(Kokkos::HostSpace(), p.a);
-  auto hxb = binned ? Kokkos::create_mirror_view(Kokkos::HostSpace(), p.x_binned) : hx;
-  for (int k = 0; k < total; ++k) {
-    const double* row = &mine[static_cast<std::size_t>(k) * w];
-    hid(k) = static_cast<int>(row[0]);
-    hrho(k) = row[1];
-    hm(k) = row[2];
-    for (int d = 0; d < Dim; ++d) {
-      hx(k, d) = row[3 + d];
-      hv(k, d) = row[3 + Dim + d];
-      ha(k, d) = row[3 + 2 * Dim + d];
-      if (binned)
-        hxb(k, d) = row[3 + 3 * Dim + d];
-    }
-  }
-  Kokkos::deep_copy(p.id, hid);
-  Kokkos::deep_copy(p.rho, hrho);
-  Kokkos::deep_copy(p.m, hm);
-  Kokkos::deep_copy(p.x, hx);
-  Kokkos::deep_copy(p.v, hv);
-  Kokkos::deep_copy(p.a, ha);
-  if (binned)
-    Kokkos::deep_copy(p.x_binned, hxb);
+  rows::copy(mine_state, IndexField(), now_owned, p.state_views(), binned, 0);
+  rows::unpack(ghost_rows, p.state_views(), binned, now_owned);
   p.allocate_derived(p.derived);
   migration_seconds_ += timer.seconds();
 }
 
 template <int Dim>
 void Halo<Dim>::follow(const IndexField& perm, int n) {
-  const auto before = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), perm);
-  std::vector<int> now(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k)
-    now[before(k)] = k;
-  const int owned = n - ghosts_;
-  auto send = Kokkos::View<int*, Kokkos::HostSpace>("send", send_host_.size());
-  for (std::size_t k = 0; k < send_host_.size(); ++k)
-    send(k) = now[send_host_[k]];
-  auto ghost = Kokkos::View<int*, Kokkos::HostSpace>("ghost", static_cast<std::size_t>(ghosts_));
-  for (int g = 0; g < ghosts_; ++g)
-    ghost(g) = now[owned + g];
-  send_index_ = IndexField("tensio::halo::send_index", send.extent(0));
-  ghost_index_ = IndexField("tensio::halo::ghost_index", ghost.extent(0));
-  Kokkos::deep_copy(send_index_, send);
-  Kokkos::deep_copy(ghost_index_, ghost);
+  const IndexField now = allocate<IndexField>("tensio::halo::now", n);
+  Kokkos::parallel_for(
+      "tensio::halo::invert_permutation", each_particle(n),
+      KOKKOS_LAMBDA(const int k) { now(perm(k)) = k; });
+  const int owned = n - ghosts_, sending = static_cast<int>(send_before_.extent(0));
+  const IndexField before = send_before_;
+  send_index_ = allocate<IndexField>("tensio::halo::send_index", sending);
+  ghost_index_ = allocate<IndexField>("tensio::halo::ghost_index", ghosts_);
+  const IndexField send = send_index_, ghost = ghost_index_;
+  Kokkos::parallel_for(
+      "tensio::halo::send_index", each_particle(sending),
+      KOKKOS_LAMBDA(const int k) { send(k) = now(before(k)); });
+  Kokkos::parallel_for(
+      "tensio::halo::ghost_index", each_particle(ghosts_),
+      KOKKOS_LAMBDA(const int g) { ghost(g) = now(owned + g); });
 }
 
 template <int Dim>
@@ -308,25 +291,30 @@ void Halo<Dim>::refresh(Particles<Dim>& p, const std::vector<std::string>& names
   const int sending = static_cast<int>(send_index_.extent(0));
   const std::size_t out = static_cast<std::size_t>(sending) * stride,
                     in = static_cast<std::size_t>(ghosts_) * stride;
-  if (send_buffer_.extent(0) < out)
+  if (send_buffer_.extent(0) < out) {
     send_buffer_ = detail::Buffer("tensio::halo::send", out);
-  if (recv_buffer_.extent(0) < in)
+    host_send_ = Kokkos::create_mirror_view(send_buffer_);
+  }
+  if (recv_buffer_.extent(0) < in) {
     recv_buffer_ = detail::Buffer("tensio::halo::recv", in);
+    host_recv_ = Kokkos::create_mirror_view(recv_buffer_);
+  }
   int offset = 0;
   for (const auto& name : names)
     visit(p, name, [&](const auto& f) {
       detail::pack(f, send_index_, send_buffer_, stride, offset, sending);
       offset += detail::components(f);
     });
-  const auto host_send = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), send_buffer_);
-  auto host_recv = Kokkos::create_mirror_view(Kokkos::HostSpace(), recv_buffer_);
+  const auto used = [](std::size_t count) { return std::make_pair(std::size_t{0}, count); };
+  Kokkos::deep_copy(Kokkos::subview(host_send_, used(out)),
+                    Kokkos::subview(send_buffer_, used(out)));
   std::vector<int> out_counts(send_counts_), in_counts(recv_counts_);
   for (auto& c : out_counts)
     c *= stride;
   for (auto& c : in_counts)
     c *= stride;
-  exchange(host_send.data(), out_counts, host_recv.data(), in_counts);
-  Kokkos::deep_copy(recv_buffer_, host_recv);
+  exchange(host_send_.data(), out_counts, host_recv_.data(), in_counts);
+  Kokkos::deep_copy(Kokkos::subview(recv_buffer_, used(in)), Kokkos::subview(host_recv_, used(in)));
   offset = 0;
   for (const auto& name : names)
     visit(p, name, [&](const auto& f) {

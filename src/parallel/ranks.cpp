@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <numeric>
 #include <stdexcept>
@@ -121,6 +122,20 @@ void sum(std::vector<double>& values) {
     check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE,
                         MPI_SUM, MPI_COMM_WORLD),
           "Allreduce");
+}
+
+void max(std::vector<double>& values) {
+  if (initialised)
+    check(MPI_Allreduce(MPI_IN_PLACE, values.data(), static_cast<int>(values.size()), MPI_DOUBLE,
+                        MPI_MAX, MPI_COMM_WORLD),
+          "Allreduce");
+}
+
+void broadcast(std::vector<double>& values, int from) {
+  if (initialised)
+    check(
+        MPI_Bcast(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, from, MPI_COMM_WORLD),
+        "Bcast");
 }
 
 void exchange(const double* send, const std::vector<int>& send_counts, double* recv,
