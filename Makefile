@@ -5,8 +5,9 @@
 # AddressSanitizer and UndefinedBehaviorSanitizer, at -O1 -g1 (half the compile time of -O2 -g;
 # the stack traces keep their lines); of the shear-wave decay's three kernels it runs the cubic
 # spline's (the other two are the same code on another kernel, a minute each there), and of the
-# six tests on several MPI ranks the oscillating drop's, the migrating drop's and the empty rank's
-# (about 20 s each there; the other three are minutes, on the same code paths).
+# nine tests on several MPI ranks the oscillating drop's on two and three ranks, the balanced
+# force's and the empty ranks' (seconds to a minute each there; the other five are minutes, on
+# the same code paths).
 # `make cuda` and `make hip` build every target for a GPU backend; GPU_TESTS=OFF leaves out the
 # tests (CI: the library and the tensio program are the code a GPU runs), and with it
 # KERNELS="wendland_c2;spiky3" instantiates the solver for those kernels only

@@ -150,18 +150,24 @@ set(_ranks /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_ranks.py
   $<TARGET_FILE:tensio> ${MPIEXEC_EXECUTABLE})
 add_test(NAME mpi.two_ranks_bitwise_oscillating_drop_method_a
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_drop
-    --ranks 2 --set run.t_end=0.004 --expect-migration)
+    --ranks 2 --set run.t_end=0.004)
+# the slabs follow the particle count, so particles migrate where their order in x changes: on
+# three ranks the drop's strain moves particles across the slabs' edges (on two, its symmetry
+# keeps every particle on its side of x = 0)
+add_test(NAME mpi.three_ranks_oscillating_drop_migrates
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_migrate
+    --ranks 3 --set run.t_end=0.004 --expect-migration)
 add_test(NAME mpi.two_ranks_bitwise_dam_break_with_walls
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/dam_break.toml ${_out}/ranks_dam_break
     --ranks 2 --set run.t_end=0.03)
-add_test(NAME mpi.two_ranks_bitwise_free_fall_migrates
-  COMMAND ${_ranks} ${_data}/base.toml ${_out}/ranks_base --ranks 2 --expect-migration)
+add_test(NAME mpi.two_ranks_bitwise_drifting_drop
+  COMMAND ${_ranks} ${_data}/base.toml ${_out}/ranks_base --ranks 2)
 add_test(NAME mpi.two_ranks_restart_from_a_one_rank_checkpoint
   COMMAND ${_ranks} ${_data}/base.toml ${_out}/ranks_restart --ranks 2 --restart-at 0.002)
-# R / dx = 4: three columns of cells for four ranks
-add_test(NAME mpi.four_ranks_one_without_particles
+# R / dx = 4: nine lattice columns of particles for twelve ranks
+add_test(NAME mpi.twelve_ranks_some_without_particles
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_empty
-    --ranks 4 --set geometry.dx=4e-4 --set run.t_end=0.003 --expect-empty)
+    --ranks 12 --set geometry.dx=4e-4 --set run.t_end=0.003 --expect-empty)
 add_test(NAME mpi.three_ranks_bitwise_cube_drop
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/cube_droplet.toml ${_out}/ranks_cube
     --ranks 3 --set run.t_end=5e-4)
@@ -172,8 +178,9 @@ add_test(NAME mpi.two_ranks_bitwise_balanced_force
   COMMAND ${_ranks} ${_data}/balanced_force.toml ${_out}/ranks_balanced --ranks 2
     --set run.t_end=0.0015)
 set_tests_properties(mpi.two_ranks_bitwise_oscillating_drop_method_a
-  mpi.two_ranks_bitwise_dam_break_with_walls mpi.two_ranks_bitwise_free_fall_migrates
-  mpi.two_ranks_restart_from_a_one_rank_checkpoint mpi.four_ranks_one_without_particles
+  mpi.three_ranks_oscillating_drop_migrates
+  mpi.two_ranks_bitwise_dam_break_with_walls mpi.two_ranks_bitwise_drifting_drop
+  mpi.two_ranks_restart_from_a_one_rank_checkpoint mpi.twelve_ranks_some_without_particles
   mpi.three_ranks_bitwise_cube_drop mpi.three_ranks_bitwise_surface_stress
   mpi.two_ranks_bitwise_balanced_force PROPERTIES LABELS mpi)
 add_test(NAME cli.run_writes_outputs

@@ -94,10 +94,10 @@ public:
   // keeps each rank's own and sends nothing.
   void replicated() { replicated_ = true; }
 
-  // depth: the columns of ghosts beside a slab; 2 where wall particles (which every rank holds)
-  // read the liquid within r_c and are read by it: a wall particle read by an owned particle
-  // then has its whole support among the owned and ghost particles.
-  void rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth);
+  // depth_in_cells: how many cells' width of ghosts lie beside a slab; 2 where wall particles
+  // (which every rank holds) read the liquid within r_c and are read by it: a wall particle read
+  // by an owned particle then has its whole support among the owned and ghost particles.
+  void rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth_in_cells);
   // perm(k): the index before the binning of the particle now at k, for all p.n particles.
   void follow(const IndexField& perm, int n);
   // Copies the owners' values of the named fields (state or derived) into the ghosts, in one
@@ -165,7 +165,9 @@ void Halo<Dim>::visit(Particles<Dim>& p, const std::string& name, F&& f) {
 }
 
 template <int Dim>
-void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth) {
+void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth_in_cells) {
+  // a neighbour lies less than a cell (r_c + skin) away, in x, hence at most this many columns
+  const int depth = depth_in_cells * rows::columns_per_cell;
   Kokkos::Timer timer;
   const bool binned = p.keeps_binned;
   const int w = rows::width<Dim>(binned);
@@ -176,7 +178,8 @@ void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth)
   // the slabs, from the particles per column of every rank (all of them already here when
   // replicated)
   const IndexField column = rows::columns(grid, p.binned(), owned);
-  std::vector<long> per_column = rows::per_column(column, owned, grid.cells[0]);
+  std::vector<long> per_column =
+      rows::per_column(column, owned, grid.cells[0] * rows::columns_per_cell);
   if (!replicated_)
     sum(per_column);
   slabs_ = balance_slabs(per_column, ranks);
@@ -195,7 +198,7 @@ void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth)
     const int binned_at = binned ? 3 + 3 * Dim : 3; // the packed binned x
     for (int r = 0; r < ranks; ++r)
       for (std::size_t k = 0; k < moved.size(); k += w)
-        if (slabs_.owner(grid.coordinate(moved[k + binned_at], 0)) == r) {
+        if (slabs_.owner(rows::column_of(grid, moved[k + binned_at])) == r) {
           leaving.insert(leaving.end(), moved.begin() + k, moved.begin() + k + w);
           counts[r] += w;
         }

@@ -1,8 +1,8 @@
 #pragma once
-// The decomposition: slabs of whole cell columns along x, one per rank, balanced by particle
-// count. The cells are at least r_c + skin wide, so a particle's neighbours lie in its own column
-// and the two beside it: a rank needs, of every other rank, the particles of the columns next to
-// its own slab (its ghosts).
+// The decomposition: slabs of whole columns along x (an eighth of a neighbour cell wide,
+// state_rows.hpp), one per rank, balanced by particle count. The cells are at least r_c + skin
+// wide, so a particle's neighbours lie within eight columns of its own: a rank needs, of every
+// other rank, the particles of the eight columns beside its own slab (its ghosts).
 #include <vector>
 
 namespace tensio::parallel {

@@ -18,13 +18,26 @@ int width(bool binned) {
   return 3 + 3 * Dim + (binned ? Dim : 0);
 }
 
-// column(i): the cell column along x of the binned position of particle i.
+// The slabs are made of columns an eighth of a cell wide, so that they balance the particle
+// count to an eighth of a cell's column, and their ghosts reach as far as whole cells would.
+constexpr int columns_per_cell = 8;
+
+// The column of a position x along x (clamped into the grid, as the cells are).
+template <int Dim>
+KOKKOS_INLINE_FUNCTION int column_of(const CellGrid<Dim>& grid, double x) {
+  const int columns = grid.cells[0] * columns_per_cell;
+  const int c =
+      static_cast<int>(compat::floor((x - grid.origin[0]) * grid.inv_cell[0] * columns_per_cell));
+  return c < 0 ? 0 : (c >= columns ? columns - 1 : c);
+}
+
+// column(i): the column of the binned position of particle i.
 template <int Dim>
 IndexField columns(const CellGrid<Dim>& grid, const VectorField<Dim>& x, int n) {
   const IndexField column = allocate<IndexField>("tensio::halo::column", n);
   Kokkos::parallel_for(
       "tensio::halo::column", each_particle(n),
-      KOKKOS_LAMBDA(const int i) { column(i) = grid.coordinate(x(i, 0), 0); });
+      KOKKOS_LAMBDA(const int i) { column(i) = column_of(grid, x(i, 0)); });
   return column;
 }
 
