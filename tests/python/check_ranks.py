@@ -80,7 +80,10 @@ def main():
     parser.add_argument("--restart-at", type=float)
     args = parser.parse_args()
 
-    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
+    # Open MPI as root, and without its cross-memory-attach copies, which containers that
+    # forbid ptrace refuse (the messages here are small)
+    env = dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1",
+               OMPI_MCA_btl_vader_single_copy_mechanism="none")
     # In the sanitizer build, Open MPI's own allocations that outlive MPI_Finalize (many in the
     # components it unloads, whose frames LeakSanitizer cannot name to suppress them) are not
     # this code's leaks: the runs on several ranks check memory errors and undefined behaviour,
