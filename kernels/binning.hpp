@@ -125,15 +125,17 @@ struct StateViews {
   ScalarField rho, m;
 };
 
-// to.f(k) = from.f(perm(k)) for every state field, in one launch (one per field before: six of a
-// method-A step's 30, README.md "Benchmarks").
+// to.f(k) = from.f(perm(k)) for every state field and k < n, in one launch (one per field
+// before: six of a method-A step's 30, README.md "Benchmarks"); the binning's sort, and the
+// particles a rank keeps when the decomposition is rebuilt (parallel/halo.hpp).
 template <int Dim>
 void permute_state(const StateViews<Dim>& from, const StateViews<Dim>& to, const IndexField& perm,
                    int n) {
   const StateViews<Dim> src = from, dst = to;
-  if (src.x_binned.extent(0) != dst.x_binned.extent(0))
-    throw std::logic_error("binning::permute_state: the spare state's binned positions do not "
-                           "match the state's");
+  // (a state of no particles has no binned positions to hold either way)
+  if (n > 0 && (src.x_binned.extent(0) > 0) != (dst.x_binned.extent(0) > 0))
+    throw std::logic_error("binning::permute_state: one state has binned positions and the "
+                           "other has none");
   const bool binned = src.x_binned.extent(0) > 0;
   Kokkos::parallel_for(
       "tensio::binning::permute_state", each_particle(n), KOKKOS_LAMBDA(const int k) {

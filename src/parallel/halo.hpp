@@ -208,12 +208,16 @@ void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth_
   replicated_ = false;
   const int kept_count = static_cast<int>(kept.extent(0));
   const int now_owned = kept_count + static_cast<int>(arrived.size()) / w;
+  // the owned particles from now on: those kept, then those that arrived
+  const auto fill_owned = [&](const binning::StateViews<Dim>& to) {
+    binning::permute_state(state, to, kept, kept_count);
+    rows::unpack(arrived, to, binned, kept_count);
+  };
   Particles<Dim> mine;
   mine.keeps_binned = binned;
   mine.allocate_state(now_owned);
   const binning::StateViews<Dim> mine_state = mine.state_views();
-  rows::copy(state, kept, kept_count, mine_state, binned, 0);
-  rows::unpack(arrived, mine_state, binned, kept_count);
+  fill_owned(mine_state);
 
   // ghosts: this rank's particles in the `depth` columns beside another rank's slab, chosen on
   // the host among those near this slab's edges
@@ -257,7 +261,7 @@ void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth_
   // the new state: owned, then ghosts; the derived fields follow the new count
   p.allocate_state(now_owned + ghosts_);
   p.owned = now_owned;
-  rows::copy(mine_state, IndexField(), now_owned, p.state_views(), binned, 0);
+  fill_owned(p.state_views());
   rows::unpack(ghost_rows, p.state_views(), binned, now_owned);
   p.allocate_derived(p.derived);
   migration_seconds_ += timer.seconds();

@@ -166,29 +166,6 @@ void unpack(const std::vector<double>& host_rows, const binning::StateViews<Dim>
       });
 }
 
-// to.f(offset + k) = from.f(index(k)) for every state field (index empty: from.f(k), for the
-// count particles of from).
-template <int Dim>
-void copy(const binning::StateViews<Dim>& from, const IndexField& index, int count,
-          const binning::StateViews<Dim>& to, bool binned, int offset) {
-  const bool direct = index.extent(0) == 0;
-  Kokkos::parallel_for(
-      "tensio::halo::copy_state", each_particle(count), KOKKOS_LAMBDA(const int k) {
-        const int i = direct ? k : index(k);
-        const int j = offset + k;
-        to.id(j) = from.id(i);
-        to.rho(j) = from.rho(i);
-        to.m(j) = from.m(i);
-        for (int d = 0; d < Dim; ++d) {
-          to.x(j, d) = from.x(i, d);
-          to.v(j, d) = from.v(i, d);
-          to.a(j, d) = from.a(i, d);
-          if (binned)
-            to.x_binned(j, d) = from.x_binned(i, d);
-        }
-      });
-}
-
 // A host copy of a device buffer.
 inline std::vector<double> to_host(const Buffer& rows) {
   const auto host = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), rows);
