@@ -3,7 +3,8 @@
 // - Mathematical functions live in Kokkos::Experimental in 3.4 and in Kokkos from 4.0.
 // - ScopedRegion arrived in 4.1: ProfilingRegion is our RAII type over push/popRegion.
 // - The thread-count argument is `--kokkos-threads` in 3.4 and `--kokkos-num-threads` in 4.x.
-// - Kokkos has no query of the device's memory: device_memory_bytes() asks CUDA or HIP.
+// - Kokkos has no query of the device's memory: device_memory_bytes() asks CUDA or HIP, and
+//   gpu_interface() names which of the two a build's memory belongs to.
 // No code outside this header names a backend type (Cuda, HIP, OpenMP): code uses the default
 // execution space, and info_backend() gives its name.
 #include <Kokkos_Core.hpp>
@@ -77,6 +78,18 @@ inline double device_memory_bytes() {
   (void)free_bytes;
 #endif
   return answered ? static_cast<double>(total_bytes) : 0.0;
+}
+
+// The GPU programming interface whose memory the default execution space allocates in: "cuda",
+// "hip", or "" for the host backends.
+inline std::string gpu_interface() {
+#if defined(KOKKOS_ENABLE_CUDA)
+  return "cuda";
+#elif defined(KOKKOS_ENABLE_HIP)
+  return "hip";
+#else
+  return "";
+#endif
 }
 
 inline int concurrency() {

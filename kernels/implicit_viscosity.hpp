@@ -9,10 +9,13 @@
 // definite: each velocity component is solved by conjugate gradients with the Jacobi
 // preconditioner (KokkosSparse CrsMatrix and spmv, KokkosBlas axpby and update). Backward Euler
 // damps every mode, so the step is no longer bound by 0.125 h^2 rho / eta.
-// The dot products are ours, not KokkosBlas::dot: a parallel_reduce sums in an order that depends
-// on the thread count, and a run must be bitwise identical for any; here each block of a fixed
-// size is summed in order, then the block sums in order.
+// On several ranks (issue 19) a rank holds the rows of its owned particles, whose columns
+// include its ghosts: the vectors that A multiplies (u, p) have their ghosts refreshed, and the
+// dot products are reproducible (reproducible_dot.hpp), so that every rank, and one rank, take
+// the same iterations to the same bits. KokkosBlas::dot is not used: a parallel_reduce of doubles
+// sums in an order that depends on the thread count and the ranks.
 #include "kernels/neighbor_list.hpp"
+#include "kernels/reproducible_dot.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 #include <KokkosBlas1_axpby.hpp>
@@ -21,6 +24,9 @@
 #include <KokkosSparse_spmv.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <functional>
+#include <vector>
 
 namespace tensio::implicit_viscosity {
 
@@ -34,59 +40,42 @@ struct Report {
   bool converged = true;
 };
 
-// Sums of a(i) b(i) in an order fixed by n alone; two that share a vector in one pass (the
-// residual's r.z and r.r), so that a CG iteration waits for two results, not three.
-class Dot {
-public:
-  static constexpr int block = 256;
-
-  double operator()(const ScalarField& a, const ScalarField& b, int n) {
-    return two(a, b, b, n)[0];
-  }
-
-  // {a.b, a.c}
-  Kokkos::Array<double, 2> two(const ScalarField& a, const ScalarField& b, const ScalarField& c,
-                               int n) {
-    const int blocks = (n + block - 1) / block;
-    if (static_cast<int>(partial_.extent(0)) < blocks)
-      partial_ = allocate<Partials>("tensio::implicit_viscosity::dot_partial", blocks);
-    if (total_.extent(0) == 0) {
-      total_ = allocate<Partials>("tensio::implicit_viscosity::dot_total", 1);
-      total_host_ = Kokkos::create_mirror_view(total_);
-    }
-    const auto partial = partial_;
-    const auto total = total_;
-    Kokkos::parallel_for(
-        "tensio::implicit_viscosity::dot_blocks", each_particle(blocks),
-        KOKKOS_LAMBDA(const int k) {
-          const int end = (k + 1) * block < n ? (k + 1) * block : n;
-          double ab = 0.0, ac = 0.0;
-          for (int i = k * block; i < end; ++i) {
-            ab += a(i) * b(i);
-            ac += a(i) * c(i);
-          }
-          partial(k, 0) = ab;
-          partial(k, 1) = ac;
-        });
-    Kokkos::parallel_for(
-        "tensio::implicit_viscosity::dot_sum", each_particle(1), KOKKOS_LAMBDA(const int) {
-          double ab = 0.0, ac = 0.0;
-          for (int k = 0; k < blocks; ++k) {
-            ab += partial(k, 0);
-            ac += partial(k, 1);
-          }
-          total(0, 0) = ab;
-          total(0, 1) = ac;
-        });
-    Kokkos::deep_copy(total_host_, total_);
-    return {total_host_(0, 0), total_host_(0, 1)};
-  }
-
-private:
-  using Partials = Kokkos::View<double* [2], MemSpace>;
-  Partials partial_, total_;
-  Partials::HostMirror total_host_;
+// What the solve needs of the ranks (parallel/halo.hpp, parallel/ranks.hpp); left empty, the
+// solve is one rank's.
+struct Ranks {
+  std::function<void(std::vector<double>&)> max; // element-wise maxima over ranks, in place
+  std::function<void(std::vector<long>&)> sum;   // element-wise integer sums over ranks
+  std::function<void(const ScalarField&)> refresh_ghosts; // the owners' values into the ghosts
 };
+
+// {a.b, a.c} over the first n entries on every rank, of count terms in all; two that share a
+// vector in one pass (the residual's r.z and r.r), so that a CG iteration waits for two results,
+// not three.
+inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField& b,
+                                        const ScalarField& c, int n, long count,
+                                        const Ranks& ranks = {}) {
+  static_assert(sizeof(long) == sizeof(std::int64_t), "the ranks' integer sums are 64-bit");
+  reproducible::Largest largest{0.0, 0.0};
+  Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_largest", each_particle(n),
+                          reproducible::LargestFunctor{a, b, c}, largest);
+  std::vector<double> most{largest.ab, largest.ac};
+  if (ranks.max)
+    ranks.max(most);
+  const reproducible::Grid ab = reproducible::grid(most[0], count),
+                           ac = reproducible::grid(most[1], count);
+  reproducible::Parts parts{0, 0, 0, 0};
+  Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_parts", each_particle(n),
+                          reproducible::PartsFunctor{a, b, c, ab, ac}, parts);
+  std::vector<long> sums{parts.ab_first, parts.ab_second, parts.ac_first, parts.ac_second};
+  if (ranks.sum)
+    ranks.sum(sums);
+  return {reproducible::value(ab, sums[0], sums[1]), reproducible::value(ac, sums[2], sums[3])};
+}
+
+inline double dot(const ScalarField& a, const ScalarField& b, int n, long count,
+                  const Ranks& ranks = {}) {
+  return dot_two(a, b, b, n, count, ranks)[0];
+}
 
 // z = D^-1 r, the Jacobi preconditioner (a free function: CUDA's extended lambdas may not live
 // in private members).
@@ -102,10 +91,11 @@ template <int Dim, class Shape>
 class ViscousSystem {
 public:
   // Row i: the diagonal m_i + dt sum_j k_ij first, then -dt k_ij for each entry j of the
-  // neighbour list's row, in its order (k_ij = 0 for an entry beyond r_c).
+  // neighbour list's row, in its order (k_ij = 0 for an entry beyond r_c). The rows are the n
+  // owned particles'; the columns, all the rank holds (owned and ghosts: columns >= n).
   void assemble(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                 double eta, double dt, const VectorField<Dim>& x, const ScalarField& m,
-                const ScalarField& volume, int n) {
+                const ScalarField& volume, int n, int columns) {
     // the rows are the neighbour list's, each with the diagonal in front
     if (static_cast<int>(row_map_.extent(0)) != n + 1)
       row_map_ = allocate<IndexField>("tensio::implicit_viscosity::row_map", n + 1);
@@ -153,18 +143,28 @@ public:
           values(first) = diagonal;
         });
     const auto used = std::make_pair(0, nnz);
-    matrix_ = Matrix("tensio::implicit_viscosity::A", n, n, nnz, Kokkos::subview(values_, used),
-                     row_map_, Kokkos::subview(entries_, used));
+    matrix_ = Matrix("tensio::implicit_viscosity::A", n, columns, nnz,
+                     Kokkos::subview(values_, used), row_map_, Kokkos::subview(entries_, used));
     n_ = n;
+    columns_ = columns;
   }
 
-  // Solves A v = M v* for each component of v, in place, from v* as the first guess.
+  // Solves A v = M v* for each component of v, in place, from v* as the first guess: the owned
+  // particles' v, from the v of all the rank holds (the ghosts' current).
   Report solve(const VectorField<Dim>& v, const ScalarField& m, double tolerance,
-               int max_iterations) {
-    const int n = n_;
-    for (auto* w : {&b_, &u_, &r_, &z_, &p_, &q_, &inverse_diagonal_})
+               int max_iterations, const Ranks& ranks = {}) {
+    const int n = n_, columns = columns_;
+    for (auto* w : {&b_, &r_, &z_, &q_, &inverse_diagonal_})
       if (static_cast<int>(w->extent(0)) != n)
         *w = allocate<ScalarField>("tensio::implicit_viscosity::work", n);
+    for (auto* w : {&u_, &p_}) // multiplied by A: with the ghosts
+      if (static_cast<int>(w->extent(0)) != columns)
+        *w = allocate<ScalarField>("tensio::implicit_viscosity::work", columns);
+    std::vector<long> count{n};
+    if (ranks.sum)
+      ranks.sum(count);
+    count_ = count[0];
+    ranks_ = ranks;
     const auto inverse_diagonal = inverse_diagonal_;
     const auto values = values_;
     const auto row_map = row_map_;
@@ -176,10 +176,11 @@ public:
       const auto b = b_;
       const auto u = u_;
       Kokkos::parallel_for(
-          "tensio::implicit_viscosity::right_hand_side", each_particle(n),
+          "tensio::implicit_viscosity::right_hand_side", each_particle(columns),
           KOKKOS_LAMBDA(const int i) {
             u(i) = v(i, d);
-            b(i) = m(i) * v(i, d);
+            if (i < n)
+              b(i) = m(i) * v(i, d);
           });
       const Report component = conjugate_gradients(tolerance, max_iterations);
       report.iterations =
@@ -190,26 +191,31 @@ public:
           "tensio::implicit_viscosity::store", each_particle(n),
           KOKKOS_LAMBDA(const int i) { v(i, d) = u(i); });
     }
+    ranks_ = {};
     return report;
   }
 
   const Matrix& matrix() const { return matrix_; }
 
 private:
-  // Jacobi-preconditioned CG on A u = b from the guess in u.
+  // Jacobi-preconditioned CG on A u = b from the guess in u (whose ghosts are current).
   Report conjugate_gradients(double tolerance, int max_iterations) {
     const int n = n_;
+    const auto owned = std::make_pair(0, n);
+    const auto u = Kokkos::subview(u_, owned), p = Kokkos::subview(p_, owned);
     Report report;
-    const double b_norm = std::sqrt(dot_(b_, b_, n));
+    const double b_norm = std::sqrt(dot(b_, b_, n, count_, ranks_));
     if (b_norm == 0.0) {
-      Kokkos::deep_copy(u_, 0.0);
+      Kokkos::deep_copy(u, 0.0);
       return report;
     }
     KokkosSparse::spmv("N", 1.0, matrix_, u_, 0.0, q_); // q = A u
     KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);     // r = b - A u
     apply_jacobi(z_, inverse_diagonal_, r_, n);
-    Kokkos::deep_copy(p_, z_);
-    auto rz_rr = dot_.two(r_, z_, r_, n);
+    Kokkos::deep_copy(p, z_);
+    if (ranks_.refresh_ghosts)
+      ranks_.refresh_ghosts(p_);
+    auto rz_rr = dot_two(r_, z_, r_, n, count_, ranks_);
     double rz = rz_rr[0];
     report.residual = std::sqrt(rz_rr[1]) / b_norm;
     while (report.residual > tolerance) {
@@ -218,12 +224,14 @@ private:
         break;
       }
       KokkosSparse::spmv("N", 1.0, matrix_, p_, 0.0, q_); // q = A p
-      const double alpha = rz / dot_(p_, q_, n);
-      KokkosBlas::axpby(alpha, p_, 1.0, u_);  // u += alpha p
+      const double alpha = rz / dot(p_, q_, n, count_, ranks_);
+      KokkosBlas::axpby(alpha, p, 1.0, u);    // u += alpha p
       KokkosBlas::axpby(-alpha, q_, 1.0, r_); // r -= alpha q
       apply_jacobi(z_, inverse_diagonal_, r_, n);
-      rz_rr = dot_.two(r_, z_, r_, n);
-      KokkosBlas::axpby(1.0, z_, rz_rr[0] / rz, p_); // p = z + beta p
+      rz_rr = dot_two(r_, z_, r_, n, count_, ranks_);
+      KokkosBlas::axpby(1.0, z_, rz_rr[0] / rz, p); // p = z + beta p
+      if (ranks_.refresh_ghosts)
+        ranks_.refresh_ghosts(p_);
       rz = rz_rr[0];
       ++report.iterations;
       report.residual = std::sqrt(rz_rr[1]) / b_norm;
@@ -235,8 +243,9 @@ private:
   ScalarField values_;
   Matrix matrix_;
   ScalarField b_, u_, r_, z_, p_, q_, inverse_diagonal_;
-  Dot dot_;
-  int n_ = 0;
+  Ranks ranks_;    // of the solve under way
+  long count_ = 0; // the rows over all ranks
+  int n_ = 0, columns_ = 0;
 };
 
 } // namespace tensio::implicit_viscosity

@@ -157,6 +157,25 @@ add_test(NAME mpi.two_ranks_bitwise_oscillating_drop_method_a
 add_test(NAME mpi.three_ranks_oscillating_drop_migrates
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_migrate
     --ranks 3 --set run.t_end=0.004 --expect-migration)
+# implicit viscosity: the conjugate gradients refresh their search direction's ghosts at every
+# iteration, and their dot products are reproducible (kernels/reproducible_dot.hpp)
+add_test(NAME mpi.three_ranks_bitwise_implicit_viscosity
+  COMMAND ${_ranks} ${_data}/implicit_viscosity.toml ${_out}/ranks_implicit --ranks 3
+    --expect-migration)
+# the static disk's and the static sphere's geometry-only analysis (every detection, normal,
+# curvature and delta): each group of kernels refreshes the ghosts of what it wrote before the
+# next reads it from the neighbours
+add_test(NAME mpi.three_ranks_static_disk_analysis
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/static_disk.toml ${_out}/ranks_static_disk
+    --ranks 3 --geometry-only)
+add_test(NAME mpi.three_ranks_static_sphere_analysis
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/static_sphere.toml ${_out}/ranks_static_sphere
+    --ranks 3 --geometry-only)
+# the halos handed to the MPI from the device's buffers, as where the MPI is CUDA- or ROCm-aware
+# (on this host backend those are host memory, so the path runs here)
+add_test(NAME mpi.two_ranks_bitwise_device_buffers
+  COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_device
+    --ranks 2 --set run.t_end=0.004 --env TENSIO_MPI_DEVICE_BUFFERS=1 --expect-device-buffers)
 add_test(NAME mpi.two_ranks_bitwise_dam_break_with_walls
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/dam_break.toml ${_out}/ranks_dam_break
     --ranks 2 --set run.t_end=0.03)
@@ -182,7 +201,9 @@ set_tests_properties(mpi.two_ranks_bitwise_oscillating_drop_method_a
   mpi.two_ranks_bitwise_dam_break_with_walls mpi.two_ranks_bitwise_drifting_drop
   mpi.two_ranks_restart_from_a_one_rank_checkpoint mpi.twelve_ranks_some_without_particles
   mpi.three_ranks_bitwise_cube_drop mpi.three_ranks_bitwise_surface_stress
-  mpi.two_ranks_bitwise_balanced_force PROPERTIES LABELS mpi)
+  mpi.two_ranks_bitwise_balanced_force mpi.three_ranks_bitwise_implicit_viscosity
+  mpi.three_ranks_static_disk_analysis mpi.three_ranks_static_sphere_analysis
+  mpi.two_ranks_bitwise_device_buffers PROPERTIES LABELS mpi)
 add_test(NAME cli.run_writes_outputs
   COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset

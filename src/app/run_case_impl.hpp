@@ -47,19 +47,6 @@ inline void report_unstable(const Failure& f, bool checkpoint_written, const std
                checkpoint_written ? "" : " (no checkpoint was due yet)");
 }
 
-// What a run on several ranks cannot do yet (issue 19), refused before anything is written.
-inline void check_distributable(const Scene& scene, const Plan& plan) {
-  const auto refuse = [&](const std::string& what) {
-    throw RefusedRun(what + " on " + std::to_string(parallel::size()) +
-                     " ranks: not yet (runs on several ranks have no implicit viscosity and no "
-                     "geometry-only analysis); run it on one rank");
-  };
-  if (plan.has_stage(StageId::implicit_viscosity))
-    refuse("viscosity.integration = \"implicit\"");
-  if (!scene.integrate || plan.has_stage(StageId::interface_analysis))
-    refuse("a geometry-only analysis");
-}
-
 // Makes the output directory the run's, on the first rank; every rank learns whether it could.
 inline void claim_on_root(const std::filesystem::path& dir, const Scene& scene, bool restarting,
                           bool overwrite) {
@@ -82,8 +69,6 @@ template <int Dim, class Shape>
 int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, double c0,
              const RunOptions& options) {
   const std::filesystem::path dir(options.out_dir);
-  if (parallel::distributed())
-    detail::check_distributable(scene, plan);
   Simulation<Dim, Shape> sim(scene, plan, c0);
   Metrics metrics(scene);
   const bool restarting = !options.restart.empty();
@@ -157,6 +142,8 @@ int run_case(const Scene& scene, const Plan& plan, const InitialState& initial, 
   record.ranks.halo_values = parallel::max(sim.halo().halo_values_sent());
   record.ranks.ghosts = static_cast<int>(parallel::max(static_cast<double>(sim.halo().ghosts())));
   record.ranks.migrated = parallel::sum(sim.halo().migrated());
+  record.ranks.rebalances = sim.halo().rebalances();
+  record.ranks.device_buffers = sim.halo().device_buffers();
   record.ranks.halo_exchanges = sim.halo().refreshes();
   record.ranks.empty = static_cast<int>(parallel::sum(sim.owned() == 0 ? 1L : 0L));
   const auto summary = make_summary(scene, plan, record, metrics.summary(&final_fields));

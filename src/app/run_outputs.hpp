@@ -104,7 +104,7 @@ public:
 
   // The row of the step's implicit viscous solve, where one ran (also in a step that failed).
   void log_solve() {
-    if (!solver_csv_.is_open() || sim_.viscous_solves() == logged_solves_)
+    if (!solves_logged_ || sim_.viscous_solves() == logged_solves_)
       return;
     logged_solves_ = sim_.viscous_solves();
     const auto& r = sim_.viscous_solve();
@@ -140,7 +140,7 @@ public:
       save_checkpoint();
     }
     csv_.close();
-    if (!solver_csv_.is_open())
+    if (!solves_logged_)
       return;
     solver_csv_.close();
     metrics_.record("implicit_viscosity_solves", static_cast<double>(solver_.solves));
@@ -173,6 +173,9 @@ private:
       solver_.max_iterations = static_cast<int>(resumed->solver_max_iterations);
       solver_.max_residual = resumed->solver_max_residual;
     }
+    solves_logged_ = true; // on every rank; the file on the first
+    if (!parallel::root())
+      return;
     solver_csv_.open((dir_ / "implicit_viscosity.csv").string());
     solver_csv_ << (kept.empty() ? "step,t,dt,cg_iterations,relative_residual\n" : kept);
   }
@@ -247,6 +250,7 @@ private:
   std::ofstream solver_csv_;
   SolverTotals solver_;
   long logged_solves_ = 0;
+  bool solves_logged_ = false;
   long last_row_step_;
   long last_snapshot_step_ = -1;
   bool checkpoint_written_ = false;

@@ -78,6 +78,8 @@ nlohmann::json make_summary(const Scene& s, const Plan& plan, const RunRecord& r
                 {"halo_exchanges_per_step", static_cast<double>(run.ranks.halo_exchanges) / steps},
                 {"ghosts", run.ranks.ghosts},
                 {"migrated", run.ranks.migrated},
+                {"rebalances", run.ranks.rebalances},
+                {"device_buffers", run.ranks.device_buffers},
                 {"empty", run.ranks.empty}};
   j["plan"] = plan_json(plan);
   nlohmann::json stages = nlohmann::json::object();

@@ -34,6 +34,8 @@ struct RunRecord {
     long halo_exchanges = 0;        // refreshes of the ghosts (each one MPI_Alltoallv)
     int ghosts = 0;                 // at the last rebuild
     long migrated = 0;              // particles that moved to another rank, over the run
+    long rebalances = 0;            // builds of the lists that moved the slabs' edges
+    bool device_buffers = false;    // halos exchanged from device memory (CUDA- or ROCm-aware)
     int empty = 0;                  // ranks that owned no particle at the end
   } ranks;
 };

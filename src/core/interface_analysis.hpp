@@ -3,18 +3,33 @@
 // scheme, every curvature formula with prescribed and with computed normals, and every surface
 // delta, evaluated on the same particles and written to fields of their own
 // (interface_analysis_fields() in plan.cpp). Geometry only: nothing moves.
+// On several ranks (issue 19) the loops over neighbours run over the owned particles, and
+// refresh(names) copies what a group of kernels wrote into the ghosts before a later group reads
+// it from the neighbours (a no-op on one rank).
 #include "core/detection_analysis.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
 
 namespace tensio {
 
-// Returns the number of correction-matrix fallbacks.
+using Refresh = std::function<void(const std::vector<std::string>&)>;
+
+// Returns this rank's number of correction-matrix fallbacks.
 template <int Dim, class Shape>
 int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
                       const InterfaceModel& model, const Vec<Dim>& centre, const Particles<Dim>& p,
-                      const InterfaceAnalysisFields<Dim>& f) {
-  const int n = p.n;
+                      const InterfaceAnalysisFields<Dim>& f, const Refresh& refresh) {
+  const int n = p.owned;
   const auto& d = f.detection;
   analyse_detection(neighbors, kernel, model, walls::WallSet<Dim>(), p, d);
+  std::vector<std::string> detected = {step_field_entry(StepField::colour).name,
+                                       step_field_entry(StepField::cover).name,
+                                       step_field_entry(StepField::candidate).name};
+  for (const auto& method : detection::analysed)
+    detected.push_back(surface_field(method.name));
+  refresh(detected);
   const IndexField& summation = d.surface_of(DetectionMethod::kernel_summation);
   const int fallbacks = correction::inverse_correction_matrix(neighbors, kernel, p.x, d.volume,
                                                               f.correction, model.min_det, n);
@@ -30,13 +45,20 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
         d.cover};
     compute_normals(scheme, neighbors, kernel, in, model.epsilon, {f.normal[k], f.nhat[k]}, n);
   }
+  std::vector<std::string> normals = {step_field_entry(StepField::correction).name};
+  for (const auto& scheme : normals::schemes) {
+    normals.push_back(normal_field(scheme.name));
+    normals.push_back(nhat_field(scheme.name));
+  }
+  refresh(normals);
 
-  // prescribed outward normals nhat = (r - r_centre) / |r - r_centre| on every particle
+  // prescribed outward normals nhat = (r - r_centre) / |r - r_centre| on every particle, the
+  // ghosts too
   const auto prescribed = f.nhat_prescribed;
   const auto all = f.band_all;
   const auto x = p.x;
   Kokkos::parallel_for(
-      "tensio::interface_analysis::prescribed_normals", each_particle(n),
+      "tensio::interface_analysis::prescribed_normals", each_particle(p.n),
       KOKKOS_LAMBDA(const int i) {
         const Vec<Dim> r = load<Dim>(x, i) - centre;
         store<Dim>(prescribed, i, (1.0 / norm(r)) * r);
@@ -45,6 +67,7 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
   const auto corrected = static_cast<std::size_t>(S::color_gradient_corrected);
   normals::band<Dim>(neighbors, p.x, f.nhat[corrected], summation, normals::Band::transition,
                      f.band, n);
+  refresh({step_field_entry(StepField::band).name});
   for (std::size_t k = 0; k < std::size(curvature::formulas); ++k) {
     const auto formula = curvature::formulas[k].formula;
     compute_curvature(formula, neighbors, kernel, p.x, d.volume, prescribed, all, f.correction,

@@ -365,7 +365,13 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     break;
   case StageId::interface_analysis:
     fallbacks_ = analyse_interface(grid_.neighbors(), kernel_, interface_,
-                                   detail::to_vec<Dim>(scene_.center), p, analysis_);
+                                   detail::to_vec<Dim>(scene_.center), p, analysis_,
+                                   [this](const std::vector<std::string>& names) {
+                                     if (halo_.active())
+                                       halo_.refresh(particles_, names);
+                                   });
+    if (halo_.active())
+      fallbacks_ = static_cast<int>(parallel::sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   default:
@@ -484,9 +490,17 @@ template <int Dim, class Shape>
 void Simulation<Dim, Shape>::solve_viscosity() {
   auto& p = particles_;
   const auto& f = fields_;
-  viscous_system_.assemble(grid_.neighbors(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.n);
-  const auto report = viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
-                                            static_cast<int>(scene_.viscosity_max_iterations));
+  viscous_system_.assemble(grid_.neighbors(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.owned,
+                           p.n);
+  implicit_viscosity::Ranks ranks;
+  if (halo_.active()) {
+    ranks.max = [](std::vector<double>& values) { parallel::max(values); };
+    ranks.sum = [](std::vector<long>& values) { parallel::sum(values); };
+    ranks.refresh_ghosts = [this](const ScalarField& field) { halo_.refresh(field); };
+  }
+  const auto report =
+      viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
+                            static_cast<int>(scene_.viscosity_max_iterations), ranks);
   viscous_solve_ = report;
   ++viscous_solves_;
   if (report.converged)

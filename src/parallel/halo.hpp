@@ -5,17 +5,20 @@
 // and owned and ghost particles as neighbours, each row in the order of the ids, so that every
 // owned particle sums over the same neighbours, in the same order, as on one rank.
 // - rebuild(), at every build of the lists (where the binned positions were just taken): drops
-//   the ghosts, balances the slabs by particle count, migrates the particles that left a slab to
-//   their new owner, and sends every rank the ghosts it needs, with all their state. The
-//   particles are chosen and moved on the device (state_rows.hpp); the host sees the counts per
-//   column and the packed rows of the particles that migrate or become ghosts. With a
-//   Verlet skin the lists are rebuilt once a particle has moved skin / 2, so between two builds
-//   no particle comes within r_c of one that its rank holds neither as owned nor as ghost.
+//   the ghosts, rebalances the slabs by particle count where they drifted past the threshold
+//   (slabs.hpp), migrates the particles that left a slab to their new owner, and sends every rank
+//   the ghosts it needs, with all their state. The particles are chosen and moved on the device
+//   (state_rows.hpp); the host sees the counts per column and the packed rows of the particles
+//   that migrate or become ghosts. With a Verlet skin the lists are rebuilt once a particle has
+//   moved skin / 2, so between two builds no particle comes within r_c of one that its rank holds
+//   neither as owned nor as ghost.
 // - follow(), after the binning has sorted owned and ghost particles: where each now lies.
 // - refresh(), before a stage that reads neighbours: the owners' current values of the fields
-//   it reads, copied into the ghosts (packed on the device, exchanged through host buffers).
+//   it reads, copied into the ghosts (packed on the device, and exchanged from the device's
+//   buffers where the MPI takes device pointers, else through host mirrors).
 #include "core/particles.hpp"
 #include "kernels/cell_grid.hpp"
+#include "kernels/compat.hpp"
 #include "parallel/ranks.hpp"
 #include "parallel/slabs.hpp"
 #include "parallel/state_rows.hpp"
@@ -103,14 +106,21 @@ public:
   // Copies the owners' values of the named fields (state or derived) into the ghosts, in one
   // exchange.
   void refresh(Particles<Dim>& p, const std::vector<std::string>& names);
+  // The same for a field that is not the particles' (a solver's work vector), of all the
+  // particles this rank holds.
+  void refresh(const ScalarField& field);
 
   const Slabs& slabs() const { return slabs_; }
   int ghosts() const { return ghosts_; }
   // Particles this rank has sent to another owner, over the run.
   long migrated() const { return migrated_; }
+  // The builds that moved the slabs' edges (the first included), over the run.
+  long rebalances() const { return rebalances_; }
   // Seconds spent in rebuild (migration and ghosts) and in refresh, and their counts.
   double migration_seconds() const { return migration_seconds_; }
   double refresh_seconds() const { return refresh_seconds_; }
+  // Whether refreshes hand the MPI the device's buffers (ranks.hpp: takes_device_pointers).
+  bool device_buffers() const { return device_buffers_; }
   // Values this rank sent to refresh ghosts, and the refreshes (exchanges), over the run.
   double halo_values_sent() const { return values_sent_; }
   long refreshes() const { return refreshes_; }
@@ -118,12 +128,17 @@ public:
 private:
   template <class F>
   static void visit(Particles<Dim>& p, const std::string& name, F&& f);
+  // One exchange of the fields that for_each(f) hands to f, in its order.
+  template <class ForEach>
+  void exchange_fields(ForEach&& for_each);
 
   Slabs slabs_;
   bool active_ = size() > 1;
   bool replicated_ = false;
+  bool device_buffers_ = active_ && takes_device_pointers(compat::gpu_interface());
   int ghosts_ = 0;
   long migrated_ = 0;
+  long rebalances_ = 0;
   long refreshes_ = 0;
   // the owned particles each rank receives as ghosts (indices here, by rank), and where each
   // ghost from each rank lies (in the order they came)
@@ -182,7 +197,9 @@ void Halo<Dim>::rebuild(Particles<Dim>& p, const CellGrid<Dim>& grid, int depth_
       rows::per_column(column, owned, grid.cells[0] * rows::columns_per_cell);
   if (!replicated_)
     sum(per_column);
-  slabs_ = balance_slabs(per_column, ranks);
+  bool moved = false;
+  slabs_ = rebalance(slabs_, per_column, ranks, moved);
+  rebalances_ += moved ? 1 : 0;
 
   // migration: the particles that left this rank's slab go to their owner, grouped by rank in
   // index order (replicated: every rank keeps its own and drops the rest, which their owners
@@ -290,44 +307,63 @@ template <int Dim>
 void Halo<Dim>::refresh(Particles<Dim>& p, const std::vector<std::string>& names) {
   if (names.empty())
     return;
+  exchange_fields([&](auto&& f) {
+    for (const auto& name : names)
+      visit(p, name, f);
+  });
+}
+
+template <int Dim>
+void Halo<Dim>::refresh(const ScalarField& field) {
+  exchange_fields([&](auto&& f) { f(field); });
+}
+
+template <int Dim>
+template <class ForEach>
+void Halo<Dim>::exchange_fields(ForEach&& for_each) {
   Kokkos::Timer timer;
   int stride = 0;
-  for (const auto& name : names)
-    visit(p, name, [&](const auto& f) { stride += detail::components(f); });
+  for_each([&](const auto& f) { stride += detail::components(f); });
   // every rank refreshes the same fields at the same stage: the exchange is collective
   const int sending = static_cast<int>(send_index_.extent(0));
   const std::size_t out = static_cast<std::size_t>(sending) * stride,
                     in = static_cast<std::size_t>(ghosts_) * stride;
   if (send_buffer_.extent(0) < out) {
     send_buffer_ = detail::Buffer("tensio::halo::send", out);
-    host_send_ = Kokkos::create_mirror_view(send_buffer_);
+    if (!device_buffers_)
+      host_send_ = Kokkos::create_mirror_view(send_buffer_);
   }
   if (recv_buffer_.extent(0) < in) {
     recv_buffer_ = detail::Buffer("tensio::halo::recv", in);
-    host_recv_ = Kokkos::create_mirror_view(recv_buffer_);
+    if (!device_buffers_)
+      host_recv_ = Kokkos::create_mirror_view(recv_buffer_);
   }
   int offset = 0;
-  for (const auto& name : names)
-    visit(p, name, [&](const auto& f) {
-      detail::pack(f, send_index_, send_buffer_, stride, offset, sending);
-      offset += detail::components(f);
-    });
-  const auto used = [](std::size_t count) { return std::make_pair(std::size_t{0}, count); };
-  Kokkos::deep_copy(Kokkos::subview(host_send_, used(out)),
-                    Kokkos::subview(send_buffer_, used(out)));
+  for_each([&](const auto& f) {
+    detail::pack(f, send_index_, send_buffer_, stride, offset, sending);
+    offset += detail::components(f);
+  });
   std::vector<int> out_counts(send_counts_), in_counts(recv_counts_);
   for (auto& c : out_counts)
     c *= stride;
   for (auto& c : in_counts)
     c *= stride;
-  exchange(host_send_.data(), out_counts, host_recv_.data(), in_counts);
-  Kokkos::deep_copy(Kokkos::subview(recv_buffer_, used(in)), Kokkos::subview(host_recv_, used(in)));
+  if (device_buffers_) {
+    Kokkos::fence(); // packed before the MPI reads the buffer
+    exchange(send_buffer_.data(), out_counts, recv_buffer_.data(), in_counts);
+  } else {
+    const auto used = [](std::size_t count) { return std::make_pair(std::size_t{0}, count); };
+    Kokkos::deep_copy(Kokkos::subview(host_send_, used(out)),
+                      Kokkos::subview(send_buffer_, used(out)));
+    exchange(host_send_.data(), out_counts, host_recv_.data(), in_counts);
+    Kokkos::deep_copy(Kokkos::subview(recv_buffer_, used(in)),
+                      Kokkos::subview(host_recv_, used(in)));
+  }
   offset = 0;
-  for (const auto& name : names)
-    visit(p, name, [&](const auto& f) {
-      detail::unpack(f, ghost_index_, recv_buffer_, stride, offset, ghosts_);
-      offset += detail::components(f);
-    });
+  for_each([&](const auto& f) {
+    detail::unpack(f, ghost_index_, recv_buffer_, stride, offset, ghosts_);
+    offset += detail::components(f);
+  });
   values_sent_ += static_cast<double>(out);
   ++refreshes_;
   refresh_seconds_ += timer.seconds();

@@ -1,6 +1,9 @@
 #include "parallel/ranks.hpp"
 
 #include <mpi.h>
+#if __has_include(<mpi-ext.h>)
+#include <mpi-ext.h> // Open MPI's extensions: MPIX_Query_cuda_support, MPIX_Query_rocm_support
+#endif
 
 #include <algorithm>
 #include <cstdlib>
@@ -95,6 +98,23 @@ std::string library() {
   std::string s(name, static_cast<std::size_t>(length));
   const auto end = s.find_first_of(",\n");
   return end == std::string::npos ? s : s.substr(0, end);
+}
+
+bool takes_device_pointers(const std::string& gpu_interface) {
+  if (const char* forced = std::getenv("TENSIO_MPI_DEVICE_BUFFERS"))
+    return std::string(forced) == "1";
+  if (!initialised)
+    return false;
+#if defined(MPIX_CUDA_AWARE_SUPPORT) && MPIX_CUDA_AWARE_SUPPORT
+  if (gpu_interface == "cuda")
+    return MPIX_Query_cuda_support() == 1;
+#endif
+#if defined(MPIX_ROCM_AWARE_SUPPORT) && MPIX_ROCM_AWARE_SUPPORT
+  if (gpu_interface == "hip")
+    return MPIX_Query_rocm_support() == 1;
+#endif
+  (void)gpu_interface;
+  return false;
 }
 
 double max(double value) {

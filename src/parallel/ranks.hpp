@@ -30,6 +30,13 @@ inline bool root() {
 // The name of the MPI library, or "none" when the program runs without a launcher.
 std::string library();
 
+// Whether the MPI takes pointers to the memory of a GPU of this interface ("cuda" or "hip"; ""
+// for a host backend: false) in its exchanges, so that halos need not be staged through host
+// memory: Open MPI's MPIX_Query_cuda_support or MPIX_Query_rocm_support, where the library was
+// built with them. TENSIO_MPI_DEVICE_BUFFERS=0 stages always; =1 passes device pointers always
+// (only for an MPI known to take them; on a host backend they are host pointers).
+bool takes_device_pointers(const std::string& gpu_interface);
+
 double max(double value);
 double min(double value);
 // A sum over ranks of doubles: diagnostics only, its last bits depend on the ranks.

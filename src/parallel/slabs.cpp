@@ -32,4 +32,25 @@ Slabs balance_slabs(const std::vector<long>& per_column, int ranks) {
   return s;
 }
 
+double imbalance(const Slabs& slabs, const std::vector<long>& per_column) {
+  long total = 0, most = 0;
+  for (int r = 0; r < slabs.ranks(); ++r) {
+    long mine = 0;
+    for (int c = slabs.begin(r); c < slabs.end(r); ++c)
+      mine += per_column[c];
+    total += mine;
+    most = std::max(most, mine);
+  }
+  return total == 0 ? 0.0
+                    : static_cast<double>(most) * slabs.ranks() / static_cast<double>(total) - 1.0;
+}
+
+Slabs rebalance(const Slabs& current, const std::vector<long>& per_column, int ranks, bool& moved,
+                double threshold) {
+  const Slabs balanced = balance_slabs(per_column, ranks);
+  moved = current.ranks() != ranks || current.first.back() != static_cast<int>(per_column.size()) ||
+          imbalance(current, per_column) > imbalance(balanced, per_column) + threshold;
+  return moved ? balanced : current;
+}
+
 } // namespace tensio::parallel

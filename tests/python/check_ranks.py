@@ -4,7 +4,14 @@
 bitwise equal, and the summary must say how many ranks ran, what migrated and which were empty.
 
 Usage: check_ranks.py TENSIO MPIEXEC SCENE OUT --ranks N [--set key=value ...]
-         [--expect-migration] [--expect-empty] [--restart-at T]
+         [--expect-migration] [--expect-empty] [--restart-at T] [--geometry-only]
+         [--env KEY=VALUE ...] [--expect-device-buffers]
+--env sets a variable for the run on several ranks only (TENSIO_MPI_DEVICE_BUFFERS=1: the halos
+are handed to the MPI from the device's buffers, which on a host backend are host memory).
+With --geometry-only (a scene that does not integrate, such as the static disk's analysis) there
+is no checkpoint: the snapshot's fields must be equal by id instead, and the summary's metrics
+equal but for the last bits of their sums (taken over the particles in memory order on one rank,
+in the order of the ids on several).
 With --restart-at T the one-rank run also writes a checkpoint at T, from which the N-rank run
 restarts: a restart on N ranks from a one-rank checkpoint must end where the one-rank run does."""
 import argparse
@@ -67,6 +74,17 @@ def same_snapshots(one, many):
     return not differ and indexed == len(b)
 
 
+def close(a, b):
+    """Equal, numbers within 1e-12 of each other (relative), integers and text exactly."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(close(a[k], b[k]) for k in a)
+    if isinstance(a, list) and isinstance(b, list):
+        return len(a) == len(b) and all(close(x, y) for x, y in zip(a, b))
+    if isinstance(a, float) and isinstance(b, float):
+        return abs(a - b) <= 1e-12 * max(abs(a), abs(b))
+    return a == b
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("tensio")
@@ -78,6 +96,9 @@ def main():
     parser.add_argument("--expect-migration", action="store_true")
     parser.add_argument("--expect-empty", action="store_true")
     parser.add_argument("--restart-at", type=float)
+    parser.add_argument("--geometry-only", action="store_true")
+    parser.add_argument("--env", action="append", default=[])
+    parser.add_argument("--expect-device-buffers", action="store_true")
     args = parser.parse_args()
 
     # Open MPI as root, and without its cross-memory-attach copies, which containers that
@@ -91,6 +112,7 @@ def main():
     ranks_env = dict(env)
     if "ASAN_OPTIONS" in env:
         ranks_env["ASAN_OPTIONS"] = env["ASAN_OPTIONS"] + ":detect_leaks=0"
+    ranks_env.update(kv.split("=", 1) for kv in args.env)
     shutil.rmtree(args.out, ignore_errors=True)
     sets = [x for s in args.set for x in ("--set", s)]
     one, many, early = (os.path.join(args.out, d) for d in ("one_rank", "ranks", "early"))
@@ -109,20 +131,32 @@ def main():
              *sets], ranks_env)
         many = early
 
-    a, b = state(one), state(many)
     failed = False
-    if not np.array_equal(a["id"], b["id"]):
-        sys.exit("check_ranks: the runs hold different particles")
-    for name in STATE:
-        same = np.array_equal(a[name], b[name])
-        worst = 0.0 if same else float(np.max(np.abs(a[name] - b[name])))
-        print(f"{name}: {'bitwise equal' if same else f'differs, by up to {worst:.3e}'}")
-        failed |= not same
+    if not args.geometry_only:
+        a, b = state(one), state(many)
+        if not np.array_equal(a["id"], b["id"]):
+            sys.exit("check_ranks: the runs hold different particles")
+        for name in STATE:
+            same = np.array_equal(a[name], b[name])
+            worst = 0.0 if same else float(np.max(np.abs(a[name] - b[name])))
+            print(f"{name}: {'bitwise equal' if same else f'differs, by up to {worst:.3e}'}")
+            failed |= not same
+    elif not snapshots(one):
+        sys.exit("check_ranks: the geometry-only run wrote no snapshot")
     failed |= not same_snapshots(one, many)
     with open(os.path.join(many, "summary.json")) as f:
         summary = json.load(f)
+    if args.geometry_only:
+        with open(os.path.join(one, "summary.json")) as f:
+            expected = json.load(f)["metrics"]
+        differ = sorted(k for k in set(expected) | set(summary["metrics"])
+                        if not close(expected.get(k), summary["metrics"].get(k)))
+        print(f"metrics: {len(expected)}"
+              f"{', differing: ' + ', '.join(differ) if differ else ', all equal'}")
+        failed |= bool(differ) or not expected
     r = summary["ranks"]
     print(f"ranks {r['count']}, ghosts {r['ghosts']}, migrated {r['migrated']}, "
+          f"rebalances {r['rebalances']}, device buffers {r['device_buffers']}, "
           f"empty {r['empty']}, status {summary['status']}, steps {summary['steps']}")
     checks = [(summary["status"] == "completed", "the run completed"),
               (r["count"] == args.ranks, f"ran on {args.ranks} ranks")]
@@ -130,6 +164,9 @@ def main():
         checks.append((r["migrated"] > 0, "particles migrated between ranks"))
     if args.expect_empty:
         checks.append((r["empty"] > 0, "a rank owned no particle"))
+    checks.append((r["device_buffers"] == args.expect_device_buffers,
+                   "the halos " + ("from" if args.expect_device_buffers else "not from") +
+                   " the device's buffers"))
     for ok, what in checks:
         if not ok:
             print(f"check_ranks: expected: {what}")

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -77,7 +78,7 @@ void shear_wave_decays_at_twenty_times_the_explicit_step(double h_over_dx) {
   implicit_viscosity::ViscousSystem<2, Shape> system;
   int most_iterations = 0;
   for (int step = 0; step < steps; ++step) {
-    system.assemble(s.grid.neighbors(), s.kernel, eta, dt, p.x, p.m, p.scalar("volume"), p.n);
+    system.assemble(s.grid.neighbors(), s.kernel, eta, dt, p.x, p.m, p.scalar("volume"), p.n, p.n);
     const auto report = system.solve(p.v, p.m, 1e-10, 1000);
     ASSERT_TRUE(report.converged) << "step " << step << ": residual " << report.residual;
     most_iterations = std::max(most_iterations, report.iterations);
@@ -146,7 +147,7 @@ TEST(ImplicitViscosity, ConservesMomentumAndDissipatesEnergy) {
   };
   const auto before = momentum_and_energy();
   implicit_viscosity::ViscousSystem<2, smoothing::WendlandC2> system;
-  system.assemble(s.grid.neighbors(), s.kernel, 1.0, 1e-4, p.x, p.m, p.scalar("volume"), p.n);
+  system.assemble(s.grid.neighbors(), s.kernel, 1.0, 1e-4, p.x, p.m, p.scalar("volume"), p.n, p.n);
   Particles<2> copy = lattice(20, 20, dx, [](double, double) { return Vec<2>{0.0, 0.0}; });
   Kokkos::deep_copy(copy.v, p.v);
   const auto cut_short = system.solve(copy.v, p.m, 1e-12, 2); // a run stops on this
@@ -164,7 +165,7 @@ TEST(ImplicitViscosity, ConservesMomentumAndDissipatesEnergy) {
   Particles<2> uniform = lattice(20, 20, dx, [](double, double) { return Vec<2>{0.3, -0.2}; });
   s.bin_and_volumes(uniform);
   system.assemble(s.grid.neighbors(), s.kernel, 1.0, 1e-4, uniform.x, uniform.m,
-                  uniform.scalar("volume"), uniform.n);
+                  uniform.scalar("volume"), uniform.n, uniform.n);
   system.solve(uniform.v, uniform.m, 1e-12, 1000);
   const auto v = to_host("v", uniform.v).real;
   for (int i = 0; i < uniform.n; ++i) {
@@ -173,9 +174,8 @@ TEST(ImplicitViscosity, ConservesMomentumAndDissipatesEnergy) {
   }
 }
 
-// The blocked dot product covers every entry once, across block boundaries (n is not a multiple
-// of the block): exact on integers. (Its thread-count independence is tested end to end by
-// cli.determinism_across_threads_implicit_viscosity.)
+// The reproducible dot product (kernels/reproducible_dot.hpp) covers every entry once: exact on
+// integers.
 TEST(ImplicitViscosity, DotIsExactOnIntegers) {
   const int n = 1000;
   std::vector<double> ramp(n), twos(n, 2.0);
@@ -184,8 +184,75 @@ TEST(ImplicitViscosity, DotIsExactOnIntegers) {
   ScalarField a("a", n), b("b", n);
   from_host(HostField{"a", 1, false, ramp, {}}, a);
   from_host(HostField{"b", 1, false, twos, {}}, b);
-  implicit_viscosity::Dot dot;
-  EXPECT_EQ(dot(a, b, n), static_cast<double>(n) * (n - 1));
+  EXPECT_EQ(implicit_viscosity::dot(a, b, n, n), static_cast<double>(n) * (n - 1));
+}
+
+// Terms of both signs over twelve decades, with cancellation: the same bits for the terms in any
+// order and for any split of them into parts summed apart (as ranks do), and within 2 ulps of the
+// sum in long double (the exact one to far more than a double's digits here), where a plain sum
+// in another order differs in its last bits.
+TEST(ImplicitViscosity, DotIsTheSameInAnyOrderAndSplit) {
+  const int n = 5000;
+  std::mt19937 gen(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0), decade(-6.0, 6.0);
+  std::vector<double> x(n), ones(n, 1.0);
+  for (auto& t : x)
+    t = unit(gen) * std::pow(10.0, decade(gen));
+  const auto device = [](const std::vector<double>& values) {
+    ScalarField f("f", values.size());
+    from_host(HostField{"f", 1, false, values, {}}, f);
+    return f;
+  };
+  const double whole = implicit_viscosity::dot(device(x), device(ones), n, n);
+  std::vector<double> shuffled = x;
+  std::shuffle(shuffled.begin(), shuffled.end(), gen);
+  EXPECT_EQ(implicit_viscosity::dot(device(shuffled), device(ones), n, n), whole);
+
+  // three "ranks", each with a part, whose collectives are played in three rounds: each rank's
+  // largest term; each rank's parts on the grid of the largest of all; the sums of the parts
+  const std::vector<int> cuts{0, 1234, 3000, n};
+  std::vector<double> largest(2, 0.0);
+  std::vector<long> parts(4, 0);
+  for (int round = 0; round < 3; ++round) {
+    std::vector<long> sums(4, 0);
+    for (int r = 0; r < 3; ++r) {
+      implicit_viscosity::Ranks ranks;
+      ranks.max = [&](std::vector<double>& values) {
+        for (int k = 0; k < 2; ++k)
+          if (round == 0)
+            largest[k] = std::max(largest[k], values[k]);
+          else
+            values[k] = largest[k];
+      };
+      ranks.sum = [&](std::vector<long>& values) {
+        for (int k = 0; k < 4; ++k)
+          if (round == 1)
+            sums[k] += values[k];
+          else if (round == 2)
+            values[k] = parts[k];
+      };
+      const std::vector<double> mine(shuffled.begin() + cuts[r], shuffled.begin() + cuts[r + 1]);
+      const int m = static_cast<int>(mine.size());
+      const double split =
+          implicit_viscosity::dot(device(mine), device(std::vector<double>(m, 1.0)), m, n, ranks);
+      if (round == 2) {
+        EXPECT_EQ(split, whole) << "rank " << r;
+      }
+    }
+    if (round == 1)
+      parts = sums;
+  }
+
+  long double exact = 0.0L;
+  double plain = 0.0, reversed = 0.0;
+  for (int i = 0; i < n; ++i) {
+    exact += x[i];
+    plain += x[i];
+    reversed += x[n - 1 - i];
+  }
+  EXPECT_NE(plain, reversed); // what an ordered sum does, and why the dot is not one
+  EXPECT_LE(std::abs(whole - static_cast<double>(exact)),
+            2.0 * std::abs(std::nextafter(whole, 0.0) - whole));
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 // The decomposition into slabs of cell columns (src/parallel/slabs.hpp): balanced by particle
-// count, every column owned by one rank, ranks without particles where columns run short.
+// count, every column owned by one rank, ranks without particles where columns run short, and
+// moved only when the load has drifted past the threshold.
 #include "parallel/slabs.hpp"
 
 #include <gtest/gtest.h>
@@ -65,6 +66,44 @@ TEST(Slabs, NoParticlesGoToTheFirstRank) {
   const auto s = balance_slabs(std::vector<long>(6, 0), 3);
   EXPECT_EQ(s.owner(0), 0);
   EXPECT_EQ(s.owner(5), 0);
+}
+
+TEST(Slabs, ImbalanceIsTheMostOverTheMean) {
+  const std::vector<long> per_column{10, 10, 10, 30};
+  tensio::parallel::Slabs s;
+  s.first = {0, 2, 4};
+  EXPECT_DOUBLE_EQ(tensio::parallel::imbalance(s, per_column), 40.0 * 2 / 60 - 1.0);
+  EXPECT_EQ(tensio::parallel::imbalance(s, std::vector<long>(4, 0)), 0.0);
+}
+
+TEST(Slabs, MoveOnlyPastTheThreshold) {
+  using tensio::parallel::rebalance;
+  bool moved = false;
+  // no slabs yet: balanced
+  const auto start = rebalance({}, std::vector<long>(20, 10), 2, moved);
+  EXPECT_TRUE(moved);
+  EXPECT_EQ(start.end(0), 10);
+  // 4 % more on rank 0 than the mean: kept
+  std::vector<long> drifted(20, 10);
+  drifted[0] = 18;
+  auto kept = rebalance(start, drifted, 2, moved);
+  EXPECT_FALSE(moved);
+  EXPECT_EQ(kept.first, start.first);
+  // 9 % more than the mean, where balanced slabs are even: moved
+  drifted[0] = 30;
+  kept = rebalance(start, drifted, 2, moved);
+  EXPECT_TRUE(moved);
+  EXPECT_EQ(kept.end(0), 9);
+  // more ranks, or other columns: balanced anew
+  rebalance(start, drifted, 3, moved);
+  EXPECT_TRUE(moved);
+  rebalance(start, std::vector<long>(24, 10), 2, moved);
+  EXPECT_TRUE(moved);
+  // slabs that cannot be balanced better are kept however unbalanced: 12 ranks for 3 columns
+  const std::vector<long> few{5, 50, 5};
+  const auto best = rebalance({}, few, 12, moved);
+  rebalance(best, few, 12, moved);
+  EXPECT_FALSE(moved);
 }
 
 } // namespace

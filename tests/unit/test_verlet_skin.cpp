@@ -4,8 +4,8 @@
 // (kernels/binning.hpp), so every sum over neighbours is taken in the same order although the
 // skin re-sorts the particles only when it rebuilds. On an oscillating drop with method A and on
 // a tank of moving water (the lists between the liquid and the walls); with shifting, between
-// skins. With implicit viscosity within 1e-9 dx: the solver's dot products run over the particles
-// in memory order.
+// skins. With implicit viscosity too: the solver's dot products do not depend on the order of
+// their terms (kernels/reproducible_dot.hpp).
 #include "core/host_fields.hpp"
 #include "core/simulation_impl.hpp"
 #include "scene/initial_state.hpp"
@@ -96,7 +96,7 @@ TEST(VerletSkin, OscillatingDropMovesAsWithAListEveryStep) {
 
 TEST(VerletSkin, ImplicitViscosityMovesAsWithAListEveryStep) {
   expect_skin_changes_nothing(
-      "skin_implicit", oscillating_drop + "[viscosity]\nintegration = \"implicit\"\n", "0", 1e-9);
+      "skin_implicit", oscillating_drop + "[viscosity]\nintegration = \"implicit\"\n");
 }
 
 // Shifting runs after the drift, on the list of the last binning: without a skin it takes the
