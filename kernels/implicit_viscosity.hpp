@@ -7,21 +7,22 @@
 //   m_i v_i + dt sum_j k_ij (v_i - v_j) = m_i v*_i,   i.e.  A v = M v*,  A = M + dt K.
 // k_ij = k_ji and every row of A is strictly diagonally dominant, so A is symmetric positive
 // definite: each velocity component is solved by conjugate gradients with the Jacobi
-// preconditioner (KokkosSparse CrsMatrix and spmv, KokkosBlas axpby and update). Backward Euler
-// damps every mode, so the step is no longer bound by 0.125 h^2 rho / eta.
+// preconditioner (A in compressed rows, KokkosBlas axpby and update). Backward Euler damps every
+// mode, so the step is no longer bound by 0.125 h^2 rho / eta.
+// Every sum is taken in an order that depends neither on the thread count, nor on the ranks, nor
+// on the backend: A p is our own row-by-row product, each row summed in its entries' order (the
+// neighbour list's, by id), where KokkosSparse::spmv splits a row into interleaved partial sums
+// chosen by the row's length and the backend; and the dot products are reproducible
+// (reproducible_dot.hpp), where KokkosBlas::dot's last bits depend on the thread count.
 // On several ranks (issue 19) a rank holds the rows of its owned particles, whose columns
-// include its ghosts: the vectors that A multiplies (u, p) have their ghosts refreshed, and the
-// dot products are reproducible (reproducible_dot.hpp), so that every rank, and one rank, take
-// the same iterations to the same bits. KokkosBlas::dot is not used: a parallel_reduce of doubles
-// sums in an order that depends on the thread count and the ranks.
+// include its ghosts: the vectors that A multiplies (u, p) have their ghosts refreshed, so that
+// every rank, and one rank, take the same iterations to the same bits.
 #include "kernels/neighbor_list.hpp"
 #include "kernels/reproducible_dot.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 #include <KokkosBlas1_axpby.hpp>
 #include <KokkosBlas1_update.hpp>
-#include <KokkosSparse_CrsMatrix.hpp>
-#include <KokkosSparse_spmv.hpp>
 
 #include <cmath>
 #include <cstdint>
@@ -29,8 +30,6 @@
 #include <vector>
 
 namespace tensio::implicit_viscosity {
-
-using Matrix = KokkosSparse::CrsMatrix<double, int, ExecSpace::device_type, void, int>;
 
 // What one solve did: the most CG iterations of any component, and the largest relative
 // residual |M v* - A v| / |M v*| it ended with.
@@ -49,8 +48,9 @@ struct Ranks {
 };
 
 // {a.b, a.c} over the first n entries on every rank, of count terms in all; two that share a
-// vector in one pass (the residual's r.z and r.r), so that a CG iteration waits for two results,
-// not three.
+// vector in the same two passes (the residual's r.z and r.r), so that a CG iteration takes two
+// dot products' passes, and their waits, not three (each is a reduction to the host, and on
+// several ranks an MPI_Allreduce).
 inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField& b,
                                         const ScalarField& c, int n, long count,
                                         const Ranks& ranks = {}) {
@@ -142,9 +142,6 @@ public:
           entries(first) = i;
           values(first) = diagonal;
         });
-    const auto used = std::make_pair(0, nnz);
-    matrix_ = Matrix("tensio::implicit_viscosity::A", n, columns, nnz,
-                     Kokkos::subview(values_, used), row_map_, Kokkos::subview(entries_, used));
     n_ = n;
     columns_ = columns;
   }
@@ -195,9 +192,21 @@ public:
     return report;
   }
 
-  const Matrix& matrix() const { return matrix_; }
-
 private:
+  // y = A x: row i's entries summed in their order (the diagonal, then the list's row).
+  void multiply(const ScalarField& x, const ScalarField& y) const {
+    const auto row_map = row_map_;
+    const auto entries = entries_;
+    const auto values = values_;
+    Kokkos::parallel_for(
+        "tensio::implicit_viscosity::multiply", each_particle(n_), KOKKOS_LAMBDA(const int i) {
+          double sum = 0.0;
+          for (int k = row_map(i); k < row_map(i + 1); ++k)
+            sum += values(k) * x(entries(k));
+          y(i) = sum;
+        });
+  }
+
   // Jacobi-preconditioned CG on A u = b from the guess in u (whose ghosts are current).
   Report conjugate_gradients(double tolerance, int max_iterations) {
     const int n = n_;
@@ -209,8 +218,8 @@ private:
       Kokkos::deep_copy(u, 0.0);
       return report;
     }
-    KokkosSparse::spmv("N", 1.0, matrix_, u_, 0.0, q_); // q = A u
-    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);     // r = b - A u
+    multiply(u_, q_);                               // q = A u
+    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_); // r = b - A u
     apply_jacobi(z_, inverse_diagonal_, r_, n);
     Kokkos::deep_copy(p, z_);
     if (ranks_.refresh_ghosts)
@@ -223,7 +232,7 @@ private:
         report.converged = false;
         break;
       }
-      KokkosSparse::spmv("N", 1.0, matrix_, p_, 0.0, q_); // q = A p
+      multiply(p_, q_); // q = A p
       const double alpha = rz / dot(p_, q_, n, count_, ranks_);
       KokkosBlas::axpby(alpha, p, 1.0, u);    // u += alpha p
       KokkosBlas::axpby(-alpha, q_, 1.0, r_); // r -= alpha q
@@ -241,7 +250,6 @@ private:
 
   IndexField row_map_, entries_;
   ScalarField values_;
-  Matrix matrix_;
   ScalarField b_, u_, r_, z_, p_, q_, inverse_diagonal_;
   Ranks ranks_;    // of the solve under way
   long count_ = 0; // the rows over all ranks

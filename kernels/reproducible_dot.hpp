@@ -6,8 +6,10 @@
 // over all ranks and by the number of terms, and the parts are summed as 64-bit integers, whose
 // sums are exact and so do not depend on the order (the pre-rounding of Demmel and Nguyen,
 // "Fast reproducible floating-point summation", ARITH 2013, with integer accumulators). The two
-// parts keep 2 (62 - L) bits of each term, L = log2 of the count plus one; the result is the
-// exact sum of those parts, rounded once or twice, within a few ulps of the sum of the t_i.
+// parts keep 2 (62 - L) bits of each term, L = log2 of the count plus one, so that the exact sum
+// of the parts differs from that of the terms by less than 2^(3L - 124) of the largest term
+// (below 1e-16 of it for up to 2^23 terms); the result is that sum rounded to a double at most
+// three times. Where the terms cancel, the error is relative to the largest term, not to the sum.
 #include "kernels/compat.hpp"
 #include "kernels/fields.hpp"
 
@@ -21,7 +23,7 @@ namespace tensio::reproducible {
 // times finer, for terms |t| < 2^E and at most 2^(L - 1) of them, so that every part and every
 // sum of parts lies below 2^62 in magnitude.
 struct Grid {
-  double to_first = 0.0;    // 2^(62 - L - E): a term in units of part one
+  double to_first = 0.0;    // 2^(62 - L - E): a term in units of part one (0: none)
   double to_second = 0.0;   // 2^(62 - L): a remainder (below one unit) in units of part two
   double first_unit = 0.0;  // 2^(E + L - 62)
   double second_unit = 0.0; // first_unit / to_second
@@ -105,12 +107,16 @@ struct PartsFunctor {
   Grid ab_grid, ac_grid;
   KOKKOS_INLINE_FUNCTION void operator()(const int i, Parts& s) const {
     std::int64_t first, second;
-    split(a(i) * b(i), ab_grid, first, second);
-    s.ab_first += first;
-    s.ab_second += second;
-    split(a(i) * c(i), ac_grid, first, second);
-    s.ac_first += first;
-    s.ac_second += second;
+    if (ab_grid.to_first != 0.0) { // not for all-zero or non-finite terms (no cast of a NaN)
+      split(a(i) * b(i), ab_grid, first, second);
+      s.ab_first += first;
+      s.ab_second += second;
+    }
+    if (ac_grid.to_first != 0.0) {
+      split(a(i) * c(i), ac_grid, first, second);
+      s.ac_first += first;
+      s.ac_second += second;
+    }
   }
   KOKKOS_INLINE_FUNCTION void init(Parts& s) const {
     s.ab_first = s.ab_second = s.ac_first = s.ac_second = 0;

@@ -1,13 +1,15 @@
 #pragma once
-// The check that stops an unstable run: the first particle (lowest index) whose state is not
+// The check that stops an unstable run: the first particle (lowest id) whose state is not
 // finite, that has left the domain or whose density ratio rho / rho0 is out of bounds; and the
-// fastest particle, for a kinetic energy past its budget. Min over indices is exact, so the answer
-// does not depend on the thread count. One pass (survey) finds the first bad particle, the kinetic
-// energy and the time step's two maxima together; the reason and the fastest particle take a
-// pass more only when a run fails.
+// fastest particle, for a kinetic energy past its budget. Min over ids is exact, so the answer
+// depends neither on the thread count nor on the ranks. One pass (survey) finds the first bad
+// particle, the kinetic energy and the time step's two maxima together; the reason and the fastest
+// particle take a pass more only when a run fails.
 #include "kernels/compat.hpp"
 #include "kernels/fields.hpp"
 #include "kernels/vec.hpp"
+
+#include <climits>
 
 namespace tensio::state_check {
 
@@ -45,15 +47,18 @@ struct Classify {
   }
 };
 
-// What one pass of the state check finds: the first bad particle (n: none), the kinetic energy
+// What one pass of the state check finds: the first bad particle (n: none), first by id where
+// the ids are given (so that it is the same particle on any number of ranks, issue 19) and else
+// by index, the kinetic energy
 // sum_i m_i |v_i|^2 / 2 (for the energy budget), the largest |v|^2 and |a|^2, which the next
 // step's time step takes instead of two passes of its own (v and a do not change in between),
 // and with a Verlet skin the largest |x - x_binned|^2, which decides whether the binning that
 // follows rebuilds the neighbour list.
-// A min over indices and a max are exact in any order; the sum is the reduction the kinetic
-// energy always was (the same terms, partitioned and joined as before).
+// A min over ids or indices and a max are exact in any order; the sum is the reduction the
+// kinetic energy always was (the same terms, partitioned and joined as before).
 struct Survey {
-  int first_bad;
+  int first_bad;     // its index
+  int first_bad_key; // its id, or its index without ids (INT_MAX: none)
   double kinetic_energy;
   double max_speed_squared;
   double max_acceleration_squared;
@@ -67,11 +72,15 @@ struct SurveyFunctor {
   VectorField<Dim> a;
   ScalarField m;
   VectorField<Dim> x_binned; // empty: no skin, no displacement
+  IndexField id;             // empty: first by index
   int n;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, Survey& s) const {
-    if (i < s.first_bad && why(i) != ok)
+    const int key = id.extent(0) > 0 ? id(i) : i;
+    if (key < s.first_bad_key && why(i) != ok) {
+      s.first_bad_key = key;
       s.first_bad = i;
+    }
     const Vec<Dim> vi = load<Dim>(why.v, i);
     const Vec<Dim> ai = load<Dim>(a, i);
     const double v2 = dot(vi, vi), a2 = dot(ai, ai);
@@ -89,6 +98,7 @@ struct SurveyFunctor {
   }
   KOKKOS_INLINE_FUNCTION void init(Survey& s) const {
     s.first_bad = n;
+    s.first_bad_key = INT_MAX;
     s.kinetic_energy = 0.0;
     s.max_speed_squared = 0.0;
     s.max_acceleration_squared = 0.0;
@@ -96,8 +106,10 @@ struct SurveyFunctor {
   }
   KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE Survey& dst,
                                    const TENSIO_JOIN_VOLATILE Survey& src) const {
-    if (src.first_bad < dst.first_bad)
+    if (src.first_bad_key < dst.first_bad_key) {
+      dst.first_bad_key = src.first_bad_key;
       dst.first_bad = src.first_bad;
+    }
     dst.kinetic_energy += src.kinetic_energy;
     if (src.max_speed_squared > dst.max_speed_squared)
       dst.max_speed_squared = src.max_speed_squared;
@@ -109,11 +121,11 @@ struct SurveyFunctor {
 };
 
 // why: the particles' x, v and rho, and the bounds they must keep; x_binned: the positions of the
-// last binning (empty without a skin)
+// last binning (empty without a skin); id: the particles' ids (empty: the first bad by index)
 template <int Dim>
 Survey survey(const Classify<Dim>& why, const VectorField<Dim>& a, const ScalarField& m, int n,
-              const VectorField<Dim>& x_binned = {}) {
-  const SurveyFunctor<Dim> f{why, a, m, x_binned, n};
+              const VectorField<Dim>& x_binned = {}, const IndexField& id = {}) {
+  const SurveyFunctor<Dim> f{why, a, m, x_binned, id, n};
   Survey s{};
   Kokkos::parallel_reduce("tensio::state_check::survey", each_particle(n), f, s);
   return s;
@@ -145,20 +157,24 @@ Finding first_bad_particle(const VectorField<Dim>& x, const VectorField<Dim>& v,
   return f;
 }
 
-// The fastest particle: the lowest index whose |v|^2 is the largest (survey's, exact), for a
-// kinetic energy past its budget.
+// The fastest particle, for a kinetic energy past its budget: the index of the lowest id (or,
+// without ids, the lowest index) whose |v|^2 is the largest (survey's, exact); -1 for none.
 template <int Dim>
-int fastest(const VectorField<Dim>& v, double max_speed_squared, int n) {
-  int first = n;
+int fastest(const VectorField<Dim>& v, double max_speed_squared, int n, const IndexField& id = {}) {
+  using Lowest = Kokkos::MinLoc<int, int>;
+  typename Lowest::value_type first;
   Kokkos::parallel_reduce(
       "tensio::state_check::fastest", each_particle(n),
-      KOKKOS_LAMBDA(const int i, int& f) {
+      KOKKOS_LAMBDA(const int i, typename Lowest::value_type& f) {
         const Vec<Dim> vi = load<Dim>(v, i);
-        if (i < f && dot(vi, vi) == max_speed_squared)
-          f = i;
+        const int key = id.extent(0) > 0 ? id(i) : i;
+        if (key < f.val && dot(vi, vi) == max_speed_squared) {
+          f.val = key;
+          f.loc = i;
+        }
       },
-      Kokkos::Min<int>(first));
-  return first < n ? first : -1;
+      Lowest(first));
+  return first.val < INT_MAX ? first.loc : -1;
 }
 
 } // namespace tensio::state_check

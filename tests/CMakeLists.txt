@@ -176,6 +176,12 @@ add_test(NAME mpi.three_ranks_static_sphere_analysis
 add_test(NAME mpi.two_ranks_bitwise_device_buffers
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/oscillating_droplet.toml ${_out}/ranks_device
     --ranks 2 --set run.t_end=0.004 --env TENSIO_MPI_DEVICE_BUFFERS=1 --expect-device-buffers)
+# a run that stops as unstable names the same step, time, reason and particle (the lowest id
+# among the bad, test_integration.cpp) on three ranks as on one: the drop leaves the domain
+# across every slab at once
+add_test(NAME mpi.three_ranks_unstable_run_names_the_same_particle
+  COMMAND ${_ranks} ${_data}/leaves_domain.toml ${_out}/ranks_unstable --ranks 3
+    --set "initial_velocity.value=[0.0,1.0]" --expect-unstable)
 add_test(NAME mpi.two_ranks_bitwise_dam_break_with_walls
   COMMAND ${_ranks} ${PROJECT_SOURCE_DIR}/cases/dam_break.toml ${_out}/ranks_dam_break
     --ranks 2 --set run.t_end=0.03)
@@ -203,7 +209,8 @@ set_tests_properties(mpi.two_ranks_bitwise_oscillating_drop_method_a
   mpi.three_ranks_bitwise_cube_drop mpi.three_ranks_bitwise_surface_stress
   mpi.two_ranks_bitwise_balanced_force mpi.three_ranks_bitwise_implicit_viscosity
   mpi.three_ranks_static_disk_analysis mpi.three_ranks_static_sphere_analysis
-  mpi.two_ranks_bitwise_device_buffers PROPERTIES LABELS mpi)
+  mpi.two_ranks_bitwise_device_buffers mpi.three_ranks_unstable_run_names_the_same_particle
+  PROPERTIES LABELS mpi)
 add_test(NAME cli.run_writes_outputs
   COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset

@@ -523,7 +523,7 @@ void Simulation<Dim, Shape>::check_state() {
   const double ratio = scene_.max_density_ratio;
   const state_check::Classify<Dim> why{
       p.x, p.v, p.rho, domain_lo_, domain_hi_, scene_.rho0 / ratio, scene_.rho0 * ratio};
-  auto s = state_check::survey<Dim>(why, p.a, p.m, n, p.x_binned);
+  auto s = state_check::survey<Dim>(why, p.a, p.m, n, p.x_binned, p.id);
   if (halo_.active()) { // maxima are exact over ranks; the energy's sum is not
     std::vector<double> most{s.max_speed_squared, s.max_acceleration_squared,
                              s.max_displacement_squared};
@@ -544,8 +544,8 @@ void Simulation<Dim, Shape>::check_state() {
       kinetic_energy_limit_ =
           kinetic_energy_limit(scene_, eos_.c0, totals().mass, s.kinetic_energy);
     if (s.kinetic_energy > kinetic_energy_limit_)
-      stop = culprit(
-          {state_check::fastest<Dim>(p.v, s.max_speed_squared, n), state_check::kinetic_energy});
+      stop = culprit({state_check::fastest<Dim>(p.v, s.max_speed_squared, n, p.id),
+                      state_check::kinetic_energy});
   }
   if (!stop.failed)
     return;
@@ -554,8 +554,9 @@ void Simulation<Dim, Shape>::check_state() {
   failure_.time = time_ + dt_;
 }
 
-// found: this rank's bad particle (index -1: none). On several ranks, the one of lowest id among
-// the ranks' findings, with its reason and position from its owner.
+// found: this rank's bad particle of lowest id (index -1: none). On several ranks, the one of
+// lowest id among the ranks' findings, with its reason and position from its owner: the particle
+// a one-rank run names.
 template <int Dim, class Shape>
 Failure Simulation<Dim, Shape>::culprit(const state_check::Finding& found) const {
   const auto& p = particles_;

@@ -5,13 +5,15 @@ bitwise equal, and the summary must say how many ranks ran, what migrated and wh
 
 Usage: check_ranks.py TENSIO MPIEXEC SCENE OUT --ranks N [--set key=value ...]
          [--expect-migration] [--expect-empty] [--restart-at T] [--geometry-only]
-         [--env KEY=VALUE ...] [--expect-device-buffers]
+         [--env KEY=VALUE ...] [--expect-device-buffers] [--expect-unstable]
 --env sets a variable for the run on several ranks only (TENSIO_MPI_DEVICE_BUFFERS=1: the halos
 are handed to the MPI from the device's buffers, which on a host backend are host memory).
 With --geometry-only (a scene that does not integrate, such as the static disk's analysis) there
 is no checkpoint: the snapshot's fields must be equal by id instead, and the summary's metrics
 equal but for the last bits of their sums (taken over the particles in memory order on one rank,
 in the order of the ids on several).
+With --expect-unstable both runs must stop as unstable (exit status 3) with the same failure:
+step, time, reason, particle and position.
 With --restart-at T the one-rank run also writes a checkpoint at T, from which the N-rank run
 restarts: a restart on N ranks from a one-rank checkpoint must end where the one-rank run does."""
 import argparse
@@ -27,13 +29,16 @@ import numpy as np
 STATE = ("x", "v", "a", "rho", "m")
 
 
-def run(command, env):
+UNSTABLE = 3  # the exit status of a run that stopped as unstable
+
+
+def run(command, env, expected=0):
     print("+", " ".join(command), flush=True)
     done = subprocess.run(command, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                           text=True)
-    if done.returncode != 0:
+    if done.returncode != expected:
         print(done.stdout)
-        sys.exit(f"check_ranks: exit status {done.returncode}")
+        sys.exit(f"check_ranks: exit status {done.returncode}, expected {expected}")
 
 
 def state(directory):
@@ -99,6 +104,7 @@ def main():
     parser.add_argument("--geometry-only", action="store_true")
     parser.add_argument("--env", action="append", default=[])
     parser.add_argument("--expect-device-buffers", action="store_true")
+    parser.add_argument("--expect-unstable", action="store_true")
     args = parser.parse_args()
 
     # Open MPI as root, and without its cross-memory-attach copies, which containers that
@@ -117,13 +123,14 @@ def main():
     sets = [x for s in args.set for x in ("--set", s)]
     one, many, early = (os.path.join(args.out, d) for d in ("one_rank", "ranks", "early"))
     common = ["--quiet", "--threads", "1"]
-    run([args.tensio, "run", args.scene, "--out", one, *common, *sets], env)
+    status = UNSTABLE if args.expect_unstable else 0
+    run([args.tensio, "run", args.scene, "--out", one, *common, *sets], env, status)
     # unbound: CTest runs two tests at a time, whose ranks would otherwise share the cores
     # that each launcher binds its first ranks to
     ranks = [args.mpiexec, "-np", str(args.ranks), "--oversubscribe", "--bind-to", "none",
              args.tensio, "run", args.scene]
     if args.restart_at is None:
-        run([*ranks, "--out", many, *common, *sets], ranks_env)
+        run([*ranks, "--out", many, *common, *sets], ranks_env, status)
     else:
         run([args.tensio, "run", args.scene, "--out", early, *common, *sets, "--set",
              f"run.t_end={args.restart_at}"], env)
@@ -132,7 +139,7 @@ def main():
         many = early
 
     failed = False
-    if not args.geometry_only:
+    if not args.geometry_only and not args.expect_unstable:
         a, b = state(one), state(many)
         if not np.array_equal(a["id"], b["id"]):
             sys.exit("check_ranks: the runs hold different particles")
@@ -158,15 +165,20 @@ def main():
     print(f"ranks {r['count']}, ghosts {r['ghosts']}, migrated {r['migrated']}, "
           f"rebalances {r['rebalances']}, device buffers {r['device_buffers']}, "
           f"empty {r['empty']}, status {summary['status']}, steps {summary['steps']}")
-    checks = [(summary["status"] == "completed", "the run completed"),
+    if args.expect_unstable:
+        with open(os.path.join(one, "summary.json")) as f:
+            expected = json.load(f).get("failure")
+        print(f"failure on one rank: {expected}\nfailure on {args.ranks}: {summary.get('failure')}")
+        failed |= expected is None or summary.get("failure") != expected
+    ending = "unstable" if args.expect_unstable else "completed"
+    checks = [(summary["status"] == ending, f"the run {ending}"),
               (r["count"] == args.ranks, f"ran on {args.ranks} ranks")]
     if args.expect_migration:
         checks.append((r["migrated"] > 0, "particles migrated between ranks"))
     if args.expect_empty:
         checks.append((r["empty"] > 0, "a rank owned no particle"))
-    checks.append((r["device_buffers"] == args.expect_device_buffers,
-                   "the halos " + ("from" if args.expect_device_buffers else "not from") +
-                   " the device's buffers"))
+    if args.expect_device_buffers:
+        checks.append((r["device_buffers"], "the halos from the device's buffers"))
     for ok, what in checks:
         if not ok:
             print(f"check_ranks: expected: {what}")

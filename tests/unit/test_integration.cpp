@@ -138,4 +138,26 @@ TEST(StateCheck, OneSurveyGivesTheMaximaAndTheEnergy) {
   EXPECT_EQ(state_check::fastest<2>(s.v, survey.max_speed_squared, s.n), 400);
 }
 
+// Given the ids, the first bad particle and the fastest are those of lowest id, not of lowest
+// index: the particles a run names are then the same on any number of ranks, whose memory
+// orders differ.
+TEST(StateCheck, FirstByIdWhereIdsAreGiven) {
+  State s(100);
+  IndexField id("id", s.n);
+  Kokkos::parallel_for(
+      each_particle(s.n), KOKKOS_LAMBDA(const int i) { id(i) = 99 - i; });
+  s.set(s.x, 10, 0, 5.0); // id 89: out of the domain
+  s.set(s.x, 60, 1, 5.0); // id 39: out too
+  s.set(s.v, 20, 0, 3.0); // id 79 and id 29: the fastest, tied
+  s.set(s.v, 70, 0, -3.0);
+  const Vec<2> lo{{-1.0, -1.0}}, hi{{1.0, 1.0}};
+  const state_check::Classify<2> why{s.x, s.v, s.rho, lo, hi, 500.0, 2000.0};
+  const auto by_id = state_check::survey<2>(why, s.a, s.m, s.n, {}, id);
+  EXPECT_EQ(by_id.first_bad, 60);
+  EXPECT_EQ(by_id.first_bad_key, 39);
+  EXPECT_EQ(state_check::survey<2>(why, s.a, s.m, s.n).first_bad, 10);
+  EXPECT_EQ(state_check::fastest<2>(s.v, by_id.max_speed_squared, s.n, id), 70);
+  EXPECT_EQ(state_check::fastest<2>(s.v, by_id.max_speed_squared, s.n), 20);
+}
+
 } // namespace
