@@ -86,6 +86,20 @@ inline void apply_jacobi(const ScalarField& z, const ScalarField& inverse_diagon
       KOKKOS_LAMBDA(const int i) { z(i) = inverse_diagonal(i) * r(i); });
 }
 
+// y = A x for A in compressed rows (row_map, entries, values), over n rows: row i's entries
+// summed in their order (the diagonal, then the neighbour list's row). A free function, as
+// apply_jacobi.
+inline void multiply(const IndexField& row_map, const IndexField& entries,
+                     const ScalarField& values, const ScalarField& x, const ScalarField& y, int n) {
+  Kokkos::parallel_for(
+      "tensio::implicit_viscosity::multiply", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        double sum = 0.0;
+        for (int k = row_map(i); k < row_map(i + 1); ++k)
+          sum += values(k) * x(entries(k));
+        y(i) = sum;
+      });
+}
+
 // The system matrix A = M + dt K, rebuilt after each binning; its storage grows as needed.
 template <int Dim, class Shape>
 class ViscousSystem {
@@ -193,20 +207,6 @@ public:
   }
 
 private:
-  // y = A x: row i's entries summed in their order (the diagonal, then the list's row).
-  void multiply(const ScalarField& x, const ScalarField& y) const {
-    const auto row_map = row_map_;
-    const auto entries = entries_;
-    const auto values = values_;
-    Kokkos::parallel_for(
-        "tensio::implicit_viscosity::multiply", each_particle(n_), KOKKOS_LAMBDA(const int i) {
-          double sum = 0.0;
-          for (int k = row_map(i); k < row_map(i + 1); ++k)
-            sum += values(k) * x(entries(k));
-          y(i) = sum;
-        });
-  }
-
   // Jacobi-preconditioned CG on A u = b from the guess in u (whose ghosts are current).
   Report conjugate_gradients(double tolerance, int max_iterations) {
     const int n = n_;
@@ -218,8 +218,8 @@ private:
       Kokkos::deep_copy(u, 0.0);
       return report;
     }
-    multiply(u_, q_);                               // q = A u
-    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_); // r = b - A u
+    multiply(row_map_, entries_, values_, u_, q_, n); // q = A u
+    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);   // r = b - A u
     apply_jacobi(z_, inverse_diagonal_, r_, n);
     Kokkos::deep_copy(p, z_);
     if (ranks_.refresh_ghosts)
@@ -232,7 +232,7 @@ private:
         report.converged = false;
         break;
       }
-      multiply(p_, q_); // q = A p
+      multiply(row_map_, entries_, values_, p_, q_, n); // q = A p
       const double alpha = rz / dot(p_, q_, n, count_, ranks_);
       KokkosBlas::axpby(alpha, p, 1.0, u);    // u += alpha p
       KokkosBlas::axpby(-alpha, q_, 1.0, r_); // r -= alpha q
