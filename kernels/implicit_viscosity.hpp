@@ -47,17 +47,14 @@ struct Ranks {
   std::function<void(const ScalarField&)> refresh_ghosts; // the owners' values into the ghosts
 };
 
-// {a.b, a.c} over the first n entries on every rank, of count terms in all; two that share a
-// vector in the same two passes (the residual's r.z and r.r), so that a CG iteration takes two
-// dot products' passes, and their waits, not three (each is a reduction to the host, and on
-// several ranks an MPI_Allreduce).
-inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField& b,
-                                        const ScalarField& c, int n, long count,
-                                        const Ranks& ranks = {}) {
+// {a.b, a.c} over the first n entries on every rank, of count terms in all, from this rank's
+// largest |a_i b_i| and |a_i c_i| (the first pass, which a kernel that writes a, b or c can take
+// as it goes): the maxima over ranks set the grids, and one more pass sums the parts.
+inline Kokkos::Array<double, 2> dot_two_from(const reproducible::Largest& largest,
+                                             const ScalarField& a, const ScalarField& b,
+                                             const ScalarField& c, int n, long count,
+                                             const Ranks& ranks) {
   static_assert(sizeof(long) == sizeof(std::int64_t), "the ranks' integer sums are 64-bit");
-  reproducible::Largest largest{0.0, 0.0};
-  Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_largest", each_particle(n),
-                          reproducible::LargestFunctor{a, b, c}, largest);
   std::vector<double> most{largest.ab, largest.ac};
   if (ranks.max)
     ranks.max(most);
@@ -72,10 +69,70 @@ inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField&
   return {reproducible::value(ab, sums[0], sums[1]), reproducible::value(ac, sums[2], sums[3])};
 }
 
+// {a.b, a.c}: two that share a vector in the same passes (the residual's r.z and r.r).
+inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField& b,
+                                        const ScalarField& c, int n, long count,
+                                        const Ranks& ranks = {}) {
+  reproducible::Largest largest{0.0, 0.0};
+  Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_largest", each_particle(n),
+                          reproducible::LargestFunctor{a, b, c}, largest);
+  return dot_two_from(largest, a, b, c, n, count, ranks);
+}
+
 inline double dot(const ScalarField& a, const ScalarField& b, int n, long count,
                   const Ranks& ranks = {}) {
   return dot_two(a, b, b, n, count, ranks)[0];
 }
+
+// y = A x for A in compressed rows (row_map, entries, values), over n rows, each row's entries
+// summed in their order (the diagonal, then the neighbour list's row); and the largest
+// |x_i y_i|, the first pass of x.y.
+struct Product {
+  IndexField row_map, entries;
+  ScalarField values, x, y;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, double& most) const {
+    double sum = 0.0;
+    for (int k = row_map(i); k < row_map(i + 1); ++k)
+      sum += values(k) * x(entries(k));
+    y(i) = sum;
+    const double t = reproducible::magnitude(x(i) * sum);
+    if (t > most)
+      most = t;
+  }
+};
+
+inline double multiply(const Product& product, int n) {
+  double most = 0.0;
+  Kokkos::parallel_reduce("tensio::implicit_viscosity::multiply", each_particle(n), product,
+                          Kokkos::Max<double>(most));
+  return most;
+}
+
+// One CG iteration's updates in one pass: u += alpha p, r -= alpha q, z = D^-1 r (the Jacobi
+// preconditioner), and the largest |r_i z_i| and |r_i r_i|, the first pass of r.z and r.r.
+struct Step {
+  ScalarField u, p, r, q, z, inverse_diagonal;
+  double alpha;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, reproducible::Largest& l) const {
+    u(i) += alpha * p(i);
+    r(i) -= alpha * q(i);
+    z(i) = inverse_diagonal(i) * r(i);
+    const double rz = reproducible::magnitude(r(i) * z(i)),
+                 rr = reproducible::magnitude(r(i) * r(i));
+    if (rz > l.ab)
+      l.ab = rz;
+    if (rr > l.ac)
+      l.ac = rr;
+  }
+  KOKKOS_INLINE_FUNCTION void init(reproducible::Largest& l) const { l.ab = l.ac = 0.0; }
+  KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE reproducible::Largest& dst,
+                                   const TENSIO_JOIN_VOLATILE reproducible::Largest& src) const {
+    if (src.ab > dst.ab)
+      dst.ab = src.ab;
+    if (src.ac > dst.ac)
+      dst.ac = src.ac;
+  }
+};
 
 // z = D^-1 r, the Jacobi preconditioner (a free function: CUDA's extended lambdas may not live
 // in private members).
@@ -84,20 +141,6 @@ inline void apply_jacobi(const ScalarField& z, const ScalarField& inverse_diagon
   Kokkos::parallel_for(
       "tensio::implicit_viscosity::precondition", each_particle(n),
       KOKKOS_LAMBDA(const int i) { z(i) = inverse_diagonal(i) * r(i); });
-}
-
-// y = A x for A in compressed rows (row_map, entries, values), over n rows: row i's entries
-// summed in their order (the diagonal, then the neighbour list's row). A free function, as
-// apply_jacobi.
-inline void multiply(const IndexField& row_map, const IndexField& entries,
-                     const ScalarField& values, const ScalarField& x, const ScalarField& y, int n) {
-  Kokkos::parallel_for(
-      "tensio::implicit_viscosity::multiply", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        double sum = 0.0;
-        for (int k = row_map(i); k < row_map(i + 1); ++k)
-          sum += values(k) * x(entries(k));
-        y(i) = sum;
-      });
 }
 
 // The system matrix A = M + dt K, rebuilt after each binning; its storage grows as needed.
@@ -218,8 +261,8 @@ private:
       Kokkos::deep_copy(u, 0.0);
       return report;
     }
-    multiply(row_map_, entries_, values_, u_, q_, n); // q = A u
-    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);   // r = b - A u
+    multiply({row_map_, entries_, values_, u_, q_}, n); // q = A u
+    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);     // r = b - A u
     apply_jacobi(z_, inverse_diagonal_, r_, n);
     Kokkos::deep_copy(p, z_);
     if (ranks_.refresh_ghosts)
@@ -232,12 +275,14 @@ private:
         report.converged = false;
         break;
       }
-      multiply(row_map_, entries_, values_, p_, q_, n); // q = A p
-      const double alpha = rz / dot(p_, q_, n, count_, ranks_);
-      KokkosBlas::axpby(alpha, p, 1.0, u);    // u += alpha p
-      KokkosBlas::axpby(-alpha, q_, 1.0, r_); // r -= alpha q
-      apply_jacobi(z_, inverse_diagonal_, r_, n);
-      rz_rr = dot_two(r_, z_, r_, n, count_, ranks_);
+      // q = A p and p.q
+      const double pq_most = multiply({row_map_, entries_, values_, p_, q_}, n);
+      const double alpha = rz / dot_two_from({pq_most, 0.0}, p_, q_, q_, n, count_, ranks_)[0];
+      // u += alpha p, r -= alpha q, z = D^-1 r, and r.z, r.r
+      reproducible::Largest rz_rr_most{0.0, 0.0};
+      Kokkos::parallel_reduce("tensio::implicit_viscosity::step", each_particle(n),
+                              Step{u_, p_, r_, q_, z_, inverse_diagonal_, alpha}, rz_rr_most);
+      rz_rr = dot_two_from(rz_rr_most, r_, z_, r_, n, count_, ranks_);
       KokkosBlas::axpby(1.0, z_, rz_rr[0] / rz, p); // p = z + beta p
       if (ranks_.refresh_ghosts)
         ranks_.refresh_ghosts(p_);
