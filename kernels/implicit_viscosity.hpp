@@ -105,7 +105,7 @@ inline double multiply(const Product& product, int n) {
   double most = 0.0;
   Kokkos::parallel_reduce("tensio::implicit_viscosity::multiply", each_particle(n), product,
                           Kokkos::Max<double>(most));
-  return most;
+  return most > 0.0 ? most : 0.0; // a rank without rows: the reducer's identity, -DBL_MAX
 }
 
 // One CG iteration's updates in one pass: u += alpha p, r -= alpha q, z = D^-1 r (the Jacobi

@@ -162,6 +162,11 @@ add_test(NAME mpi.three_ranks_oscillating_drop_migrates
 add_test(NAME mpi.three_ranks_bitwise_implicit_viscosity
   COMMAND ${_ranks} ${_data}/implicit_viscosity.toml ${_out}/ranks_implicit --ranks 3
     --expect-migration)
+# ... and on twelve ranks, four of which own no particle but take part in every collective of
+# every iteration
+add_test(NAME mpi.twelve_ranks_implicit_viscosity_some_without_particles
+  COMMAND ${_ranks} ${_data}/implicit_viscosity.toml ${_out}/ranks_implicit_empty --ranks 12
+    --set geometry.dx=5e-5 --set run.t_end=2e-4 --expect-empty)
 # the static disk's and the static sphere's geometry-only analysis (every detection, normal,
 # curvature and delta): each group of kernels refreshes the ghosts of what it wrote before the
 # next reads it from the neighbours
@@ -210,7 +215,7 @@ set_tests_properties(mpi.two_ranks_bitwise_oscillating_drop_method_a
   mpi.two_ranks_bitwise_balanced_force mpi.three_ranks_bitwise_implicit_viscosity
   mpi.three_ranks_static_disk_analysis mpi.three_ranks_static_sphere_analysis
   mpi.two_ranks_bitwise_device_buffers mpi.three_ranks_unstable_run_names_the_same_particle
-  PROPERTIES LABELS mpi)
+  mpi.twelve_ranks_implicit_viscosity_some_without_particles PROPERTIES LABELS mpi)
 add_test(NAME cli.run_writes_outputs
   COMMAND $<TARGET_FILE:tensio> run ${_data}/base.toml --out ${_out}/outputs --quiet --overwrite)
 add_test(NAME cli.xdmf_opens_every_dataset
