@@ -75,7 +75,7 @@ inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField&
                                         const Ranks& ranks = {}) {
   reproducible::Largest largest{0.0, 0.0};
   Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_largest", each_particle(n),
-                          reproducible::LargestFunctor{a, b, c}, largest);
+                          reproducible::LargestFunctor{{}, a, b, c}, largest);
   return dot_two_from(largest, a, b, c, n, count, ranks);
 }
 
@@ -87,50 +87,34 @@ inline double dot(const ScalarField& a, const ScalarField& b, int n, long count,
 // y = A x for A in compressed rows (row_map, entries, values), over n rows, each row's entries
 // summed in their order (the diagonal, then the neighbour list's row); and the largest
 // |x_i y_i|, the first pass of x.y.
-struct Product {
+struct Product : reproducible::LargestReduction {
   IndexField row_map, entries;
   ScalarField values, x, y;
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, double& most) const {
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, reproducible::Largest& l) const {
     double sum = 0.0;
     for (int k = row_map(i); k < row_map(i + 1); ++k)
       sum += values(k) * x(entries(k));
     y(i) = sum;
-    const double t = reproducible::magnitude(x(i) * sum);
-    if (t > most)
-      most = t;
+    keep(l, x(i) * sum, 0.0);
   }
 };
 
-inline double multiply(const Product& product, int n) {
-  double most = 0.0;
-  Kokkos::parallel_reduce("tensio::implicit_viscosity::multiply", each_particle(n), product,
-                          Kokkos::Max<double>(most));
-  return most > 0.0 ? most : 0.0; // a rank without rows: the reducer's identity, -DBL_MAX
+inline reproducible::Largest multiply(const Product& product, int n) {
+  reproducible::Largest most{0.0, 0.0};
+  Kokkos::parallel_reduce("tensio::implicit_viscosity::multiply", each_particle(n), product, most);
+  return most;
 }
 
 // One CG iteration's updates in one pass: u += alpha p, r -= alpha q, z = D^-1 r (the Jacobi
 // preconditioner), and the largest |r_i z_i| and |r_i r_i|, the first pass of r.z and r.r.
-struct Step {
+struct Step : reproducible::LargestReduction {
   ScalarField u, p, r, q, z, inverse_diagonal;
   double alpha;
   KOKKOS_INLINE_FUNCTION void operator()(const int i, reproducible::Largest& l) const {
     u(i) += alpha * p(i);
     r(i) -= alpha * q(i);
     z(i) = inverse_diagonal(i) * r(i);
-    const double rz = reproducible::magnitude(r(i) * z(i)),
-                 rr = reproducible::magnitude(r(i) * r(i));
-    if (rz > l.ab)
-      l.ab = rz;
-    if (rr > l.ac)
-      l.ac = rr;
-  }
-  KOKKOS_INLINE_FUNCTION void init(reproducible::Largest& l) const { l.ab = l.ac = 0.0; }
-  KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE reproducible::Largest& dst,
-                                   const TENSIO_JOIN_VOLATILE reproducible::Largest& src) const {
-    if (src.ab > dst.ab)
-      dst.ab = src.ab;
-    if (src.ac > dst.ac)
-      dst.ac = src.ac;
+    keep(l, r(i) * z(i), r(i) * r(i));
   }
 };
 
@@ -217,8 +201,6 @@ public:
     std::vector<long> count{n};
     if (ranks.sum)
       ranks.sum(count);
-    count_ = count[0];
-    ranks_ = ranks;
     const auto inverse_diagonal = inverse_diagonal_;
     const auto values = values_;
     const auto row_map = row_map_;
@@ -236,7 +218,7 @@ public:
             if (i < n)
               b(i) = m(i) * v(i, d);
           });
-      const Report component = conjugate_gradients(tolerance, max_iterations);
+      const Report component = conjugate_gradients(tolerance, max_iterations, count[0], ranks);
       report.iterations =
           component.iterations > report.iterations ? component.iterations : report.iterations;
       report.residual = component.residual > report.residual ? component.residual : report.residual;
@@ -245,29 +227,29 @@ public:
           "tensio::implicit_viscosity::store", each_particle(n),
           KOKKOS_LAMBDA(const int i) { v(i, d) = u(i); });
     }
-    ranks_ = {};
     return report;
   }
 
 private:
   // Jacobi-preconditioned CG on A u = b from the guess in u (whose ghosts are current).
-  Report conjugate_gradients(double tolerance, int max_iterations) {
+  // count: the rows over all ranks.
+  Report conjugate_gradients(double tolerance, int max_iterations, long count, const Ranks& ranks) {
     const int n = n_;
     const auto owned = std::make_pair(0, n);
     const auto u = Kokkos::subview(u_, owned), p = Kokkos::subview(p_, owned);
     Report report;
-    const double b_norm = std::sqrt(dot(b_, b_, n, count_, ranks_));
+    const double b_norm = std::sqrt(dot(b_, b_, n, count, ranks));
     if (b_norm == 0.0) {
       Kokkos::deep_copy(u, 0.0);
       return report;
     }
-    multiply({row_map_, entries_, values_, u_, q_}, n); // q = A u
-    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);     // r = b - A u
+    multiply({{}, row_map_, entries_, values_, u_, q_}, n); // q = A u
+    KokkosBlas::update(1.0, b_, -1.0, q_, 0.0, r_);         // r = b - A u
     apply_jacobi(z_, inverse_diagonal_, r_, n);
     Kokkos::deep_copy(p, z_);
-    if (ranks_.refresh_ghosts)
-      ranks_.refresh_ghosts(p_);
-    auto rz_rr = dot_two(r_, z_, r_, n, count_, ranks_);
+    if (ranks.refresh_ghosts)
+      ranks.refresh_ghosts(p_);
+    auto rz_rr = dot_two(r_, z_, r_, n, count, ranks);
     double rz = rz_rr[0];
     report.residual = std::sqrt(rz_rr[1]) / b_norm;
     while (report.residual > tolerance) {
@@ -276,16 +258,16 @@ private:
         break;
       }
       // q = A p and p.q
-      const double pq_most = multiply({row_map_, entries_, values_, p_, q_}, n);
-      const double alpha = rz / dot_two_from({pq_most, 0.0}, p_, q_, q_, n, count_, ranks_)[0];
+      const auto pq_most = multiply({{}, row_map_, entries_, values_, p_, q_}, n);
+      const double alpha = rz / dot_two_from(pq_most, p_, q_, q_, n, count, ranks)[0];
       // u += alpha p, r -= alpha q, z = D^-1 r, and r.z, r.r
       reproducible::Largest rz_rr_most{0.0, 0.0};
       Kokkos::parallel_reduce("tensio::implicit_viscosity::step", each_particle(n),
-                              Step{u_, p_, r_, q_, z_, inverse_diagonal_, alpha}, rz_rr_most);
-      rz_rr = dot_two_from(rz_rr_most, r_, z_, r_, n, count_, ranks_);
+                              Step{{}, u_, p_, r_, q_, z_, inverse_diagonal_, alpha}, rz_rr_most);
+      rz_rr = dot_two_from(rz_rr_most, r_, z_, r_, n, count, ranks);
       KokkosBlas::axpby(1.0, z_, rz_rr[0] / rz, p); // p = z + beta p
-      if (ranks_.refresh_ghosts)
-        ranks_.refresh_ghosts(p_);
+      if (ranks.refresh_ghosts)
+        ranks.refresh_ghosts(p_);
       rz = rz_rr[0];
       ++report.iterations;
       report.residual = std::sqrt(rz_rr[1]) / b_norm;
@@ -296,8 +278,6 @@ private:
   IndexField row_map_, entries_;
   ScalarField values_;
   ScalarField b_, u_, r_, z_, p_, q_, inverse_diagonal_;
-  Ranks ranks_;    // of the solve under way
-  long count_ = 0; // the rows over all ranks
   int n_ = 0, columns_ = 0;
 };
 

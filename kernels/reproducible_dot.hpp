@@ -78,14 +78,15 @@ KOKKOS_INLINE_FUNCTION double magnitude(double t) {
   return compat::isfinite(t) ? compat::fabs(t) : __builtin_huge_val();
 }
 
-struct LargestFunctor {
-  ScalarField a, b, c;
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, Largest& l) const {
-    const double ab = magnitude(a(i) * b(i)), ac = magnitude(a(i) * c(i));
-    if (ab > l.ab)
-      l.ab = ab;
-    if (ac > l.ac)
-      l.ac = ac;
+// A reduction to the Largest of a pair of terms: the functors that take the first pass (here,
+// and fused into the kernels that write a, b or c) derive from it and call keep.
+struct LargestReduction {
+  KOKKOS_INLINE_FUNCTION static void keep(Largest& l, double ab, double ac) {
+    const double mab = magnitude(ab), mac = magnitude(ac);
+    if (mab > l.ab)
+      l.ab = mab;
+    if (mac > l.ac)
+      l.ac = mac;
   }
   KOKKOS_INLINE_FUNCTION void init(Largest& l) const { l.ab = l.ac = 0.0; }
   KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE Largest& dst,
@@ -94,6 +95,13 @@ struct LargestFunctor {
       dst.ab = src.ab;
     if (src.ac > dst.ac)
       dst.ac = src.ac;
+  }
+};
+
+struct LargestFunctor : LargestReduction {
+  ScalarField a, b, c;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, Largest& l) const {
+    keep(l, a(i) * b(i), a(i) * c(i));
   }
 };
 

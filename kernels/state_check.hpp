@@ -65,6 +65,11 @@ struct Survey {
   double max_displacement_squared;
 };
 
+// What a particle is chosen by: its id where the ids are given, else its index.
+KOKKOS_INLINE_FUNCTION int key(const IndexField& id, int i) {
+  return id.extent(0) > 0 ? id(i) : i;
+}
+
 template <int Dim>
 struct SurveyFunctor {
   using value_type = Survey;
@@ -76,9 +81,9 @@ struct SurveyFunctor {
   int n;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i, Survey& s) const {
-    const int key = id.extent(0) > 0 ? id(i) : i;
-    if (key < s.first_bad_key && why(i) != ok) {
-      s.first_bad_key = key;
+    const int k = key(id, i);
+    if (k < s.first_bad_key && why(i) != ok) {
+      s.first_bad_key = k;
       s.first_bad = i;
     }
     const Vec<Dim> vi = load<Dim>(why.v, i);
@@ -167,9 +172,9 @@ int fastest(const VectorField<Dim>& v, double max_speed_squared, int n, const In
       "tensio::state_check::fastest", each_particle(n),
       KOKKOS_LAMBDA(const int i, typename Lowest::value_type& f) {
         const Vec<Dim> vi = load<Dim>(v, i);
-        const int key = id.extent(0) > 0 ? id(i) : i;
-        if (key < f.val && dot(vi, vi) == max_speed_squared) {
-          f.val = key;
+        const int k = key(id, i);
+        if (k < f.val && dot(vi, vi) == max_speed_squared) {
+          f.val = k;
           f.loc = i;
         }
       },

@@ -310,8 +310,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
         std::vector<double> most{
             time_step::max_norm<Dim>(p.v, n, "tensio::time_step::max_speed"),
             time_step::max_norm<Dim>(p.a, n, "tensio::time_step::max_acceleration")};
-        if (halo_.active())
-          parallel::max(most);
+        halo_.max(most);
         survey_.max_speed = most[0];
         survey_.max_acceleration = most[1];
       }
@@ -364,14 +363,10 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     analyse_detection(grid_.neighbors(), kernel_, interface_, walls_, p, analysis_.detection);
     break;
   case StageId::interface_analysis:
-    fallbacks_ = analyse_interface(grid_.neighbors(), kernel_, interface_,
-                                   detail::to_vec<Dim>(scene_.center), p, analysis_,
-                                   [this](const std::vector<std::string>& names) {
-                                     if (halo_.active())
-                                       halo_.refresh(particles_, names);
-                                   });
-    if (halo_.active())
-      fallbacks_ = static_cast<int>(parallel::sum(static_cast<long>(fallbacks_)));
+    fallbacks_ = analyse_interface(
+        grid_.neighbors(), kernel_, interface_, detail::to_vec<Dim>(scene_.center), p, analysis_,
+        [this](const std::vector<std::string>& names) { halo_.refresh(particles_, names); });
+    fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   default:
@@ -436,8 +431,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   case StageId::correction_matrix:
     fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
                                                        f.correction, m.min_det, n);
-    if (halo_.active())
-      fallbacks_ = static_cast<int>(parallel::sum(static_cast<long>(fallbacks_)));
+    fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
@@ -492,12 +486,10 @@ void Simulation<Dim, Shape>::solve_viscosity() {
   const auto& f = fields_;
   viscous_system_.assemble(grid_.neighbors(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.owned,
                            p.n);
-  implicit_viscosity::Ranks ranks;
-  if (halo_.active()) {
-    ranks.max = [](std::vector<double>& values) { parallel::max(values); };
-    ranks.sum = [](std::vector<long>& values) { parallel::sum(values); };
-    ranks.refresh_ghosts = [this](const ScalarField& field) { halo_.refresh(field); };
-  }
+  implicit_viscosity::Ranks ranks; // the halo's collectives: none on one rank
+  ranks.max = [this](std::vector<double>& values) { halo_.max(values); };
+  ranks.sum = [this](std::vector<long>& values) { halo_.sum(values); };
+  ranks.refresh_ghosts = [this](const ScalarField& field) { halo_.refresh(field); };
   const auto report =
       viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
                             static_cast<int>(scene_.viscosity_max_iterations), ranks);
@@ -574,13 +566,11 @@ Failure Simulation<Dim, Shape>::culprit(const state_check::Finding& found) const
     for (int d = 0; d < Dim; ++d)
       where[1 + d] = x(0, d);
   }
-  if (halo_.active()) {
-    const int first = static_cast<int>(parallel::min(static_cast<double>(id)));
-    if (id != first)
-      std::fill(where.begin(), where.end(), 0.0);
-    parallel::sum(where); // the owner's values, plus zeros
-    id = first;
-  }
+  const int first = static_cast<int>(halo_.min(static_cast<double>(id)));
+  if (id != first)
+    std::fill(where.begin(), where.end(), 0.0);
+  halo_.sum(where); // the owner's values, plus zeros
+  id = first;
   if (id == INT_MAX)
     return f;
   f.failed = true;

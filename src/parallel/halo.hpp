@@ -104,13 +104,30 @@ public:
   // perm(k): the index before the binning of the particle now at k, for all p.n particles.
   void follow(const IndexField& perm, int n);
   // Copies the owners' values of the named fields (state or derived) into the ghosts, in one
-  // exchange.
+  // exchange (none where the halo is not active).
   void refresh(Particles<Dim>& p, const std::vector<std::string>& names);
   // The same for a field that is not the particles' (a solver's work vector), of all the
   // particles this rank holds.
   void refresh(const ScalarField& field);
 
-  const Slabs& slabs() const { return slabs_; }
+  // Collectives over the ranks of this run: the identity where the halo is not active (one rank,
+  // or a helper run that this rank makes whole alone), so that a stage calls them unguarded.
+  void max(std::vector<double>& values) const {
+    if (active_)
+      parallel::max(values);
+  }
+  double max(double value) const { return active_ ? parallel::max(value) : value; }
+  double min(double value) const { return active_ ? parallel::min(value) : value; }
+  void sum(std::vector<long>& values) const {
+    if (active_)
+      parallel::sum(values);
+  }
+  void sum(std::vector<double>& values) const {
+    if (active_)
+      parallel::sum(values);
+  }
+  long sum(long value) const { return active_ ? parallel::sum(value) : value; }
+  double sum(double value) const { return active_ ? parallel::sum(value) : value; }
   int ghosts() const { return ghosts_; }
   // Particles this rank has sent to another owner, over the run.
   long migrated() const { return migrated_; }
@@ -305,7 +322,7 @@ void Halo<Dim>::follow(const IndexField& perm, int n) {
 
 template <int Dim>
 void Halo<Dim>::refresh(Particles<Dim>& p, const std::vector<std::string>& names) {
-  if (names.empty())
+  if (!active_ || names.empty())
     return;
   exchange_fields([&](auto&& f) {
     for (const auto& name : names)
@@ -315,6 +332,8 @@ void Halo<Dim>::refresh(Particles<Dim>& p, const std::vector<std::string>& names
 
 template <int Dim>
 void Halo<Dim>::refresh(const ScalarField& field) {
+  if (!active_)
+    return;
   exchange_fields([&](auto&& f) { f(field); });
 }
 

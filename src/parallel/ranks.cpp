@@ -151,13 +151,6 @@ void max(std::vector<double>& values) {
           "Allreduce");
 }
 
-void broadcast(std::vector<double>& values, int from) {
-  if (initialised)
-    check(
-        MPI_Bcast(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, from, MPI_COMM_WORLD),
-        "Bcast");
-}
-
 void exchange(const double* send, const std::vector<int>& send_counts, double* recv,
               const std::vector<int>& recv_counts) {
   if (!initialised) {

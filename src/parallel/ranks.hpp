@@ -47,8 +47,6 @@ void sum(std::vector<long>& values);
 void sum(std::vector<double>& values);
 // Element-wise maxima over ranks, in place (exact).
 void max(std::vector<double>& values);
-// The values of rank `from`, on every rank.
-void broadcast(std::vector<double>& values, int from);
 
 // Sends send[offset_r, offset_r + send_counts[r]) to rank r, the offsets being the prefix sums
 // of send_counts, and returns what each rank sent here, concatenated in the order of the ranks;
