@@ -14,7 +14,7 @@
 // 0); n_w is the wall's unit normal into the liquid. A wall particle without liquid neighbours
 // keeps p = 0, rho = rho0, v = v* = 0. The liquid then sees the wall particles as neighbours in the
 // continuity equation (with v_w*, see continuity()), the momentum equation (with p_w, rho_w and the
-// no-slip v_w), the colour and the detection.
+// no-slip v_w), the colour, the detection and the shifting.
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
 #include "kernels/smoothing_kernels.hpp"

@@ -68,6 +68,7 @@ add_library(tensio_core STATIC
   core/energy_budget.cpp
   core/host_fields.cpp
   core/metrics.cpp
+  references/connected_body.cpp
   references/dam_break.cpp
   references/free_fall.cpp
   references/laplace.cpp

@@ -39,37 +39,56 @@ RUNS = ([(f"angle_{a}", CASE_2D, 2, a, 5.0e-5, 0.01, "angle", []) for a in ANGLE
         [(f"angle_3d_{a}", CASE_3D, 3, a, 1.0e-4, 0.01, "angle_3d", []) for a in (60, 90, 120)] +
         # R0 / dx = 15: the tank's height cut to a whole number of dx
         [("resolution_3d_60_15", CASE_3D, 3, 60, R0 / 15, 0.01, "resolution_3d",
-          ["walls.max=[2.5e-3, 2.5e-3, 2.4e-3]"])])
+          ["walls.max=[2.5e-3, 2.5e-3, 2.4e-3]"]),
+         ("resolution_3d_60_20", CASE_3D, 3, 60, R0 / 20, 0.01, "resolution_3d", [])])
 
 COLUMNS = ["run", "what", "dimension", "angle", "R0_over_dx", "mu", "status", "stop", "steps",
            "wall_seconds", "contact_angle", "contact_angle_error", "cap_height_error",
-           "base_radius_error", "speed_end"]
+           "base_radius_error", "detached", "speed_end"]
 
 # What the numbers say, written after reading them (update it when the results change).
 READING = """\
-- **Moderate angles hold the targets.** At R0/dx = 20 the measured angle is within 3 degrees of
-  the prescribed one from 45 to 120 degrees (errors +2.9, +1.4, +2.4, +1.3, +0.3, -2.2); the
-  height and base are within 3 % at 60, 75, 90 and 105 degrees, and just outside at 45 (3.6 %,
-  3.3 %) and at 120 (base 3.5 %).
-- **Strong wetting and dewetting miss them.** At 30 degrees the film ends 3.6 degrees steep (its
-  base 5 % short); at 135 and 150 degrees the drop does not dewet far enough: -3.6 and -18.7
-  degrees, the base 8 % and 57 % too wide. The walls count as liquid in the colour and the
-  detection (so that the floor under the drop is not flagged as surface); in the thin gas wedge
-  under an overhanging drop the particles next to the contact line then see wall and liquid all
-  round, are not surface, and the contact line stops short of the small base of a strongly
-  dewetting cap.
-- **Resolution.** At 60 degrees the error falls from +4.2 degrees at R0/dx = 10 to +1.4 at 20;
-  at 120 degrees it is -1.7 and -2.2. At R0/dx = 40 both stop as unstable within 7 ms, a surface
-  particle near the contact line thrown off (density bound): the 60 degree drop had reached 59
-  degrees by then. This is method A's fine-resolution instability of the free surface (issue 14),
-  here at the contact line; no stabiliser is on (the shifting does not see walls).
-- **3D.** The hemisphere at R0/dx = 10 ends at 91.6 degrees for 90 and 65.7 for 60 (5.7 degrees
-  steep: the 5 degree target is missed), and 63.0 at R0/dx = 15; at 120 degrees it stops at 34 ms,
-  a particle thrown off the cap leaving the domain.
-- **Viscosity.** At water's viscosity (mu = 0.001) the 60 degree drop stops as unstable at 13.9
-  ms (density bound, a particle of the first layer at the contact line); it first holds at
-  mu = 0.003 (61.5 degrees) and holds at 0.005 (62.6). With less viscosity the contact line
-  spreads faster and less damped, and a first-layer particle there leaves the density bound.
+- **The shifting now sees the walls, and is on.** The Fickian shifting summed its concentration
+  gradient over the liquid only, so at a wall the one-sided sum pushed the first layer into the
+  wall (a 60 degree drop with shifting stopped at 2.8 ms, a particle below the floor). The wall
+  particles now count in it with their volume m_w / rho_w, as they count in the colour and the
+  detection: on a wetted floor the first layer's shift normal to the wall is 4e-8 dx where it was
+  2e-3 dx (`WallShifting.TheFirstLayerOnTheFloorIsNotShiftedIntoIt`). With it on, every 2D run
+  below completes but the 30 degree film, where before the fine and the water runs stopped.
+- **Moderate angles hold the targets.** At R0/dx = 20 the angle is within 3 degrees from 45 to
+  120 degrees (+2.5, +0.7, +1.6, +1.3, +0.1, -2.9); the height and base are within 3 % at 60,
+  75, 90 and 105 degrees, outside at 45 (height 4.2 %) and at 120 (base 4.6 %).
+- **Resolution.** At 60 degrees the error falls from +6.0 degrees at R0/dx = 10 to +0.65 at 20
+  and -0.45 at 40 (height 0.04 %, base 1.0 %); the 40 run stopped as unstable at 6.7 ms before
+  the shifting saw the walls. At 120 degrees it is -8.5, -2.85 and -2.9: the coarse level is
+  worse than without shifting (-1.7), and the finer two do not converge further.
+- **Dewetting.** A drop above 90 degrees ends with its base too wide: -2.9, -5.6 and -14.4
+  degrees at 120, 135 and 150 (bases 4.6, 12 and 45 % wide). The shifting makes it worse at 120
+  and 135 (-2.2 and -3.6 without it) and better at 150 (-18.7): its tangential part moves the
+  surface particles at the contact line along the surface, and so the contact line along the
+  wall. Tried and not kept, each measured on the same runs:
+  - no shifting of a surface particle with a wall in its support: 120 degrees -0.41 at R0/dx =
+    20 (-2.8 at 10), but at 40 and at water's viscosity the drop stops as unstable (1.4 and 18 ms,
+    a first-layer particle at the contact line);
+  - counting a wall particle as liquid in the colour and the detection only where liquid lies on
+    its column, so that a particle over the gas wedge of a dewetting drop is surface: 120, 135
+    and 150 degrees end at -2.9, -6.2 and -15.7, no better. The wedge's detection is not what
+    holds the contact line.
+- **Strong wetting.** The 30 degree film stops as unstable at 13 ms (the density bound, a
+  surface particle of the thin film), 12 particles thrown off its tip by then; without shifting
+  it completes at +3.6 degrees.
+- **3D.** The hemisphere at 60 degrees ends +5.8, +3.6 and +2.3 degrees steep at R0/dx = 10, 15
+  and 20 (order 1.3; the 5 degree target holds from 15), at 90 degrees +2.1 at R0/dx = 10; at 120
+  it now completes (it stopped at 34 ms without shifting) but ends 11 degrees flat, its base 15 %
+  wide: the dewetting error of 2D, at a coarser resolution.
+- **Viscosity.** At water's viscosity (mu = 0.001) the 60 degree drop completes (it stopped at
+  13.9 ms without shifting) at +3.1 degrees; at 0.003 +3.0, at 0.005 +4.5, against +0.65 at
+  0.01. The less viscous drops overshoot (to 41 degrees at mu = 0.001, at 5 ms) and rock about a
+  steeper angle than the equilibrium's: still from 57 to 66 degrees in the last quarter at
+  0.001, and run to 100 ms the mean is +3.8. The contact line recedes less far than it advanced,
+  a hysteresis of the discrete contact line that the targets do not allow for.
+- **Detached particles.** The fit takes the drop only (the largest body of particles within
+  1.5 dx of each other); the particles thrown off the contact line are counted (`detached`).
 """
 
 
@@ -99,6 +118,7 @@ def row_of(work, spec):
             "contact_angle_error": m.get("contact_angle_error", float("nan")),
             "cap_height_error": m.get("cap_height_error", float("nan")),
             "base_radius_error": m.get("base_radius_error", float("nan")),
+            "detached": m.get("detached_particles_end", float("nan")),
             "speed_end": m.get("speed_end", float("nan"))}
 
 
@@ -165,7 +185,7 @@ def plot(rows, work, out):
     ax_shape.set_aspect("equal")
     ax_shape.set_xlabel("x (mm)")
     ax_shape.set_ylabel("y (mm)")
-    ax_shape.legend(fontsize=8, title="cap of the area (lines),\nparticles at 50 ms")
+    ax_shape.legend(fontsize=8, title="cap of the area (lines),\nparticles at the last snapshot")
     ax_shape.set_title("2D shapes at the end over the analytic caps")
     fig.tight_layout()
     path = os.path.join(out, "wetting.png")
@@ -181,8 +201,8 @@ def fmt(v, digits=2):
 def table(rows, title):
     lines = [f"### {title}", "",
              "| angle (deg) | R0/dx | mu (Pa s) | status | measured (deg) | error (deg) | height | "
-             "base | steps | wall (s) |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "base | detached | steps | wall (s) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         status = r["status"] + (f" ({r['stop']})" if r["stop"] else "")
         # a run that stopped: its means up to the stop, in parentheses (not an equilibrium)
@@ -191,7 +211,7 @@ def table(rows, title):
             f"| {r['angle']:.0f} | {r['R0_over_dx']:.0f} | {r['mu']:g} | {status} | "
             f"{o}{fmt(r['contact_angle'])}{c} | {o}{fmt(r['contact_angle_error'])}{c} | "
             f"{o}{fmt(100 * r['cap_height_error'], 1)} %{c} | "
-            f"{o}{fmt(100 * r['base_radius_error'], 1)} %{c} | "
+            f"{o}{fmt(100 * r['base_radius_error'], 1)} %{c} | {fmt(r['detached'], 0)} | "
             f"{r['steps']:.0f} | {r['wall_seconds']:.0f} |")
     if any(r["status"] != "completed" for r in rows):
         lines += ["", "Values in parentheses: a run that stopped as unstable, its last-quarter "
@@ -207,12 +227,19 @@ def verdict(rows):
     three = [r for r in rows if r["what"] == "angle_3d"]
     inside_3d = [r for r in three if r["status"] == "completed" and
                  abs(r["contact_angle_error"]) <= TARGET_ANGLE_3D]
+    finer_3d = [r for r in rows if r["what"] == "resolution_3d"]
     names = ", ".join("%.0f" % r["angle"] for r in inside)
     names_3d = ", ".join("%.0f" % r["angle"] for r in inside_3d)
+    levels_3d = ", ".join(
+        "%+.2f at R0/dx = %.0f (%s)" % (r["contact_angle_error"], r["R0_over_dx"],
+                                         "within" if r["status"] == "completed" and
+                                         abs(r["contact_angle_error"]) <= TARGET_ANGLE_3D
+                                         else "outside")
+        for r in sorted(finer_3d, key=lambda r: r["R0_over_dx"]))
     return (f"- 2D, R0/dx = 20: {len(inside)} of {len(angle)} angles within 3 degrees with the "
             f"height and base within 3 % ({names}).\n"
             f"- 3D, R0/dx = 10: {len(inside_3d)} of {len(three)} angles within 5 degrees "
-            f"({names_3d}).\n")
+            f"({names_3d}); at 60 degrees, finer: {levels_3d}.\n")
 
 
 def report(rows, figure, out, threads):
@@ -227,10 +254,13 @@ def report(rows, figure, out, threads):
         "n_w cos(theta) + t_w sin(theta) (Brackbill et al. 1992, as Breinlinger et al. 2013 use it "
         "in SPH), blended over the support, and the wall takes the wall-normal part of the surface "
         "force (Young's balance). The reference (`case.reference = \"sessile_drop\"`) fits a "
-        "circle (sphere) to the surface particles more than dx above the floor and compares its "
+        "circle (sphere) to the surface particles of the drop more than dx above the floor (the "
+        "drop: the largest body of particles linked within 1.5 dx; the particles off it are the "
+        "table's `detached`, counted at the end) and compares its "
         "angle, height and base with the cap of the drop's area (volume) at the prescribed angle; "
         "the metrics are means over the last quarter of the 50 ms (13 capillary times) run. "
-        "Method A, spiky3 at r_c = 3 dx, mu = 0.01 Pa s, sigma = 0.072 N/m, c0 = 5 m/s; "
+        "Method A, spiky3 at r_c = 3 dx, Fickian shifting (the wall particles counted in its "
+        "concentration gradient), mu = 0.01 Pa s, sigma = 0.072 N/m, c0 = 5 m/s; "
         "a half disk (hemisphere) of R0 = 1 mm starts on the floor.",
         "",
         "Targets (issue 18): 2D at R0/dx of about 20, 30 to 150 degrees, the angle within 3 "
@@ -249,11 +279,14 @@ def report(rows, figure, out, threads):
                         ("resolution", "2D: the resolution (with the R0/dx = 20 runs above)"),
                         ("viscosity", "2D, 60 degrees: lower viscosities"),
                         ("angle_3d", "3D, R0/dx = 10"),
-                        ("resolution_3d", "3D: a finer resolution")):
+                        ("resolution_3d", "3D, 60 degrees: the resolution (with R0/dx = 10)")):
         sel = [r for r in rows if r["what"] == what]
         if what == "resolution":
             sel = sorted(sel + [r for r in rows if r["what"] == "angle" and r["angle"] in (60, 120)],
                          key=lambda r: (r["angle"], r["R0_over_dx"]))
+        if what == "resolution_3d":
+            sel = sorted(sel + [r for r in rows if r["what"] == "angle_3d" and r["angle"] == 60],
+                         key=lambda r: r["R0_over_dx"])
         lines += table(sel, title)
     lines += ["The puddle under gravity is `cases/PUDDLE.md` (tools/puddle.py). Not done here: "
               "the css force with a contact angle (refused), contact-angle hysteresis and moving "

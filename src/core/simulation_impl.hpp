@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace tensio {
@@ -50,6 +51,10 @@ Simulation<Dim, Shape>::Simulation(const Scene& scene, const Plan& plan, double 
       domain_lo_(detail::to_vec<Dim>(scene.domain_min)),
       domain_hi_(detail::to_vec<Dim>(scene.domain_max)),
       grid_(domain_lo_, domain_hi_, scene.support_radius, scene.skin) {
+  // c0 = 0 would make the walls' inverse Tait law 0 / 0 and every pressure 0: a caller that
+  // skips the rule (initial_state.hpp, sound_speed) is a bug, not a scene error
+  if (scene.integrate && !(c0 > 0.0))
+    throw std::invalid_argument("Simulation: the sound speed c0 must be positive");
   particles_.keeps_binned = scene.skin > 0.0;
   timed_ = scene.stage_timing;
   interface_ = resolve_interface_model(scene);
@@ -333,7 +338,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   case StageId::shifting:
     shifting::shift_particles(grid_.neighbors(), kernel_, p.x, p.v, f.volume, f.surface, f.nhat,
                               f.shift, scene_.shifting_coefficient * scene_.h * dt_, scene_.dx,
-                              scene_.shifting_max_over_dx * scene_.dx, n);
+                              scene_.shifting_max_over_dx * scene_.dx, walls_, n);
     break;
   case StageId::state_check:
     check_state();

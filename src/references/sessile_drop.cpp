@@ -3,10 +3,13 @@
 // equilibrium for a while, so the metrics are means over the last quarter of the run, like the
 // Laplace pressure's, over the observations whose fit holds (fits_late of them; a fit through
 // fewer than dimension + 2 surface particles is NaN); the *_end values are the last observation's.
+// detached_particles_end counts the particles off the drop at the end (thrown from the contact
+// line, left on a wall): the fit leaves them out, the theory's volume holds them.
 #include "references/sessile_drop.hpp"
 
 #include "fits/fits.hpp"
 #include "kernels/constants.hpp"
+#include "references/connected_body.hpp"
 #include "scene/spherical_cap.hpp"
 
 #include <cmath>
@@ -31,13 +34,17 @@ SessileDrop::Cap SessileDrop::measure(const HostFields& fields) const {
   const HostField* x = find_field(fields, "x");
   const HostField* surface = find_field(fields, "surface");
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  Cap cap{nan, nan, nan, nan};
+  Cap cap{nan, nan, nan, nan, 0};
   if (!x || !surface)
     return cap;
+  const std::vector<char> drop = largest_body(x->real, dim, 1.5 * scene_.dx);
   std::vector<double> points;
   for (int i = 0; i < x->count(); ++i) {
     const std::size_t at = static_cast<std::size_t>(i) * dim;
-    if (surface->integer[static_cast<std::size_t>(i)] && x->real[at + dim - 1] - floor > scene_.dx)
+    if (!drop[static_cast<std::size_t>(i)])
+      ++cap.detached;
+    else if (surface->integer[static_cast<std::size_t>(i)] &&
+             x->real[at + dim - 1] - floor > scene_.dx)
       points.insert(points.end(), x->real.begin() + at, x->real.begin() + at + dim);
   }
   const SphereFit fit = fit_sphere(points, dim);
@@ -54,7 +61,7 @@ SessileDrop::Cap SessileDrop::measure(const HostFields& fields) const {
 std::vector<double> SessileDrop::values(const Observation&, const std::vector<Observation>&,
                                         const HostFields* fields) const {
   const Cap cap = measure(*fields);
-  return {cap.contact_angle, cap.height, cap.base_radius};
+  return {cap.contact_angle, cap.height, cap.base_radius, static_cast<double>(cap.detached)};
 }
 
 nlohmann::json SessileDrop::summary(const std::vector<Observation>& series,
@@ -86,6 +93,7 @@ nlohmann::json SessileDrop::summary(const std::vector<Observation>& series,
           {"base_radius_error", std::fabs(base - expected.base_radius) / expected.base_radius},
           {"cap_radius_theory", expected.radius},
           {"fits_late", late},
+          {"detached_particles_end", last.case_values.at(3)},
           {"speed_end", last.max_speed},
           {"kinetic_energy_end", last.kinetic_energy}};
 }

@@ -6,7 +6,8 @@ namespace tensio {
 // sessile_drop: a drop on the floor of the walls (the lower face along the last axis) relaxing to
 // the circular (spherical) cap of its own area (volume) that meets the floor at
 // walls.contact_angle. The cap is measured by a circle (sphere) fitted to the surface particles
-// more than dx above the floor (fits.hpp), its radius grown by dx / 2: the surface particles sit
+// of the drop (the largest body of particles linked within 1.5 dx, connected_body.hpp) more than
+// dx above the floor (fits.hpp), its radius grown by dx / 2: the surface particles sit
 // half a spacing inside the interface. From its centre's height z_c above the floor and radius R,
 // the height h = z_c + R, the base radius b = sqrt(R^2 - z_c^2) and the angle through the liquid
 // theta = 2 atan(h / b). The theory: 2D, A = R^2 (theta - sin theta cos theta); 3D,
@@ -15,7 +16,7 @@ class SessileDrop : public CaseReference {
 public:
   using CaseReference::CaseReference;
   std::vector<std::string> columns() const override {
-    return {"contact_angle", "cap_height", "base_radius"};
+    return {"contact_angle", "cap_height", "base_radius", "detached_particles"};
   }
   bool needs_fields() const override { return true; }
   std::vector<double> values(const Observation& o, const std::vector<Observation>&,
@@ -27,6 +28,7 @@ public:
     double height = 0.0;
     double base_radius = 0.0;
     double radius = 0.0;
+    int detached = 0; // particles not of the drop (measure only)
   };
   // The cap of a drop of this area (2D) or volume (3D) at the prescribed contact angle.
   Cap theory(double volume) const;

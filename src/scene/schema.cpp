@@ -230,7 +230,8 @@ std::vector<KeySpec> make_keys() {
                   "is rebuilt (with the sort by cell) only once a particle has moved skin / 2 "
                   "since the last build; the loops take the pairs within r_c in the order of "
                   "their ids, so a run is bitwise the run without the skin (0: a list at every "
-                  "step), but with shifting (within 1e-5 dx) and implicit viscosity (1e-9 dx). "
+                  "step), implicit viscosity included; with shifting within 1e-5 dx (without a "
+                  "skin the shift takes the last binning's pairs, with one its own). "
                   "0.15, the default, is within 2 % of the fastest of 0.1 to 0.3 on each case "
                   "(1.15x on the 2D square drop and 1.19x on the 3D cube drop at 1e5 particles, "
                   "1.24x on the oscillating drop, 1.32x on the dam break, against skin 0; "
@@ -397,8 +398,9 @@ std::vector<KeySpec> make_keys() {
       with_choices(key("shifting.method", T::string, "", "\"none\"",
                        "Particle shifting after each drift: `fickian` (Lind et al. 2012 "
                        "diffusion, Sun et al. 2017 surface treatment: full in the bulk, "
-                       "tangential on and near the detected surface; needs a surface-tension "
-                       "method for the surface flags and normals)."),
+                       "tangential on and near the detected surface, the wall particles "
+                       "counted with the liquid; needs a surface-tension method for the "
+                       "surface flags and normals)."),
                    {"none", "fickian"}),
       bounded(key("shifting.coefficient", T::number, "", "0.5",
                   "A of the shifting diffusion D = A h |v_i| dt (Lind et al. 2012 use 1 to 6; 2 "

@@ -14,7 +14,7 @@ template <int Dim>
 HostFields after_setup(const Scene& scene, const InitialState& initial,
                        SetupFields which = SetupFields::state) {
   const Plan plan = make_plan(scene); // the simulation keeps a reference
-  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, scene.c0);
+  Simulation<Dim, smoothing::Spiky3> sim(scene, plan, sound_speed(scene, initial.max_speed));
   sim.load(initial);
   sim.run_setup();
   return which == SetupFields::state ? sim.state_fields() : sim.output_fields();

@@ -555,7 +555,7 @@ TEST(Shifting, MovesNoParticleAcrossTheSurfaceAndEvensOutTheBulk) {
   for (int iteration = 0; iteration < 40; ++iteration) {
     shifting::shift_particles(body.grid.neighbors(), body.kernel, p.x, p.v, p.scalar("volume"),
                               p.index("surface"), p.vector("nhat"), shift, scale, dx, 0.1 * dx,
-                              p.n);
+                              walls::WallSet<2>(), p.n);
     const auto dr = to_host("shift", shift).real, n = to_host("nhat", p.vector("nhat")).real;
     const auto surface = to_host("surface", p.index("surface")).integer;
     double largest = 0.0;

@@ -1,10 +1,12 @@
 // Wetting (walls.contact_angle, kernels/wetting.hpp): near the floor the band's normals turn to
 // the prescribed angle, away from it they are those of a neutral wall bit for bit, the first
 // layer's surface force has no wall-normal part, the floor under a drop is not surface, and a
-// restart's setup keeps the checkpoint's acceleration. The sessile-drop reference recovers an
-// exact cap, and its theory is the cap of the drop's area.
+// restart's setup keeps the checkpoint's acceleration. The shifting keeps the first layer off the
+// floor. The sessile-drop reference recovers an exact cap without the particles thrown off the
+// drop, and its theory is the cap of the drop's area.
 #include "core/host_fields.hpp"
 #include "core/simulation.hpp"
+#include "references/connected_body.hpp"
 #include "references/sessile_drop.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
@@ -12,8 +14,10 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 namespace {
 
@@ -158,13 +162,13 @@ TEST(WallAdhesion, ARestartsSetupKeepsTheCheckpointsAcceleration) {
   const Scene scene = test::scene_from_text("restart_setup", sessile_scene(2, 60.0));
   const Plan plan = make_plan(scene);
   const InitialState initial = make_initial_state(scene);
-  Simulation<2, smoothing::Spiky3> first(scene, plan, scene.c0);
+  Simulation<2, smoothing::Spiky3> first(scene, plan, sound_speed(scene, initial.max_speed));
   first.load(initial);
   first.run_setup();
   for (int k = 0; k < 3; ++k)
     first.run_step();
   const HostFields saved = first.state_fields();
-  Simulation<2, smoothing::Spiky3> second(scene, plan, scene.c0);
+  Simulation<2, smoothing::Spiky3> second(scene, plan, sound_speed(scene, initial.max_speed));
   second.load(saved, initial, first.time(), first.steps());
   second.run_setup(true);
   const HostFields restored = second.state_fields();
@@ -173,6 +177,48 @@ TEST(WallAdhesion, ARestartsSetupKeepsTheCheckpointsAcceleration) {
   ASSERT_EQ(a_saved.real.size(), a_restored.real.size());
   for (std::size_t k = 0; k < a_saved.real.size(); ++k)
     ASSERT_EQ(a_saved.real[k], a_restored.real[k]) << "component " << k;
+}
+
+// The shifting counts the wall particles with the liquid: on the floor, where the wall completes
+// the support, the first layer is not shifted towards the wall (without them its one-sided sum
+// drives it through the floor), while the surface is shifted along itself. The drop moves at
+// 0.1 m/s along the floor, so every particle has its diffusion coefficient.
+TEST(WallShifting, TheFirstLayerOnTheFloorIsNotShiftedIntoIt) {
+  const Scene scene = test::scene_from_text(
+      "shift_floor", sessile_scene(2, 90.0) + "[shifting]\nmethod = \"fickian\"\n"
+                                              "[initial_velocity]\ntype = \"uniform\"\n"
+                                              "value = [0.1, 0.0]\n");
+  const Plan plan = make_plan(scene);
+  const InitialState initial = make_initial_state(scene);
+  Simulation<2, smoothing::Spiky3> sim(scene, plan, sound_speed(scene, initial.max_speed));
+  sim.load(initial);
+  sim.run_setup();
+  sim.run_step();
+  const HostField shift = to_host("shift", sim.fields().shift);
+  const HostFields state = sim.state_fields();
+  const HostField& x = *find_field(state, "x");
+  double floor = 0.0, largest = 0.0;
+  int first_layer = 0;
+  for (int i = 0; i < x.count(); ++i) {
+    const Vec<2> dr = vector_at<2>(shift, i), p = vector_at<2>(x, i);
+    largest = std::max(largest, norm(dr));
+    if (p[1] < dx && std::fabs(p[0]) < 0.3 * R0) {
+      floor = std::max(floor, std::fabs(dr[1]));
+      ++first_layer;
+    }
+  }
+  EXPECT_GE(first_layer, 5);
+  EXPECT_GT(largest, 1e-5 * dx);
+  // measured: 4e-8 dx (the density's first variations); without the walls' term 2e-3 dx
+  EXPECT_LT(floor, 1e-6 * dx);
+}
+
+// A caller that passes c0 = 0 (a scene's c0 before its rule, initial_state.hpp) is refused: it
+// would make the walls' inverse Tait law 0 / 0.
+TEST(WallBoundary, ASimulationNeedsASoundSpeed) {
+  const Scene scene = test::scene_from_text("no_c0", sessile_scene(2, 60.0));
+  const Plan plan = make_plan(scene);
+  EXPECT_THROW((Simulation<2, smoothing::Spiky3>(scene, plan, 0.0)), std::invalid_argument);
 }
 
 TEST(WallAdhesion, ThePlanHasItsStagesOnlyWithWallsAndSurfaceTension) {
@@ -253,7 +299,8 @@ TEST(SessileDrop, TheTheoryIsTheCapOfTheDropsArea) {
   EXPECT_NEAR(hemisphere.radius, R0, 1e-15);
 }
 
-// Surface particles half a spacing inside an exact cap of 120 degrees: the fit recovers it.
+// Surface particles half a spacing inside an exact cap of 120 degrees: the fit recovers it, and
+// leaves out three particles thrown off the drop (two on the side wall, one in the air).
 TEST(SessileDrop, TheFitRecoversAnExactCap) {
   const Scene scene = test::scene_from_text("fit_cap", sessile_scene(2, 120.0));
   const double R = 0.8e-3, z = R * std::cos(pi / 3.0); // centre above the floor: theta = 120
@@ -269,12 +316,31 @@ TEST(SessileDrop, TheFitRecoversAnExactCap) {
     x.real.push_back(py);
     surface.integer.push_back(1);
   }
+  for (const auto& thrown :
+       {std::array<double, 2>{1.95e-3, 0.5e-3}, std::array<double, 2>{1.95e-3, 0.6e-3},
+        std::array<double, 2>{-1.2e-3, 1.5e-3}}) {
+    x.real.insert(x.real.end(), thrown.begin(), thrown.end());
+    surface.integer.push_back(1);
+  }
   fields.push_back(x);
   fields.push_back(surface);
   const auto cap = SessileDrop(scene).measure(fields);
+  EXPECT_EQ(cap.detached, 3);
   EXPECT_NEAR(cap.contact_angle, 120.0, 1e-9);
   EXPECT_NEAR(cap.height, z + R, 1e-15);
   EXPECT_NEAR(cap.base_radius, R * std::sin(pi / 3.0), 1e-15);
+}
+
+// Bodies are linked by distances below the link only; the largest wins, the first of equal ones.
+TEST(ConnectedBody, TheLargestBodyOfShortLinks) {
+  // along x in 3D: 0, 1, 2 (a body of 3), then 3.6, 4.6, 5.6, 6.6 (of 4), then 8.2 (alone)
+  std::vector<double> x;
+  for (const double p : {0.0, 1.0, 2.0, 3.6, 4.6, 5.6, 6.6, 8.2})
+    x.insert(x.end(), {p, 0.3, -0.2});
+  EXPECT_EQ(largest_body(x, 3, 1.5), (std::vector<char>{0, 0, 0, 1, 1, 1, 1, 0}));
+  EXPECT_EQ(largest_body(x, 3, 1.7), (std::vector<char>{1, 1, 1, 1, 1, 1, 1, 1}));
+  const std::vector<double> pairs{0.0, 0.0, 0.0, 1.0, 5.0, 5.0, 5.0, 6.0}; // 2D: two of two
+  EXPECT_EQ(largest_body(pairs, 2, 1.5), (std::vector<char>{1, 1, 0, 0}));
 }
 
 } // namespace
