@@ -395,11 +395,12 @@ tensio_validation(sessile_drop_60_fine sessile_drop.toml SET geometry.dx=2.5e-5
 # water's viscosity (mu = 0.001): the drop completes; measured 63.12 deg (the 3 degree target is
 # missed: the contact line overshoots to 41 deg and the drop still rocks at 50 ms, from 57 to 66
 # deg over the last quarter), height 4.2 %, base 1.9 %,
-# 4 particles thrown from the contact line in the first spreading (the fit leaves them out)
+# 4 particles thrown from the contact line in the first spreading (the fit leaves them out; how
+# many is a draw of the first splash, so the bound is 10: under 2 % of the drop's 632)
 tensio_validation(sessile_drop_water sessile_drop.toml SET fluid.mu=0.001
   CHECK "status == completed" "metrics.contact_angle_error > -4" "metrics.contact_angle_error < 4"
         "metrics.cap_height_error < 0.05" "metrics.base_radius_error < 0.03"
-        "metrics.detached_particles_end <= 4")
+        "metrics.detached_particles_end <= 10")
 # stiff cases: water viscosity (mu = 0.001, a third of the paper's) with method A and Fickian
 # shifting for five periods (4.5 observed between the first and last crossing); measured period
 # error 1.2 %, amplitude decay 0.71

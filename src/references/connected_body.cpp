@@ -1,7 +1,9 @@
 // largest_body (connected_body.hpp).
 #include "references/connected_body.hpp"
 
+#include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <numeric>
@@ -27,7 +29,8 @@ void join(std::vector<int>& parent, int a, int b) {
 
 } // namespace
 
-std::vector<char> largest_body(const std::vector<double>& x, int dimension, double link) {
+std::vector<char> largest_body(const std::vector<double>& x, int dimension, double link,
+                               const std::vector<int>& id) {
   const int count = static_cast<int>(x.size()) / dimension;
   using Cell = std::array<long, 3>;
   const auto cell_of = [&](int i) {
@@ -65,12 +68,18 @@ std::vector<char> largest_body(const std::vector<double>& x, int dimension, doub
         }
   }
   std::vector<int> size(static_cast<std::size_t>(count), 0);
-  for (int i = 0; i < count; ++i)
-    ++size[static_cast<std::size_t>(root(parent, i))];
-  int largest = 0; // a body's root is its lowest index: the first of the largest wins the ties
-  for (int i = 1; i < count; ++i)
-    if (size[static_cast<std::size_t>(i)] > size[static_cast<std::size_t>(largest)])
+  std::vector<int> lowest(static_cast<std::size_t>(count), INT_MAX); // a body's lowest id
+  for (int i = 0; i < count; ++i) {
+    const auto r = static_cast<std::size_t>(root(parent, i));
+    ++size[r];
+    lowest[r] = std::min(lowest[r], id.empty() ? i : id[static_cast<std::size_t>(i)]);
+  }
+  int largest = 0;
+  for (int i = 1; i < count; ++i) {
+    const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(largest);
+    if (size[a] > size[b] || (size[a] == size[b] && size[a] > 0 && lowest[a] < lowest[b]))
       largest = i;
+  }
   std::vector<char> member(static_cast<std::size_t>(count), 0);
   for (int i = 0; i < count; ++i)
     member[static_cast<std::size_t>(i)] = root(parent, i) == largest ? 1 : 0;

@@ -37,7 +37,9 @@ SessileDrop::Cap SessileDrop::measure(const HostFields& fields) const {
   Cap cap{nan, nan, nan, nan, 0};
   if (!x || !surface)
     return cap;
-  const std::vector<char> drop = largest_body(x->real, dim, 1.5 * scene_.dx);
+  const HostField* id = find_field(fields, "id");
+  const std::vector<char> drop =
+      largest_body(x->real, dim, 1.5 * scene_.dx, id ? id->integer : std::vector<int>{});
   std::vector<double> points;
   for (int i = 0; i < x->count(); ++i) {
     const std::size_t at = static_cast<std::size_t>(i) * dim;

@@ -331,7 +331,8 @@ TEST(SessileDrop, TheFitRecoversAnExactCap) {
   EXPECT_NEAR(cap.base_radius, R * std::sin(pi / 3.0), 1e-15);
 }
 
-// Bodies are linked by distances below the link only; the largest wins, the first of equal ones.
+// Bodies are linked by distances below the link only; the largest wins, of equal ones the one
+// holding the lowest id (the lowest index without ids).
 TEST(ConnectedBody, TheLargestBodyOfShortLinks) {
   // along x in 3D: 0, 1, 2 (a body of 3), then 3.6, 4.6, 5.6, 6.6 (of 4), then 8.2 (alone)
   std::vector<double> x;
@@ -341,6 +342,8 @@ TEST(ConnectedBody, TheLargestBodyOfShortLinks) {
   EXPECT_EQ(largest_body(x, 3, 1.7), (std::vector<char>{1, 1, 1, 1, 1, 1, 1, 1}));
   const std::vector<double> pairs{0.0, 0.0, 0.0, 1.0, 5.0, 5.0, 5.0, 6.0}; // 2D: two of two
   EXPECT_EQ(largest_body(pairs, 2, 1.5), (std::vector<char>{1, 1, 0, 0}));
+  // by id, not by place in memory: the pair holding id 3 wins over the pair of ids 7 and 9
+  EXPECT_EQ(largest_body(pairs, 2, 1.5, {7, 9, 5, 3}), (std::vector<char>{0, 0, 1, 1}));
 }
 
 } // namespace
