@@ -40,15 +40,16 @@ std::vector<char> largest_body(const std::vector<double>& x, int dimension, doub
           static_cast<long>(std::floor(x[static_cast<std::size_t>(i * dimension + d)] / link));
     return c;
   };
+  std::vector<Cell> cell(static_cast<std::size_t>(count));
   std::map<Cell, std::vector<int>> cells;
   for (int i = 0; i < count; ++i)
-    cells[cell_of(i)].push_back(i);
+    cells[cell[static_cast<std::size_t>(i)] = cell_of(i)].push_back(i);
   std::vector<int> parent(static_cast<std::size_t>(count));
   std::iota(parent.begin(), parent.end(), 0);
   const double link2 = link * link;
   const int reach_z = dimension == 3 ? 1 : 0;
   for (int i = 0; i < count; ++i) {
-    const Cell c = cell_of(i);
+    const Cell& c = cell[static_cast<std::size_t>(i)];
     for (long dx = -1; dx <= 1; ++dx)
       for (long dy = -1; dy <= 1; ++dy)
         for (long dz = -reach_z; dz <= reach_z; ++dz) {
@@ -56,13 +57,15 @@ std::vector<char> largest_body(const std::vector<double>& x, int dimension, doub
           if (found == cells.end())
             continue;
           for (const int j : found->second) {
+            if (j <= i) // each pair once
+              continue;
             double r2 = 0.0;
             for (int d = 0; d < dimension; ++d) {
               const double e = x[static_cast<std::size_t>(i * dimension + d)] -
                                x[static_cast<std::size_t>(j * dimension + d)];
               r2 += e * e;
             }
-            if (j > i && r2 < link2)
+            if (r2 < link2)
               join(parent, i, j);
           }
         }
@@ -74,10 +77,10 @@ std::vector<char> largest_body(const std::vector<double>& x, int dimension, doub
     ++size[r];
     lowest[r] = std::min(lowest[r], id.empty() ? i : id[static_cast<std::size_t>(i)]);
   }
-  int largest = 0;
+  int largest = 0; // a root (index 0 is one), so a body of one particle at least
   for (int i = 1; i < count; ++i) {
     const auto a = static_cast<std::size_t>(i), b = static_cast<std::size_t>(largest);
-    if (size[a] > size[b] || (size[a] == size[b] && size[a] > 0 && lowest[a] < lowest[b]))
+    if (size[a] > size[b] || (size[a] == size[b] && lowest[a] < lowest[b]))
       largest = i;
   }
   std::vector<char> member(static_cast<std::size_t>(count), 0);
