@@ -29,6 +29,7 @@ find_package(MPI REQUIRED COMPONENTS C)
 add_library(tensio_kernels INTERFACE)
 target_include_directories(tensio_kernels INTERFACE ${PROJECT_SOURCE_DIR})
 target_link_libraries(tensio_kernels INTERFACE Kokkos::kokkos Kokkos::kokkoskernels)
+include(TensioHostVector)
 
 add_subdirectory(src)
 if(TENSIO_BUILD_TESTS)

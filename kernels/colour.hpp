@@ -12,12 +12,14 @@ void smoothed_colour(const NeighborList& neighbors, const smoothing::Kernel<Shap
                      int n) {
   Kokkos::parallel_for(
       "tensio::colour::smoothed_colour", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        double sum = volume(i) * kernel.value(0.0);
-        for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
-                          [&](const int j, const Vec<Dim>&, const double r) {
-                            sum += volume(j) * kernel.value(r);
-                          });
-        c(i) = sum;
+        const auto volume_j = gather(volume);
+        const Vec<1> sum = sum_over_row<1>(
+            neighbors, gather(x), i, load<Dim>(x, i),
+            [&](const int j, const Vec<Dim>&, const double r, const bool inside, Vec<1>& t) {
+              const double term = volume_j(j) * kernel.value(r);
+              t[0] = inside ? term : 0.0;
+            });
+        c(i) = volume(i) * kernel.value(0.0) + sum[0];
       });
 }
 

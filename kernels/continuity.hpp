@@ -19,23 +19,37 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
                        int n) {
   const char* label =
       Diffusion ? "tensio::continuity::density_rate_diffusive" : "tensio::continuity::density_rate";
+  constexpr int terms = Diffusion ? 2 : 1;
   Kokkos::parallel_for(
       label, each_particle(n), KOKKOS_LAMBDA(const int i) {
-        const Vec<Dim> xi = load<Dim>(x, i);
+        const auto v_j = gather(v);
+        const auto volume_j = gather(volume);
+        [[maybe_unused]] const auto rho_j = gather(rho);
         const Vec<Dim> vi = load<Dim>(v, i);
         const double rho_i = rho(i);
         [[maybe_unused]] const double coefficient = diffusion; // captured outside if constexpr
-        double divergence = 0.0, laplacian = 0.0;
-        for_each_neighbor(
-            neighbors, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
-              const double volume_j = volume(j);
-              const Vec<Dim> grad = kernel.gradient(rij, r);
-              divergence += pair_terms::divergence(volume_j, vi - load<Dim>(v, j), grad);
-              if constexpr (Diffusion) {
-                // psi_ij . grad W_ij with r_j - r_i = -r_ij
-                laplacian -= volume_j * 2.0 * (rho(j) - rho_i) * dot(rij, grad) / (r * r);
-              }
-            });
+        // the divergence's sum, then (with diffusion) the density's Laplacian
+        const Vec<terms> sums =
+            sum_over_row<terms>(neighbors, gather(x), i, load<Dim>(x, i),
+                                [&](const int j, const Vec<Dim>& rij, const double r,
+                                    const bool inside, Vec<terms>& t) {
+                                  const double f_r = kernel.derivative(r) / r;
+                                  const double f_ij =
+                                      inside ? f_r : 0.0; // grad W_ij = F_ij r_ij, zero beyond r_c
+                                  Vec<Dim> vij;
+                                  for (int d = 0; d < Dim; ++d)
+                                    vij[d] = vi[d] - v_j(j, d);
+                                  t[0] = pair_terms::divergence(volume_j(j), vij, f_ij * rij);
+                                  if constexpr (Diffusion) {
+                                    // psi_ij . grad W_ij with r_j - r_i = -r_ij: -2 (rho_j - rho_i)
+                                    // F_ij
+                                    t[terms - 1] = -volume_j(j) * 2.0 * (rho_j(j) - rho_i) * f_ij;
+                                  }
+                                });
+        const double divergence = sums[0];
+        double laplacian = 0.0;
+        if constexpr (Diffusion)
+          laplacian = sums[terms - 1];
         drho(i) = rho_i * divergence + coefficient * laplacian;
       });
 }

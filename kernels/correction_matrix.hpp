@@ -19,11 +19,25 @@ int inverse_correction_matrix(const NeighborList& neighbors,
   Kokkos::parallel_reduce(
       "tensio::correction::inverse_correction_matrix", each_particle(n),
       KOKKOS_LAMBDA(const int i, int& count) {
-        Mat<Dim> L = Mat<Dim>::zero();
-        for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
-                          [&](const int j, const Vec<Dim>& rij, const double r) {
-                            L.add_outer(volume(j) * kernel.gradient(rij, r), -1.0 * rij);
-                          });
+        // L is symmetric: -V_j F_ij r_ij (x) r_ij with grad W_ij = F_ij r_ij, so a pair adds
+        // its Dim (Dim + 1) / 2 distinct entries, row by row (one loop: GCC does not vectorise the
+        // row over a triangular loop nest)
+        constexpr int entries = Dim * (Dim + 1) / 2;
+        const auto volume_j = gather(volume);
+        const Vec<entries> upper =
+            sum_over_row<entries>(neighbors, gather(x), i, load<Dim>(x, i),
+                                  [&](const int j, const Vec<Dim>& rij, const double r,
+                                      const bool inside, Vec<entries>& t) {
+                                    const double term = -volume_j(j) * (kernel.derivative(r) / r);
+                                    const double c = inside ? term : 0.0;
+                                    for (int e = 0; e < entries; ++e)
+                                      t[e] = c * rij[upper_row<Dim>(e)] * rij[upper_column<Dim>(e)];
+                                  });
+        Mat<Dim> L;
+        for (int e = 0; e < entries; ++e) {
+          L.a[upper_row<Dim>(e)][upper_column<Dim>(e)] = upper[e];
+          L.a[upper_column<Dim>(e)][upper_row<Dim>(e)] = upper[e];
+        }
         const double det = L.determinant();
         if (compat::fabs(det) < min_det) {
           store_matrix<Dim>(inverse, i, Mat<Dim>::identity());

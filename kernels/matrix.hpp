@@ -63,6 +63,17 @@ struct Mat {
   }
 };
 
+// The entries (a, b) with a <= b of a symmetric Dim x Dim matrix, row by row: entry e of the
+// Dim (Dim + 1) / 2 is (upper_row(e), upper_column(e)).
+template <int Dim>
+KOKKOS_INLINE_FUNCTION constexpr int upper_row(int e) {
+  return e < Dim ? 0 : (e < 2 * Dim - 1 ? 1 : 2);
+}
+template <int Dim>
+KOKKOS_INLINE_FUNCTION constexpr int upper_column(int e) {
+  return e < Dim ? e : (e < 2 * Dim - 1 ? e - Dim + 1 : 2);
+}
+
 template <int Dim, class View>
 KOKKOS_INLINE_FUNCTION Mat<Dim> load_matrix(const View& v, int i) {
   Mat<Dim> m;

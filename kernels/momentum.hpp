@@ -52,28 +52,37 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
         // captured here, not inside if constexpr
         [[maybe_unused]] const double eta_ij = eta;
         [[maybe_unused]] const double artificial = alpha_c0_h, h_squared = h2;
+        const auto x_j = gather(x);
+        const auto v_j = gather(v);
+        [[maybe_unused]] const auto m_j = gather(m);
+        const auto rho_j = gather(rho);
+        const auto volume_j = gather(volume);
+        const auto p_j = gather(p);
         const Vec<Dim> xi = load<Dim>(x, i);
         const Vec<Dim> vi = load<Dim>(v, i);
-        const double m_i = m(i); // read here, not first inside if constexpr
+        const double m_i = m(i);
         const double rho_i = rho(i);
         const double p_i = p(i) - p_ref;
         const double volume_i = volume(i);
-        Vec<Dim> force = Vec<Dim>::zero();
-        for_each_neighbor(
-            neighbors, x, i, xi, [&](const int j, const Vec<Dim>& rij, const double r) {
-              const double rho_j = rho(j);
-              const double volume_j = volume(j);
-              const double volumes = volume_i * volume_i + volume_j * volume_j;
-              const double dwdr = kernel.derivative(r);
-              force +=
-                  pair_terms::pressure(volumes, rho_i, rho_j, p_i, p(j) - p_ref, dwdr, r) * rij;
+        const Vec<Dim> force = sum_over_row<Dim>(
+            neighbors, x_j, i, xi,
+            [&](const int j, const Vec<Dim>& rij, const double r, const bool inside,
+                Vec<Dim>& sums) {
+              const double volumes = volume_i * volume_i + volume_j(j) * volume_j(j);
+              const double f_r = kernel.derivative(r) / r;
+              const double f_ij = inside ? f_r : 0.0; // F_ij = dW/dr / r, zero beyond r_c
+              Vec<Dim> vij;
+              for (int d = 0; d < Dim; ++d)
+                vij[d] = vi[d] - v_j(j, d);
+              Vec<Dim> f =
+                  pair_terms::pressure(volumes, rho_i, rho_j(j), p_i, p_j(j) - p_ref, f_ij) * rij;
               if constexpr (Form != ViscousForm::none)
-                force += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, dwdr, r,
-                                                              vi - load<Dim>(v, j), rij);
+                f += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, f_ij, r, vij, rij);
               if constexpr (Artificial)
-                force += pair_terms::artificial<Dim>(artificial, h_squared, m_i, m(j), rho_i, rho_j,
-                                                     dwdr, r, vi - load<Dim>(v, j), rij) *
-                         rij;
+                f += pair_terms::artificial<Dim>(artificial, h_squared, m_i, m_j(j), rho_i,
+                                                 rho_j(j), f_ij, r, vij, rij) *
+                     rij;
+              sums = f;
             });
         store<Dim>(a, i, (1.0 / m_i) * force + gravity);
       });

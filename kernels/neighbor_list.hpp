@@ -13,6 +13,7 @@
 // have come within r_c unlisted); every neighbour loop of a step reads a list, which hands it the
 // pairs within r_c at the current positions, and none searches cells.
 #include "kernels/fields.hpp"
+#include "kernels/gather.hpp"
 #include "kernels/vec.hpp"
 
 namespace tensio {
@@ -57,6 +58,65 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const NeighborList& list, const X&
     if (r2 < cutoff_squared)
       f(j, rij, compat::sqrt(r2));
   });
+}
+
+// Returns the N sums over the neighbours j of particle i within r_c of the terms
+// term(j, r_ij, |r_ij|, inside, t) writes into the Vec<N> t (zero before). Where the build has
+// SIMD loops (TENSIO_SIMD_SUM), the row is summed in lanes and term is called for every entry of
+// the row, inside telling whether j is within r_c, so:
+// - term leaves the entries beyond r_c at zero by a select, not a branch, and reads what it reads
+//   unconditionally (their r is finite and positive, so the pair's values are too);
+// - term reads fields through gathers (kernels/gather.hpp), as x is read.
+// A plain loop (GPUs, the default host build) calls term for the entries within r_c only, in the
+// row's order. Either way each particle's sums have one order, whatever the thread count.
+template <int N, int Dim, class X, class F>
+KOKKOS_INLINE_FUNCTION Vec<N> sum_over_row(const NeighborList& list, const X& x, int i,
+                                           const Vec<Dim>& xi, F&& term) {
+  static_assert(N >= 1 && N <= 9, "a row sums one to nine terms");
+  const auto row = gather_row(list.index, i);
+  const double cutoff_squared = list.cutoff_squared;
+  const int end = list.count(i);
+  // scalars, not an array: GCC 12 does not vectorise a reduction of an array section
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0, s8 = 0.0;
+  TENSIO_SIMD_SUM(s0, s1, s2, s3, s4, s5, s6, s7, s8)
+  for (int k = 0; k < end; ++k) {
+    const int j = row(k);
+    Vec<Dim> rij;
+    double r2 = 0.0;
+    for (int d = 0; d < Dim; ++d) {
+      rij[d] = xi[d] - x(j, d);
+      r2 += rij[d] * rij[d];
+    }
+    const bool inside = r2 < cutoff_squared;
+#if !defined(TENSIO_SIMD_LOOPS)
+    if (!inside) // a plain loop skips the entries that SIMD lanes sum as zeros
+      continue;
+#endif
+    Vec<N> t = Vec<N>::zero();
+    term(j, rij, compat::sqrt(r2), inside, t);
+    s0 += t[0];
+    if constexpr (N > 1)
+      s1 += t[1 % N];
+    if constexpr (N > 2)
+      s2 += t[2 % N];
+    if constexpr (N > 3)
+      s3 += t[3 % N];
+    if constexpr (N > 4)
+      s4 += t[4 % N];
+    if constexpr (N > 5)
+      s5 += t[5 % N];
+    if constexpr (N > 6)
+      s6 += t[6 % N];
+    if constexpr (N > 7)
+      s7 += t[7 % N];
+    if constexpr (N > 8)
+      s8 += t[8 % N];
+  }
+  const double all[9] = {s0, s1, s2, s3, s4, s5, s6, s7, s8};
+  Vec<N> result;
+  for (int s = 0; s < N; ++s)
+    result[s] = all[s];
+  return result;
 }
 
 } // namespace tensio

@@ -64,40 +64,54 @@ struct NormalsFunctor {
   }
 
   KOKKOS_INLINE_FUNCTION Vec<Dim> colour_gradient(const int i) const {
+    if constexpr (S == Scheme::ordoubadi)
+      return colour_gradient_with_images(i);
+    else {
+      const auto volume_j = gather(in.volume);
+      const auto c_j = gather(in.colour);
+      const double c_i = in.colour(i);
+      // V_j (c_j - c_i) F_ij r_ij, or Russell's V_j (1/c_i + 1/c_j) F_ij r_ij, with
+      // grad W_ij = F_ij r_ij; the corrected scheme applies L_i^-1 to the sum
+      const Vec<Dim> sum = sum_over_row<Dim>(
+          neighbors, gather(in.x), i, load<Dim>(in.x, i),
+          [&](const int j, const Vec<Dim>& rij, const double r, const bool inside, Vec<Dim>& t) {
+            double weight;
+            if constexpr (S == Scheme::russell)
+              weight = volume_j(j) * (1.0 / c_i + 1.0 / c_j(j));
+            else
+              weight = volume_j(j) * (c_j(j) - c_i);
+            const double term = weight * (kernel.derivative(r) / r);
+            t = (inside ? term : 0.0) * rij;
+          });
+      if constexpr (S == Scheme::color_gradient_corrected)
+        return load_matrix<Dim>(in.inverse, i) * sum;
+      else
+        return sum;
+    }
+  }
+
+  // Ordoubadi's images, which a pair makes or not by its particles' surface flags: a branch per
+  // pair, so a plain loop.
+  KOKKOS_INLINE_FUNCTION Vec<Dim> colour_gradient_with_images(const int i) const {
     const auto& x = in.x;
     const auto& volume = in.volume;
     const auto& c = in.colour;
     const double c_i = c(i);
-    Mat<Dim> L_inv = Mat<Dim>::identity();
-    if constexpr (S == Scheme::color_gradient_corrected)
-      L_inv = load_matrix<Dim>(in.inverse, i);
     const double image_volume = volume(i);
-    bool surface_i = false;
-    if constexpr (S == Scheme::ordoubadi)
-      surface_i = in.surface(i) != 0;
+    const bool surface_i = in.surface(i) != 0;
     Vec<Dim> sum = Vec<Dim>::zero();
-    for_each_neighbor(
-        neighbors, x, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
-          const double volume_j = volume(j);
-          const Vec<Dim> grad = kernel.gradient(rij, r);
-          if constexpr (S == Scheme::russell) {
-            sum += (volume_j * (1.0 / c_i + 1.0 / c(j))) * grad;
-          } else if constexpr (S == Scheme::color_gradient_corrected) {
-            sum += (volume_j * (c(j) - c_i)) * (L_inv * grad);
-          } else {
-            sum += (volume_j * (c(j) - c_i)) * grad;
-          }
-          if constexpr (S == Scheme::ordoubadi) {
-            const bool surface_j = in.surface(j) != 0;
-            if (surface_i && !surface_j) {
-              // image of j through i: r_i - r_j' = -r_ij, at the same distance
-              sum += (image_volume * (0.0 - c_i)) * kernel.gradient(-1.0 * rij, r);
-            } else if (!surface_i && surface_j && 2.0 * r < kernel.support_radius) {
-              // image of i through j: r_i - r_j' = 2 r_ij
-              sum += (image_volume * (0.0 - c_i)) * kernel.gradient(2.0 * rij, 2.0 * r);
-            }
-          }
-        });
+    for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
+                      [&](const int j, const Vec<Dim>& rij, double r) {
+                        sum += (volume(j) * (c(j) - c_i)) * kernel.gradient(rij, r);
+                        const bool surface_j = in.surface(j) != 0;
+                        if (surface_i && !surface_j) {
+                          // image of j through i: r_i - r_j' = -r_ij, at the same distance
+                          sum += (image_volume * (0.0 - c_i)) * kernel.gradient(-1.0 * rij, r);
+                        } else if (!surface_i && surface_j && 2.0 * r < kernel.support_radius) {
+                          // image of i through j: r_i - r_j' = 2 r_ij
+                          sum += (image_volume * (0.0 - c_i)) * kernel.gradient(2.0 * rij, 2.0 * r);
+                        }
+                      });
     return sum;
   }
 };

@@ -149,9 +149,9 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
               const double rho_k = wrho(k);
               const double volume_k = mass / rho_k;
               const double volumes = volume_i * volume_i + volume_k * volume_k;
-              const double dwdr = kernel.derivative(r);
-              force += pair_terms::pressure(volumes, rho_i, rho_k, p_i, wp(k), dwdr, r) * rij;
-              force += pair_terms::viscous(volumes, eta, dwdr, r) * (vi - load<Dim>(wv, k));
+              const double f_ij = kernel.derivative(r) / r;
+              force += pair_terms::pressure(volumes, rho_i, rho_k, p_i, wp(k), f_ij) * rij;
+              force += pair_terms::viscous(volumes, eta, f_ij) * (vi - load<Dim>(wv, k));
             });
         for (int d = 0; d < Dim; ++d)
           a(i, d) += force[d] / m(i);

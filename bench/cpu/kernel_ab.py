@@ -18,6 +18,8 @@ CASES = [
     ("dam_break to 0.1 s (run)", ["run", "cases/dam_break.toml", "--set", "run.t_end=0.1"]),
     ("square_droplet 1e5 (bench, 20 steps)",
      ["bench", "cases/square_droplet.toml", "--particles", "1e5", "--steps", "20"]),
+    ("cube_droplet 1e5 (bench, 5 steps)",
+     ["bench", "cases/cube_droplet.toml", "--particles", "1e5", "--steps", "5"]),
 ]
 LIST_KERNELS = ("tensio::binning::neighbour_list,tensio::binning::count_neighbours,"
                 "tensio::binning::list_offsets,tensio::binning::fill_list")

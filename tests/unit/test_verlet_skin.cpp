@@ -5,7 +5,10 @@
 // skin re-sorts the particles only when it rebuilds. On an oscillating drop with method A and on
 // a tank of moving water (the lists between the liquid and the walls); with shifting, between
 // skins. With implicit viscosity too: the solver's dot products do not depend on the order of
-// their terms (kernels/reproducible_dot.hpp).
+// their terms (kernels/reproducible_dot.hpp). A build with SIMD neighbour loops
+// (TENSIO_NATIVE, cmake/TensioHostVector.cmake) sums a row in lanes, and the skin's extra entries
+// (beyond r_c, summed as zeros) move the pairs between lanes: there the positions agree to
+// 1e-9 dx, the bound the performance issue set (measured: 8e-15 dx).
 #include "core/host_fields.hpp"
 #include "core/simulation_impl.hpp"
 #include "scene/initial_state.hpp"
@@ -23,6 +26,12 @@ namespace {
 using namespace tensio;
 
 constexpr int steps = 100;
+
+#if defined(TENSIO_SIMD_LOOPS)
+constexpr double lane_tolerance = 1e-9;
+#else
+constexpr double lane_tolerance = 0.0;
+#endif
 
 struct Outcome {
   std::vector<double> x; // by particle id
@@ -66,9 +75,10 @@ Outcome run_with_skin(const std::string& name, const std::string& text, const st
 }
 
 // The runs with skins 0.15 and 0.5 against the run with reference_skin, every position within
-// tolerance dx of it (0: bitwise).
+// lane_tolerance dx of it (0: bitwise).
 void expect_skin_changes_nothing(const std::string& name, const std::string& text,
-                                 const std::string& reference_skin = "0", double tolerance = 0.0) {
+                                 const std::string& reference_skin = "0") {
+  const double tolerance = lane_tolerance;
   const Outcome reference = run_with_skin(name, text, reference_skin);
   if (reference_skin == "0") {
     EXPECT_EQ(reference.list_builds, steps + 1);
@@ -95,15 +105,15 @@ TEST(VerletSkin, OscillatingDropMovesAsWithAListEveryStep) {
 }
 
 TEST(VerletSkin, ImplicitViscosityMovesAsWithAListEveryStep) {
-  expect_skin_changes_nothing(
-      "skin_implicit", oscillating_drop + "[viscosity]\nintegration = \"implicit\"\n");
+  expect_skin_changes_nothing("skin_implicit",
+                              oscillating_drop + "[viscosity]\nintegration = \"implicit\"\n");
 }
 
 // Shifting runs after the drift, on the list of the last binning: without a skin it takes the
 // listed pairs, some of which the drift moved beyond r_c, and misses those it moved within (at
 // the edge of the support, where the kernel is small); with a skin it takes the pairs within r_c
-// at its own positions. So the skins agree with each other bitwise, and a list at every step
-// stays within 1e-5 dx of them.
+// at its own positions. So the skins agree with each other (bitwise, or to lane_tolerance), and
+// a list at every step stays within 1e-5 dx of them.
 TEST(VerletSkin, ShiftingMovesAsWithAnySkin) {
   const std::string text = oscillating_drop + "[shifting]\nmethod = \"fickian\"\n";
   expect_skin_changes_nothing("skin_shifting", text, "0.15");

@@ -1,0 +1,28 @@
+# TENSIO_NATIVE=ON makes the host backends' neighbour loops SIMD loops (TENSIO_SIMD_SUM,
+# kernels/compat.hpp; sum_over_row, kernels/neighbor_list.hpp): each particle's row is summed in
+# vector lanes. They pay only with this processor's own vectors and gathers (on the AMD EPYC of
+# bench/results/cpu/simd.md, 1.4 times the step with AVX-512 gathers in 256-bit vectors; with
+# SSE2's two lanes and emulated gathers they are slower than scalar code), so the build targets
+# the building machine's processor. The flags keep every other result that of a generic x86-64
+# build: no contraction into fused multiply-adds (-ffp-contract=off); -fno-math-errno only lets
+# sqrt vectorise (nothing reads errno); -fopenmp-simd honours the loops' pragmas on the Serial
+# backend too; 256-bit vectors measured faster than 512-bit ones (a shorter scalar remainder of
+# a row). Off by default: the lanes sum a row in another order than the row's, and the entries
+# of a Verlet skin's list beyond r_c (summed as zeros) shift the pairs between lanes, so results
+# change in their last bits with the skin, and marginal runs can end otherwise (README.md,
+# "Building by hand").
+option(TENSIO_NATIVE "Vectorise the host backends' neighbour loops for this machine's processor" OFF)
+if(TENSIO_NATIVE AND _tensio_backend MATCHES "^(SERIAL|OPENMP)$" AND
+   CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native TENSIO_HAS_MARCH_NATIVE)
+  if(NOT TENSIO_HAS_MARCH_NATIVE)
+    message(FATAL_ERROR "TENSIO_NATIVE=ON: ${CMAKE_CXX_COMPILER} does not take -march=native")
+  endif()
+  target_compile_options(tensio_kernels INTERFACE -march=native -mprefer-vector-width=256
+                         -ffp-contract=off -fno-math-errno -fopenmp-simd)
+  target_compile_definitions(tensio_kernels INTERFACE TENSIO_SIMD_LOOPS=1)
+  message(STATUS "Tensio: neighbour loops vectorised for this processor (TENSIO_NATIVE)")
+elseif(TENSIO_NATIVE)
+  message(STATUS "Tensio: TENSIO_NATIVE applies to the Serial and OpenMP backends only")
+endif()

@@ -1,0 +1,59 @@
+#pragma once
+// Reads of particle fields at the neighbours' indices inside a SIMD loop over a neighbour row
+// (sum_over_row, kernels/neighbor_list.hpp). A View read through the kernel's closure keeps GCC
+// from vectorising the loop: it reloads the View's pointer from the closure at every pair, and
+// such loads cannot be gathered. A gather holds the pointer in a local, with the strides of the
+// field's layout: compile-time where they are (a CPU's rows), so that the indices of the vector
+// gathers stay 32-bit; the neighbour list's indices are ints.
+#include "kernels/fields.hpp"
+
+#include <type_traits>
+
+namespace tensio {
+
+// A field of one value per particle (contiguous, as every rank-1 View of the layouts here is).
+template <class T>
+struct ScalarGather {
+  const T* data;
+  KOKKOS_INLINE_FUNCTION T operator()(int j) const { return data[j]; }
+};
+
+// A field of Dim values per particle, or the rows of a neighbour list: entry (j, d).
+template <class T, int Dim, bool RowMajor>
+struct RowGather {
+  const T* data;
+  int stride; // of the major index: used only for the column-major layout
+  KOKKOS_INLINE_FUNCTION T operator()(int j, int d) const {
+    if constexpr (RowMajor)
+      return data[j * Dim + d];
+    else
+      return data[j + d * stride];
+  }
+};
+
+template <class T, class... P>
+KOKKOS_INLINE_FUNCTION ScalarGather<T> gather(const Kokkos::View<T*, P...>& view) {
+  return {view.data()};
+}
+template <class T, int Dim, class... P>
+KOKKOS_INLINE_FUNCTION auto gather(const Kokkos::View<T* [Dim], P...>& view) {
+  constexpr bool row_major =
+      std::is_same_v<typename Kokkos::View<T* [Dim], P...>::array_layout, Kokkos::LayoutRight>;
+  return RowGather<T, Dim, row_major>{view.data(), static_cast<int>(view.stride_1())};
+}
+
+// The row of particle i of a neighbour list's index: its entry k is index(i, k).
+template <class T, bool Contiguous>
+struct ListRow {
+  const T* data;
+  int stride;
+  KOKKOS_INLINE_FUNCTION T operator()(int k) const { return data[Contiguous ? k : k * stride]; }
+};
+template <class T, class... P>
+KOKKOS_INLINE_FUNCTION auto gather_row(const Kokkos::View<T**, P...>& view, int i) {
+  constexpr bool contiguous =
+      std::is_same_v<typename Kokkos::View<T**, P...>::array_layout, Kokkos::LayoutRight>;
+  return ListRow<T, contiguous>{&view(i, 0), static_cast<int>(view.stride_1())};
+}
+
+} // namespace tensio
