@@ -19,9 +19,10 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
                        int n) {
   const char* label =
       Diffusion ? "tensio::continuity::density_rate_diffusive" : "tensio::continuity::density_rate";
-  constexpr int terms = Diffusion ? 2 : 1;
   Kokkos::parallel_for(
       label, each_particle(n), KOKKOS_LAMBDA(const int i) {
+        constexpr int terms =
+            Diffusion ? 2 : 1; // here: CUDA's lambdas capture none in if constexpr
         const auto v_j = gather(v);
         const auto volume_j = gather(volume);
         [[maybe_unused]] const auto rho_j = gather(rho);
@@ -41,8 +42,7 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
                                     vij[d] = vi[d] - v_j(j, d);
                                   t[0] = pair_terms::divergence(volume_j(j), vij, f_ij * rij);
                                   if constexpr (Diffusion) {
-                                    // psi_ij . grad W_ij with r_j - r_i = -r_ij: -2 (rho_j - rho_i)
-                                    // F_ij
+                                    // psi_ij . grad W_ij = -2 (rho_j - rho_i) F_ij
                                     t[terms - 1] = -volume_j(j) * 2.0 * (rho_j(j) - rho_i) * f_ij;
                                   }
                                 });

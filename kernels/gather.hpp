@@ -7,6 +7,7 @@
 // gathers stay 32-bit; the neighbour list's indices are ints.
 #include "kernels/fields.hpp"
 
+#include <cstddef>
 #include <type_traits>
 
 namespace tensio {
@@ -53,7 +54,9 @@ template <class T, class... P>
 KOKKOS_INLINE_FUNCTION auto gather_row(const Kokkos::View<T**, P...>& view, int i) {
   constexpr bool contiguous =
       std::is_same_v<typename Kokkos::View<T**, P...>::array_layout, Kokkos::LayoutRight>;
-  return ListRow<T, contiguous>{&view(i, 0), static_cast<int>(view.stride_1())};
+  // (the row's start by its stride, not &view(i, 0), which a list of capacity 0 does not have)
+  return ListRow<T, contiguous>{view.data() + static_cast<std::size_t>(i) * view.stride_0(),
+                                static_cast<int>(view.stride_1())};
 }
 
 } // namespace tensio
