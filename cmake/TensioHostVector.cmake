@@ -21,8 +21,15 @@ if(TENSIO_NATIVE AND _tensio_backend MATCHES "^(SERIAL|OPENMP)$" AND
   endif()
   target_compile_options(tensio_kernels INTERFACE -march=native -mprefer-vector-width=256
                          -ffp-contract=off -fno-math-errno -fopenmp-simd)
+  # No peeling of a row's first pairs to align its loads: the peel would depend on where the
+  # row starts in memory, so on the particle's index, and a sum would differ between ranks.
+  check_cxx_compiler_flag(--param=vect-max-peeling-for-alignment=0 TENSIO_HAS_NO_PEELING)
+  if(TENSIO_HAS_NO_PEELING)
+    target_compile_options(tensio_kernels INTERFACE --param=vect-max-peeling-for-alignment=0)
+  endif()
   target_compile_definitions(tensio_kernels INTERFACE TENSIO_SIMD_LOOPS=1)
   message(STATUS "Tensio: neighbour loops vectorised for this processor (TENSIO_NATIVE)")
 elseif(TENSIO_NATIVE)
-  message(STATUS "Tensio: TENSIO_NATIVE applies to the Serial and OpenMP backends only")
+  message(STATUS "Tensio: TENSIO_NATIVE applies to the Serial and OpenMP backends, built by GCC "
+                 "or Clang, only")
 endif()

@@ -110,9 +110,10 @@ inline int concurrency() {
 #endif
 
 // Before a loop over a neighbour row: its pairs are summed in SIMD lanes into the variables
-// listed (array sections allowed), where the build vectorises the host's neighbour loops
-// (TENSIO_NATIVE, cmake/TensioHostVector.cmake). Elsewhere, GPUs included, the loop sums in row
-// order. Either way each particle's sum has one order, whatever the thread count.
+// listed (scalars: GCC 12 does not vectorise an array section's reduction), where the build
+// vectorises the host's neighbour loops (TENSIO_NATIVE, cmake/TensioHostVector.cmake). Elsewhere,
+// GPUs included, the loop sums in row order. Either way each particle's sum has one order, whatever
+// the thread count.
 #define TENSIO_PRAGMA(text) _Pragma(#text)
 #if defined(TENSIO_SIMD_LOOPS)
 #define TENSIO_SIMD_SUM(...) TENSIO_PRAGMA(omp simd reduction(+ : __VA_ARGS__))

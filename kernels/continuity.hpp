@@ -30,22 +30,23 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
         const double rho_i = rho(i);
         [[maybe_unused]] const double coefficient = diffusion; // captured outside if constexpr
         // the divergence's sum, then (with diffusion) the density's Laplacian
-        const Vec<terms> sums =
-            sum_over_row<terms>(neighbors, gather(x), i, load<Dim>(x, i),
-                                [&](const int j, const Vec<Dim>& rij, const double r,
-                                    const bool inside, Vec<terms>& t) {
-                                  const double f_r = kernel.derivative(r) / r;
-                                  const double f_ij =
-                                      inside ? f_r : 0.0; // grad W_ij = F_ij r_ij, zero beyond r_c
-                                  Vec<Dim> vij;
-                                  for (int d = 0; d < Dim; ++d)
-                                    vij[d] = vi[d] - v_j(j, d);
-                                  t[0] = pair_terms::divergence(volume_j(j), vij, f_ij * rij);
-                                  if constexpr (Diffusion) {
-                                    // psi_ij . grad W_ij = -2 (rho_j - rho_i) F_ij
-                                    t[terms - 1] = -volume_j(j) * 2.0 * (rho_j(j) - rho_i) * f_ij;
-                                  }
-                                });
+        const Vec<terms> sums = sum_over_row<terms>(
+            neighbors, gather(x), i, load<Dim>(x, i),
+            [&](const int j, const Vec<Dim>& rij, const double r, const bool inside,
+                Vec<terms>& t) {
+              // grad W_ij = F_ij r_ij
+              const double f_ij = kernel.derivative(r) / r;
+              Vec<Dim> vij;
+              for (int d = 0; d < Dim; ++d)
+                vij[d] = vi[d] - v_j(j, d);
+              const double divergence = pair_terms::divergence(volume_j(j), vij, f_ij * rij);
+              t[0] = inside ? divergence : 0.0; // zero beyond r_c
+              if constexpr (Diffusion) {
+                // psi_ij . grad W_ij = -2 (rho_j - rho_i) F_ij
+                const double laplacian = -volume_j(j) * 2.0 * (rho_j(j) - rho_i) * f_ij;
+                t[terms - 1] = inside ? laplacian : 0.0;
+              }
+            });
         const double divergence = sums[0];
         double laplacian = 0.0;
         if constexpr (Diffusion)

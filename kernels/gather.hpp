@@ -12,6 +12,11 @@
 
 namespace tensio {
 
+// The layouts whose strides the gathers know: a strided View is not one of the fields here.
+template <class View>
+constexpr bool known_layout = std::is_same_v<typename View::array_layout, Kokkos::LayoutRight> ||
+                              std::is_same_v<typename View::array_layout, Kokkos::LayoutLeft>;
+
 // A field of one value per particle (contiguous, as every rank-1 View of the layouts here is).
 template <class T>
 struct ScalarGather {
@@ -19,7 +24,7 @@ struct ScalarGather {
   KOKKOS_INLINE_FUNCTION T operator()(int j) const { return data[j]; }
 };
 
-// A field of Dim values per particle, or the rows of a neighbour list: entry (j, d).
+// A field of Dim values per particle: entry (j, d).
 template <class T, int Dim, bool RowMajor>
 struct RowGather {
   const T* data;
@@ -34,10 +39,12 @@ struct RowGather {
 
 template <class T, class... P>
 KOKKOS_INLINE_FUNCTION ScalarGather<T> gather(const Kokkos::View<T*, P...>& view) {
+  static_assert(known_layout<Kokkos::View<T*, P...>>, "a contiguous field");
   return {view.data()};
 }
 template <class T, int Dim, class... P>
 KOKKOS_INLINE_FUNCTION auto gather(const Kokkos::View<T* [Dim], P...>& view) {
+  static_assert(known_layout<Kokkos::View<T* [Dim], P...>>, "a field of rows or columns");
   constexpr bool row_major =
       std::is_same_v<typename Kokkos::View<T* [Dim], P...>::array_layout, Kokkos::LayoutRight>;
   return RowGather<T, Dim, row_major>{view.data(), static_cast<int>(view.stride_1())};
@@ -48,13 +55,19 @@ template <class T, bool Contiguous>
 struct ListRow {
   const T* data;
   int stride;
-  KOKKOS_INLINE_FUNCTION T operator()(int k) const { return data[Contiguous ? k : k * stride]; }
+  KOKKOS_INLINE_FUNCTION T operator()(int k) const {
+    // (a GPU's column-major rows: k n can pass 2^31 for large n)
+    return data[Contiguous ? static_cast<std::ptrdiff_t>(k)
+                           : static_cast<std::ptrdiff_t>(k) * stride];
+  }
 };
 template <class T, class... P>
 KOKKOS_INLINE_FUNCTION auto gather_row(const Kokkos::View<T**, P...>& view, int i) {
+  static_assert(known_layout<Kokkos::View<T**, P...>>, "a list of rows or columns");
   constexpr bool contiguous =
       std::is_same_v<typename Kokkos::View<T**, P...>::array_layout, Kokkos::LayoutRight>;
-  // (the row's start by its stride, not &view(i, 0), which a list of capacity 0 does not have)
+  // (the row's start by its stride, not &view(i, 0), which a list of capacity 0 does not have;
+  // on a GPU's layout the start is i itself)
   return ListRow<T, contiguous>{view.data() + static_cast<std::size_t>(i) * view.stride_0(),
                                 static_cast<int>(view.stride_1())};
 }

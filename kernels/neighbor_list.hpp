@@ -10,8 +10,10 @@
 // and fills in a second. The binning stage builds the lists: the liquid's own and, with walls,
 // one from the liquid to the wall particles and one from the wall particles to the liquid. With a
 // Verlet skin the list is rebuilt only once a particle has moved skin / 2 since (no pair can then
-// have come within r_c unlisted); every neighbour loop of a step reads a list, which hands it the
-// pairs within r_c at the current positions, and none searches cells.
+// have come within r_c unlisted); every neighbour loop of a step reads a list, and none searches
+// cells: for_each_neighbor hands a loop the pairs within r_c at the current positions, and
+// sum_over_row, the heaviest loops' sum, every entry with whether it is within r_c (so that a
+// SIMD loop can select the others to zero).
 #include "kernels/fields.hpp"
 #include "kernels/gather.hpp"
 #include "kernels/vec.hpp"

@@ -13,7 +13,7 @@
 // "central" uses instead of the viscous factor of v_ij;
 //   divergence  V_j (v_i - v_j) . grad W_ij
 // is the pair's share of d rho_i / dt / rho_i;
-//   artificial  -m_i m_j Pi_ij F_ij,  Pi_ij = -alpha c0 h mu_ij / rho_ij,
+//   artificial  -m_i m_j Pi_ij F_ij,  Pi_ij = -alpha c0 mu_ij / rho_ij,
 //               mu_ij = h (v_ij . r_ij) / (r^2 + 0.01 h^2) where v_ij . r_ij < 0, else 0,
 // with rho_ij = (rho_i + rho_j) / 2, is the factor of r_ij of Monaghan's artificial viscosity
 // (Monaghan 1992, Annu. Rev. Astron. Astrophys. 30, 543, eq. 4.1), which viscosity.artificial

@@ -15,6 +15,7 @@ add_executable(tensio_unit_tests
   unit/test_plan.cpp
   unit/test_puddle.cpp
   unit/test_reliability.cpp
+  unit/test_row_sum.cpp
   unit/test_scene.cpp
   unit/test_slabs.cpp
   unit/test_smoothing_kernels.cpp
