@@ -35,7 +35,7 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
             [&](const int j, const Vec<Dim>& rij, const double r, const bool inside,
                 Vec<terms>& t) {
               // grad W_ij = F_ij r_ij
-              const double f_ij = kernel.derivative(r) / r;
+              const double f_ij = kernel.derivative_over_r(r);
               Vec<Dim> vij;
               for (int d = 0; d < Dim; ++d)
                 vij[d] = vi[d] - v_j(j, d);

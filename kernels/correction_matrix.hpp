@@ -28,7 +28,7 @@ int inverse_correction_matrix(const NeighborList& neighbors,
             sum_over_row<entries>(neighbors, gather(x), i, load<Dim>(x, i),
                                   [&](const int j, const Vec<Dim>& rij, const double r,
                                       const bool inside, Vec<entries>& t) {
-                                    const double term = -volume_j(j) * (kernel.derivative(r) / r);
+                                    const double term = -volume_j(j) * kernel.derivative_over_r(r);
                                     const double c = inside ? term : 0.0;
                                     for (int e = 0; e < entries; ++e)
                                       t[e] = c * rij[upper_row<Dim>(e)] * rij[upper_column<Dim>(e)];

@@ -71,7 +71,7 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
               const double volumes = volume_i * volume_i + volume_j(j) * volume_j(j);
               // F_ij = dW/dr / r, zero beyond r_c (where every term has the factor: a select of
               // the sums instead stops GCC vectorising the loop)
-              const double f_r = kernel.derivative(r) / r;
+              const double f_r = kernel.derivative_over_r(r);
               const double f_ij = inside ? f_r : 0.0;
               Vec<Dim> vij;
               for (int d = 0; d < Dim; ++d)

@@ -80,7 +80,7 @@ struct NormalsFunctor {
               weight = volume_j(j) * (1.0 / c_i + 1.0 / c_j(j));
             else
               weight = volume_j(j) * (c_j(j) - c_i);
-            const double term = weight * (kernel.derivative(r) / r);
+            const double term = weight * kernel.derivative_over_r(r);
             t = (inside ? term : 0.0) * rij;
           });
       if constexpr (S == Scheme::color_gradient_corrected)

@@ -129,9 +129,11 @@ struct Kernel {
   KOKKOS_INLINE_FUNCTION double derivative(double r) const {
     return gradient_norm * inv_h * Shape::dw(r * inv_h);
   }
+  // F_ij = dW/dr / r (r > 0): grad_i W_ij = F_ij r_ij, the factor of r_ij in the pair terms
+  KOKKOS_INLINE_FUNCTION double derivative_over_r(double r) const { return derivative(r) / r; }
   // grad_i W_ij = dW/dr * r_ij / r, with r_ij = r_i - r_j and r > 0.
   KOKKOS_INLINE_FUNCTION Vec<Dim> gradient(const Vec<Dim>& rij, double r) const {
-    return (derivative(r) / r) * rij;
+    return derivative_over_r(r) * rij;
   }
 };
 

@@ -149,7 +149,7 @@ void momentum(const WallSet<Dim>& w, const smoothing::Kernel<Shape, Dim>& kernel
               const double rho_k = wrho(k);
               const double volume_k = mass / rho_k;
               const double volumes = volume_i * volume_i + volume_k * volume_k;
-              const double f_ij = kernel.derivative(r) / r;
+              const double f_ij = kernel.derivative_over_r(r);
               force += pair_terms::pressure(volumes, rho_i, rho_k, p_i, wp(k), f_ij) * rij;
               force += pair_terms::viscous(volumes, eta, f_ij) * (vi - load<Dim>(wv, k));
             });
