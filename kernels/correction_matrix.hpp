@@ -3,7 +3,9 @@
 //   L_i = sum_j V_j grad W_ij (x) (r_j - r_i),   grad~W_ij = L_i^-1 grad W_ij,
 // so that sum_j V_j (f_j - f_i) grad~W_ij is exact for a linear f at any particle. The inverse
 // is stored; where |det L_i| < min_det (an isolated particle) it falls back to the identity and
-// the particle is counted.
+// the particle is counted. It is computed where a particle may join the band (where: the
+// transition band's near_surface, or the surface particles; every particle where empty), the
+// particles whose normal and curvature read it, and is the identity elsewhere.
 #include "kernels/matrix.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
@@ -14,11 +16,16 @@ template <int Dim, class Shape>
 int inverse_correction_matrix(const NeighborList& neighbors,
                               const smoothing::Kernel<Shape, Dim>& kernel,
                               const VectorField<Dim>& x, const ScalarField& volume,
-                              const MatrixField<Dim>& inverse, double min_det, int n) {
+                              const MatrixField<Dim>& inverse, double min_det,
+                              const IndexField& where, int n) {
   int fallbacks = 0;
   Kokkos::parallel_reduce(
       "tensio::correction::inverse_correction_matrix", each_particle(n),
       KOKKOS_LAMBDA(const int i, int& count) {
+        if (where.extent(0) > 0 && where(i) == 0) {
+          store_matrix<Dim>(inverse, i, Mat<Dim>::identity());
+          return;
+        }
         // L is symmetric: -V_j F_ij r_ij (x) r_ij with grad W_ij = F_ij r_ij, so a pair adds
         // its Dim (Dim + 1) / 2 distinct entries, row by row (one loop: GCC does not vectorise the
         // row over a triangular loop nest)

@@ -19,6 +19,7 @@ struct Inputs {
   MatrixField<Dim> inverse; // color_gradient_corrected
   IndexField surface;       // ordoubadi, cover_vector
   VectorField<Dim> cover;   // cover_vector
+  IndexField where;         // the particles that may join the band (below); every one where empty
 };
 
 template <int Dim>
@@ -38,7 +39,10 @@ struct Outputs {
 //                            used where it lies within r_c of i
 //   cover_vector             n_i = -b_i on surface particles, zero elsewhere (no filter)
 // With grad W_ij pointing from i towards j, each sum points into the liquid, like the colour
-// gradient; the disk test checks this for every scheme.
+// gradient; the disk test checks this for every scheme. The normals are computed where a
+// particle may join the band (Inputs::where: the transition band's near_surface, or the surface
+// particles) and are zero elsewhere, since no stage reads a normal off the band: the work of a
+// large drop then grows with its surface, not its volume.
 template <Scheme S, int Dim, class Shape>
 struct NormalsFunctor {
   NeighborList neighbors;
@@ -48,7 +52,10 @@ struct NormalsFunctor {
   double epsilon;
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
-    if constexpr (S == Scheme::cover_vector) {
+    if (in.where.extent(0) > 0 && in.where(i) == 0) {
+      store<Dim>(out.normal, i, Vec<Dim>::zero());
+      store<Dim>(out.nhat, i, Vec<Dim>::zero());
+    } else if constexpr (S == Scheme::cover_vector) {
       const Vec<Dim> b = load<Dim>(in.cover, i);
       const double length = norm(b);
       const bool kept = in.surface(i) != 0 && length > 0.0;
@@ -123,30 +130,45 @@ void interface_normals(const NeighborList& neighbors, const smoothing::Kernel<Sh
                        NormalsFunctor<S, Dim, Shape>{neighbors, kernel, in, out, epsilon});
 }
 
-// The particles that carry curvature and force (the paper's transition band):
-//   transition: a kept normal, and a surface particle within r_c (itself included), so that
-//               interior voids without detected surface particles carry no force;
-//   surface:    the detected surface particles with a kept normal ("no smoothing");
-//   filter:     every particle with a kept normal (eq. 13 alone).
+// near(i) = 1 where a surface particle lies within r_c of i, i itself included: the particles
+// that may join the transition band, on which the correction matrix and the normals are computed.
+// A row's flags are read first, and the distance only of a surface particle's entry: most
+// particles of a large drop have none.
 template <int Dim>
-void band(const NeighborList& neighbors, const VectorField<Dim>& x, const VectorField<Dim>& nhat,
-          const IndexField& surface, Band rule, const IndexField& in_band, int n) {
+void near_surface(const NeighborList& neighbors, const VectorField<Dim>& x,
+                  const IndexField& surface, const IndexField& near, int n) {
+  Kokkos::parallel_for(
+      "tensio::normals::near_surface", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        const Vec<Dim> xi = load<Dim>(x, i);
+        const int end = neighbors.count(i);
+        bool found = surface(i) != 0;
+        for (int k = 0; k < end && !found; ++k) {
+          const int j = neighbors.index(i, k);
+          if (surface(j) != 0) {
+            const Vec<Dim> rij = xi - load<Dim>(x, j);
+            found = dot(rij, rij) < neighbors.cutoff_squared;
+          }
+        }
+        near(i) = found ? 1 : 0;
+      });
+}
+
+// The particles that carry curvature and force (the paper's transition band): those with a kept
+// normal in the rule's set,
+//   transition: near_surface (a surface particle within r_c), so that interior voids without
+//               detected surface particles carry no force;
+//   surface:    the detected surface particles ("no smoothing");
+//   filter:     every particle (eq. 13 alone): rule_set is empty.
+template <int Dim>
+void band(const VectorField<Dim>& nhat, const IndexField& rule_set, const IndexField& in_band,
+          int n) {
   Kokkos::parallel_for(
       "tensio::normals::band", each_particle(n), KOKKOS_LAMBDA(const int i) {
         bool kept = false;
         for (int d = 0; d < Dim; ++d)
           kept = kept || nhat(i, d) != 0.0;
-        bool member = kept;
-        if (rule == Band::surface) {
-          member = kept && surface(i) != 0;
-        } else if (rule == Band::transition && kept && surface(i) == 0) {
-          bool near = false;
-          for_each_neighbor(
-              neighbors, x, i, load<Dim>(x, i),
-              [&](const int j, const Vec<Dim>&, double) { near = near || surface(j) != 0; });
-          member = near;
-        }
-        in_band(i) = member ? 1 : 0;
+        const bool in_set = rule_set.extent(0) == 0 || rule_set(i) != 0;
+        in_band(i) = kept && in_set ? 1 : 0;
       });
 }
 

@@ -78,7 +78,8 @@ def main():
             wall = f"{w:.2f}" if w is not None else "-"
             print(f"| {name} | {build} | {s:.3f} | {e:.3f} | {wall} |")
         (s0, e0, _), (s1, e1, _) = best[(name, a.old)], best[(name, a.new)]
-        print(f"| {name} | ratio old / new | {s0 / s1:.2f} | {e0 / e1:.2f} | |")
+        selected = f"{s0 / s1:.2f}" if s1 > 0.0 else "-"  # none of the case's kernels selected
+        print(f"| {name} | ratio old / new | {selected} | {e0 / e1:.2f} | |")
 
 
 if __name__ == "__main__":

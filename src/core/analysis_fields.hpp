@@ -36,7 +36,7 @@ struct InterfaceAnalysisFields {
   MatrixField<Dim> correction;
   VectorField<Dim> normal[std::size(normals::schemes)], nhat[std::size(normals::schemes)];
   VectorField<Dim> nhat_prescribed;
-  IndexField band_all, band;
+  IndexField near_surface, band_all, band;
   ScalarField curvature_prescribed[std::size(curvature::formulas)];
   ScalarField curvature[std::size(curvature::formulas)];
   ScalarField delta[std::size(surface_force::deltas)];
@@ -64,6 +64,7 @@ InterfaceAnalysisFields<Dim> bind_interface_analysis(const Particles<Dim>& p) {
     f.nhat[k] = p.vector(nhat_field(normals::schemes[k].name));
   }
   f.nhat_prescribed = p.vector(nhat_field("prescribed"));
+  f.near_surface = p.index(step_field_entry(StepField::near_surface).name);
   f.band_all = p.index(band_all_field);
   f.band = p.index(step_field_entry(StepField::band).name);
   for (std::size_t k = 0; k < std::size(curvature::formulas); ++k) {

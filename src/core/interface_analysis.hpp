@@ -31,8 +31,9 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
     detected.push_back(surface_field(method.name));
   refresh(detected);
   const IndexField& summation = d.surface_of(DetectionMethod::kernel_summation);
-  const int fallbacks = correction::inverse_correction_matrix(neighbors, kernel, p.x, d.volume,
-                                                              f.correction, model.min_det, n);
+  // every scheme and formula on every particle: the correction matrix and the normals everywhere
+  const int fallbacks = correction::inverse_correction_matrix(
+      neighbors, kernel, p.x, d.volume, f.correction, model.min_det, IndexField(), n);
   using S = normals::Scheme;
   for (std::size_t k = 0; k < std::size(normals::schemes); ++k) {
     const S scheme = normals::schemes[k].scheme;
@@ -42,7 +43,8 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
         d.colour,
         f.correction,
         scheme == S::cover_vector ? d.surface_of(DetectionMethod::cover_vector) : summation,
-        d.cover};
+        d.cover,
+        IndexField()};
     compute_normals(scheme, neighbors, kernel, in, model.epsilon, {f.normal[k], f.nhat[k]}, n);
   }
   std::vector<std::string> normals = {step_field_entry(StepField::correction).name};
@@ -65,8 +67,8 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
         all(i) = 1;
       });
   const auto corrected = static_cast<std::size_t>(S::color_gradient_corrected);
-  normals::band<Dim>(neighbors, p.x, f.nhat[corrected], summation, normals::Band::transition,
-                     f.band, n);
+  normals::near_surface<Dim>(neighbors, p.x, summation, f.near_surface, n);
+  normals::band<Dim>(f.nhat[corrected], f.near_surface, f.band, n);
   refresh({step_field_entry(StepField::band).name});
   for (std::size_t k = 0; k < std::size(curvature::formulas); ++k) {
     const auto formula = curvature::formulas[k].formula;

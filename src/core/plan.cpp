@@ -15,16 +15,19 @@ namespace {
 
 using F = StepField;
 
-// A stage with the step fields it reads and writes (step_field_table.hpp).
+// A stage with the step fields it reads (of its neighbours too, or of its own particles only)
+// and writes (step_field_table.hpp).
 Stage stage(StageId id, std::string name, std::string detail, const std::vector<F>& reads = {},
-            const std::vector<F>& writes = {}) {
-  Stage s{id, std::move(name), std::move(detail), {}, {}};
+            const std::vector<F>& writes = {}, const std::vector<F>& reads_own = {}) {
+  Stage s{id, std::move(name), std::move(detail)};
   for (const F r : reads)
     s.reads.push_back(step_field_entry(r).name);
   for (const F w : writes) {
     const StepFieldEntry& e = step_field_entry(w);
     s.writes.push_back({e.name, e.kind, e.output});
   }
+  for (const F r : reads_own)
+    s.reads_own.push_back(step_field_entry(r).name);
   return s;
 }
 
@@ -104,6 +107,7 @@ std::vector<FieldSpec> interface_analysis_fields() {
     f.push_back({nhat_field(s.name), K::vector});
   }
   f.push_back({nhat_field("prescribed"), K::vector});
+  f.push_back(spec(F::near_surface));
   f.push_back({band_all_field, K::index, false});
   f.push_back(spec(F::band));
   for (const auto& c : curvature::formulas) {
@@ -140,10 +144,22 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
       writes.push_back(F::cover);
     stages.push_back(stage(StageId::detection, "detection", d.str(), {F::colour}, writes));
   }
+  // the particles that may join the band, on which the correction matrix and the normals are
+  // computed: none but the rule's set reads them
+  std::vector<F> band_set;
+  if (t.band == "transition") {
+    stages.push_back(stage(StageId::near_surface, "near_surface",
+                           "a surface particle within r_c: the transition band's candidates",
+                           {F::surface}, {F::near_surface}));
+    band_set = {F::near_surface};
+  } else if (t.band == "surface") {
+    band_set = {F::surface};
+  }
+  const std::string where = band_set.empty() ? "" : " on the band's candidates";
   if (t.needs_correction_matrix())
     stages.push_back(stage(StageId::correction_matrix, "correction_matrix",
-                           "L_i^-1, identity where |det L_i| is tiny", {F::volume},
-                           {F::correction}));
+                           "L_i^-1, identity where |det L_i| is tiny" + where, {F::volume},
+                           {F::correction}, band_set));
   std::vector<F> normal_inputs = {F::volume, F::colour};
   if (t.normals == "color_gradient_corrected")
     normal_inputs.push_back(F::correction);
@@ -152,13 +168,12 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
   if (t.normals == "cover_vector")
     normal_inputs.push_back(F::cover);
   std::ostringstream eps;
-  eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx";
+  eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx" << where;
   stages.push_back(
-      stage(StageId::normals, "normals", eps.str(), normal_inputs, {F::normal, F::nhat}));
-  std::vector<F> band_inputs = {F::nhat};
-  if (t.band != "filter")
-    band_inputs.push_back(F::surface);
-  stages.push_back(stage(StageId::band, "band", t.band, band_inputs, {F::band}));
+      stage(StageId::normals, "normals", eps.str(), normal_inputs, {F::normal, F::nhat}, band_set));
+  std::vector<F> band_inputs = band_set;
+  band_inputs.push_back(F::nhat);
+  stages.push_back(stage(StageId::band, "band", t.band, {}, {F::band}, band_inputs));
   if (s.has_walls()) {
     std::ostringstream adhesion;
     adhesion << "contact angle " << s.contact_angle
@@ -234,10 +249,11 @@ void derive_fields(Plan& plan) {
     add_writes(*stages, plan.fields);
   for (const auto* stages : {&plan.setup, &plan.step, &plan.output})
     for (const Stage& s : *stages)
-      for (const std::string& r : s.reads)
-        if (!plan.has_field(r))
-          throw std::logic_error("the plan's stage " + s.name + " reads the field '" + r +
-                                 "', which no stage of the plan writes");
+      for (const auto* reads : {&s.reads, &s.reads_own})
+        for (const std::string& r : *reads)
+          if (!plan.has_field(r))
+            throw std::logic_error("the plan's stage " + s.name + " reads the field '" + r +
+                                   "', which no stage of the plan writes");
 }
 
 Plan make_plan(const Scene& s) {

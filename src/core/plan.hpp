@@ -20,6 +20,7 @@ enum class StageId {
   equation_of_state,
   colour,
   detection,
+  near_surface,
   correction_matrix,
   normals,
   band,
@@ -49,10 +50,11 @@ struct FieldSpec {
 // it reads must be written by a stage of the plan, and what it writes is allocated.
 struct Stage {
   StageId id;
-  std::string name;   // as in the stage timers and the summary
-  std::string detail; // the model or the terms it evaluates
-  std::vector<std::string> reads = {};
+  std::string name;                    // as in the stage timers and the summary
+  std::string detail;                  // the model or the terms it evaluates
+  std::vector<std::string> reads = {}; // of the neighbours too: a halo refreshes them first
   std::vector<FieldSpec> writes = {};
+  std::vector<std::string> reads_own = {}; // of the stage's own particles only: no refresh
   // adds to the acceleration a: a restart, whose checkpoint holds a, leaves it out of the setup
   bool accelerates = false;
 };

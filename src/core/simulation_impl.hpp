@@ -423,6 +423,11 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   const int n = p.owned;
   const auto& neighbors = grid_.neighbors();
   const auto& m = interface_;
+  // the particles that may join the band: the rule's set (kernels/normals.hpp), every particle
+  // where empty
+  const IndexField band_set = m.band == normals::Band::transition ? f.near_surface
+                              : m.band == normals::Band::surface  ? f.surface
+                                                                  : IndexField();
   switch (id) {
   case StageId::colour:
     colour::smoothed_colour(neighbors, kernel_, p.x, f.volume, f.colour, n);
@@ -433,19 +438,23 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
     detect_surface<Dim>(m.detection, m, neighbors, p.x, walls_, f.colour, f.candidate, f.surface,
                         f.cover, n);
     break;
+  case StageId::near_surface:
+    normals::near_surface<Dim>(neighbors, p.x, f.surface, f.near_surface, n);
+    break;
   case StageId::correction_matrix:
     fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
-                                                       f.correction, m.min_det, n);
+                                                       f.correction, m.min_det, band_set, n);
     fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
-    const normals::Inputs<Dim> in{p.x, f.volume, f.colour, f.correction, f.surface, f.cover};
+    const normals::Inputs<Dim> in{p.x,       f.volume, f.colour, f.correction,
+                                  f.surface, f.cover,  band_set};
     compute_normals(m.normals, neighbors, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
     break;
   }
   case StageId::band:
-    normals::band<Dim>(neighbors, p.x, f.nhat, f.surface, m.band, f.band, n);
+    normals::band<Dim>(f.nhat, band_set, f.band, n);
     break;
   case StageId::curvature:
     compute_curvature(m.curvature, neighbors, kernel_, p.x, f.volume, f.nhat, f.band, f.correction,

@@ -12,7 +12,7 @@ namespace tensio {
 template <int Dim>
 struct StepFields {
   ScalarField p, volume, drho, colour, curvature, delta;
-  IndexField surface, candidate, band;
+  IndexField surface, candidate, near_surface, band;
   VectorField<Dim> cover, normal, nhat, shift, wall_contact;
   MatrixField<Dim> correction;
 
@@ -27,6 +27,7 @@ struct StepFields {
     f(S::colour, colour);
     f(S::surface, surface);
     f(S::candidate, candidate);
+    f(S::near_surface, near_surface);
     f(S::cover, cover);
     f(S::correction, correction);
     f(S::normal, normal);

@@ -48,6 +48,7 @@ struct Body {
                         {"colour", FieldKind::scalar},
                         {"surface", FieldKind::index},
                         {"candidate", FieldKind::index},
+                        {"near_surface", FieldKind::index},
                         {"cover", FieldKind::vector},
                         {"correction", FieldKind::matrix},
                         {"normal", FieldKind::vector},
@@ -66,17 +67,18 @@ struct Body {
                         p.vector("cover"), p.n);
     return to_host("surface", p.index("surface")).integer;
   }
-  void correct() {
+  // on the particles of where (every particle where it is empty)
+  void correct(const IndexField& where = IndexField()) {
     EXPECT_EQ(correction::inverse_correction_matrix(grid.neighbors(), kernel, p.x,
                                                     p.scalar("volume"), p.matrix("correction"),
-                                                    model.min_det, p.n),
+                                                    model.min_det, where, p.n),
               0);
   }
-  void normals(normals::Scheme scheme, double epsilon) {
+  void normals(normals::Scheme scheme, double epsilon, const IndexField& where = IndexField()) {
     compute_normals(scheme, grid.neighbors(), kernel,
                     normals::Inputs<Dim>{p.x, p.scalar("volume"), p.scalar("colour"),
                                          p.matrix("correction"), p.index("surface"),
-                                         p.vector("cover")},
+                                         p.vector("cover"), where},
                     epsilon, {p.vector("normal"), p.vector("nhat")}, p.n);
   }
 };
@@ -342,6 +344,78 @@ TEST(Curvature, BandCorrectionMatrixIsExactForALinearNormalUpToTheBandsEdge) {
 // kappa_i = 1 / r_i of the circle through each particle, curvature_at_interface gives the
 // surface ring 1 / (r_i + dx / 2) = 1 / R exactly and every band particle 1 / R to the spread of
 // the rings' depths (within 1 %).
+// The correction matrix and the normals computed on the transition band's candidates only (the
+// particles within r_c of a surface particle) are those computed everywhere, bit for bit, on
+// the candidates, and they give the same band; elsewhere the normals are zero and the matrix is
+// the identity. Without the filter (epsilon 0) the deeper particles have normals too, which the
+// band never held: the colour's deficit reaches 2 r_c in. (With the paper's epsilon, on this
+// lattice, they are filtered out.)
+template <int Dim>
+void expect_the_band_from_its_candidates_only(double radius) {
+  Body<Dim> body(test::scene_from_text("candidates", disk_scene(Dim, radius, 1e-4, 3.0),
+                                       {"geometry.lattice=concentric"}));
+  auto& p = body.p;
+  const auto surface = body.detect(DetectionMethod::kernel_summation);
+  const auto near = p.index("near_surface");
+  normals::near_surface<Dim>(body.grid.neighbors(), p.x, p.index("surface"), near, p.n);
+  const auto band_of_normals = [&]() {
+    normals::band<Dim>(p.vector("nhat"), near, p.index("band"), p.n);
+    return to_host("band", p.index("band")).integer;
+  };
+  const auto correction_on_host = [&]() {
+    const auto mirror = Kokkos::create_mirror_view(p.matrix("correction"));
+    Kokkos::deep_copy(mirror, p.matrix("correction"));
+    std::vector<double> flat;
+    for (int i = 0; i < p.n; ++i)
+      for (int a = 0; a < Dim; ++a)
+        for (int b = 0; b < Dim; ++b)
+          flat.push_back(mirror(i, a, b));
+    return flat;
+  };
+  const auto scheme = normals::Scheme::color_gradient_corrected;
+  body.correct();
+  const auto all_correction = correction_on_host();
+  body.normals(scheme, 0.0);
+  const auto all_normal = to_host("normal", p.vector("normal")).real;
+  const auto all_band = band_of_normals();
+  body.correct(near);
+  const auto correction = correction_on_host();
+  body.normals(scheme, 0.0, near);
+  const auto normal = to_host("normal", p.vector("normal")).real;
+  const auto is_near = to_host("near_surface", near).integer;
+  EXPECT_EQ(band_of_normals(), all_band);
+  int candidates = 0, kept_deeper = 0;
+  for (int i = 0; i < p.n; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    if (surface[k] != 0) {
+      ASSERT_EQ(is_near[k], 1) << "surface particle " << i;
+    }
+    candidates += is_near[k];
+    bool kept = false;
+    for (int d = 0; d < Dim; ++d) {
+      const double full = all_normal[k * Dim + d];
+      kept = kept || full != 0.0;
+      ASSERT_EQ(normal[k * Dim + d], is_near[k] != 0 ? full : 0.0) << "particle " << i;
+    }
+    kept_deeper += kept && is_near[k] == 0 ? 1 : 0;
+    for (int e = 0; e < Dim * Dim; ++e) {
+      const double identity = e % (Dim + 1) == 0 ? 1.0 : 0.0;
+      ASSERT_EQ(correction[k * Dim * Dim + e],
+                is_near[k] != 0 ? all_correction[k * Dim * Dim + e] : identity)
+          << "particle " << i;
+    }
+  }
+  EXPECT_LT(candidates, p.n);
+  EXPECT_GT(kept_deeper, 0);
+}
+
+TEST(Band, FromItsCandidatesOnlyAsFromEveryParticle2D) {
+  expect_the_band_from_its_candidates_only<2>(3.0e-3);
+}
+TEST(Band, FromItsCandidatesOnlyAsFromEveryParticle3D) {
+  expect_the_band_from_its_candidates_only<3>(1.2e-3);
+}
+
 TEST(Curvature, AtTheInterfaceTheBandReadsOneOverR) {
   const double R = 2e-3, dx = 1e-4;
   Body<2> body(test::scene_from_text("at_interface", disk_scene(2, R, dx, 3.0),
@@ -349,8 +423,9 @@ TEST(Curvature, AtTheInterfaceTheBandReadsOneOverR) {
   auto& p = body.p;
   const auto surface_flags = body.detect(DetectionMethod::kernel_summation);
   prescribe_radial_normals(p.x, p.vector("nhat"), p.vector("normal"), dx, p.n);
-  normals::band<2>(body.grid.neighbors(), p.x, p.vector("nhat"), p.index("surface"),
-                   normals::Band::transition, p.index("band"), p.n);
+  normals::near_surface<2>(body.grid.neighbors(), p.x, p.index("surface"), p.index("near_surface"),
+                           p.n);
+  normals::band<2>(p.vector("nhat"), p.index("near_surface"), p.index("band"), p.n);
   const auto kappa = p.scalar("curvature");
   circle_curvature(p.x, kappa, p.n);
   curvature::curvature_at_interface<2>(body.grid.neighbors(), p.x, p.vector("nhat"),
@@ -393,8 +468,7 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
     } else {
       body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
     }
-    normals::band<2>(body.grid.neighbors(), p.x, p.vector("nhat"), p.index("surface"),
-                     normals::Band::surface, p.index("band"), p.n);
+    normals::band<2>(p.vector("nhat"), p.index("surface"), p.index("band"), p.n);
     compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.kernel, p.x,
                       p.scalar("volume"), p.vector("nhat"), p.index("band"), p.matrix("correction"),
                       p.scalar("curvature"), body.model.min_det, p.n);

@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -111,6 +112,50 @@ TEST(Plan, CoverVectorNormalsNeedTheCoverVectorDetection) {
   combined.back() = "detection.combined_with=cover_vector";
   const Plan plan = make_plan(tensio::test::scene_from_text("cover_normals_ok", drop, combined));
   EXPECT_TRUE(plan.has_field("cover"));
+}
+
+// The correction matrix and the normals run on the band's candidates, which they read of their own
+// particles only (no halo refresh): for the transition band the near_surface stage finds them
+// before the correction matrix, for the surface band they are the surface particles, and the
+// filter band has none (every particle).
+TEST(Plan, TheNormalsRunOnTheBandsCandidates) {
+  const auto plan_of = [](const std::string& band) {
+    return make_plan(tensio::test::scene_from_text(
+        "band_" + band, drop,
+        {"surface_tension.detection=kernel_summation",
+         "surface_tension.normals=color_gradient_corrected", "surface_tension.curvature=sirotkin",
+         "surface_tension.delta=gradient", "surface_tension.band=" + band}));
+  };
+  // the stages near_surface, correction_matrix, normals and band of a plan (null where absent)
+  const auto stages = [](const Plan& plan) {
+    std::vector<const Stage*> found;
+    for (const char* name : {"near_surface", "correction_matrix", "normals", "band"}) {
+      const auto s = std::find_if(plan.step.begin(), plan.step.end(),
+                                  [&](const Stage& stage) { return stage.name == name; });
+      found.push_back(s == plan.step.end() ? nullptr : &*s);
+    }
+    return found;
+  };
+  using Names = std::vector<std::string>;
+  const Plan transition = plan_of("transition");
+  const auto t = stages(transition);
+  ASSERT_TRUE(t[0] && t[1] && t[2] && t[3]);
+  EXPECT_LT(t[0], t[1]);
+  EXPECT_EQ(t[0]->reads, Names{"surface"});
+  EXPECT_EQ(t[1]->reads_own, Names{"near_surface"});
+  EXPECT_EQ(t[2]->reads_own, Names{"near_surface"});
+  EXPECT_EQ(t[3]->reads_own, (Names{"near_surface", "nhat"}));
+  EXPECT_TRUE(t[3]->reads.empty());
+  const Plan surface = plan_of("surface");
+  const auto s = stages(surface);
+  ASSERT_TRUE(!s[0] && s[1] && s[2] && s[3]);
+  EXPECT_EQ(s[2]->reads_own, Names{"surface"});
+  const Plan filter = plan_of("filter");
+  const auto f = stages(filter);
+  ASSERT_TRUE(!f[0] && f[1] && f[2] && f[3]);
+  EXPECT_TRUE(f[1]->reads_own.empty());
+  EXPECT_TRUE(f[2]->reads_own.empty());
+  EXPECT_FALSE(filter.has_field("near_surface"));
 }
 
 // A stage that reads a derived field no stage writes is an error when the plan is made, naming
