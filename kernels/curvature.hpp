@@ -53,26 +53,24 @@ struct CurvatureFunctor {
     double numerator = 0.0;
     double denominator = F == Formula::morris ? volume(i) * kernel.value(0.0) : 0.0;
     Mat<Dim> L_band = Mat<Dim>::zero(), dn_grad = Mat<Dim>::zero(); // sirotkin_band
-    for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
-                      [&](const int j, const Vec<Dim>& rij, double r) {
-                        if (in_band(j) == 0)
-                          return;
-                        const double volume_j = volume(j);
-                        const Vec<Dim> grad = kernel.gradient(rij, r);
-                        const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
-                        if constexpr (F == Formula::sirotkin) {
-                          numerator += volume_j * dot(dn, L_inv * grad);
-                        } else if constexpr (F == Formula::sirotkin_band) {
-                          L_band.add_outer(volume_j * grad, -1.0 * rij);
-                          dn_grad.add_outer(volume_j * grad, dn);
-                        } else {
-                          numerator += volume_j * dot(dn, grad);
-                          if constexpr (F == Formula::morris)
-                            denominator += volume_j * kernel.value(r);
-                          else
-                            denominator -= volume_j * dot(rij, grad); // (r_j - r_i) . grad W_ij
-                        }
-                      });
+    for_each_flagged_neighbor(
+        neighbors, x, in_band, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
+          const double volume_j = volume(j);
+          const Vec<Dim> grad = kernel.gradient(rij, r);
+          const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
+          if constexpr (F == Formula::sirotkin) {
+            numerator += volume_j * dot(dn, L_inv * grad);
+          } else if constexpr (F == Formula::sirotkin_band) {
+            L_band.add_outer(volume_j * grad, -1.0 * rij);
+            dn_grad.add_outer(volume_j * grad, dn);
+          } else {
+            numerator += volume_j * dot(dn, grad);
+            if constexpr (F == Formula::morris)
+              denominator += volume_j * kernel.value(r);
+            else
+              denominator -= volume_j * dot(rij, grad); // (r_j - r_i) . grad W_ij
+          }
+        });
     if constexpr (F == Formula::sirotkin) {
       kappa(i) = numerator;
     } else if constexpr (F == Formula::sirotkin_band) {

@@ -30,6 +30,17 @@ struct NeighborList {
   double cutoff_squared = 0.0;
 };
 
+// r_ij = xi - x_j, and returns |r_ij|^2.
+template <int Dim, class X>
+KOKKOS_INLINE_FUNCTION double separation(const Vec<Dim>& xi, const X& x, int j, Vec<Dim>& rij) {
+  double r2 = 0.0;
+  for (int d = 0; d < Dim; ++d) {
+    rij[d] = xi[d] - x(j, d);
+    r2 += rij[d] * rij[d];
+  }
+  return r2;
+}
+
 // Calls f(j, r_ij, |r_ij|^2) for every entry j of particle i's row, whether or not within r_c,
 // at the position xi of i and the positions x of the neighbours' set, r_ij = xi - x_j, in the
 // list's order: for storage laid out like the list's rows (the implicit solve's matrix).
@@ -40,11 +51,7 @@ KOKKOS_INLINE_FUNCTION void for_each_listed(const NeighborList& list, const X& x
   for (int k = 0; k < end; ++k) {
     const int j = list.index(i, k);
     Vec<Dim> rij;
-    double r2 = 0.0;
-    for (int d = 0; d < Dim; ++d) {
-      rij[d] = xi[d] - x(j, d);
-      r2 += rij[d] * rij[d];
-    }
+    const double r2 = separation(xi, x, j, rij);
     f(j, rij, r2);
   }
 }
@@ -60,6 +67,25 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const NeighborList& list, const X&
     if (r2 < cutoff_squared)
       f(j, rij, compat::sqrt(r2));
   });
+}
+
+// Calls f(j, r_ij, |r_ij|) for every neighbour j of particle i within r_c that is flagged
+// (flags(j) != 0), in the list's order: the flag is read before the distance is taken, so a loop
+// over a set (the band) pays no distance for the entries off it.
+template <int Dim, class X, class F>
+KOKKOS_INLINE_FUNCTION void for_each_flagged_neighbor(const NeighborList& list, const X& x,
+                                                      const IndexField& flags, int i,
+                                                      const Vec<Dim>& xi, F&& f) {
+  const int end = list.count(i);
+  for (int k = 0; k < end; ++k) {
+    const int j = list.index(i, k);
+    if (flags(j) == 0)
+      continue;
+    Vec<Dim> rij;
+    const double r2 = separation(xi, x, j, rij);
+    if (r2 < list.cutoff_squared)
+      f(j, rij, compat::sqrt(r2));
+  }
 }
 
 // Returns the N sums over the neighbours j of particle i within r_c of the terms

@@ -144,10 +144,9 @@ void near_surface(const NeighborList& neighbors, const VectorField<Dim>& x,
         bool found = surface(i) != 0;
         for (int k = 0; k < end && !found; ++k) {
           const int j = neighbors.index(i, k);
-          if (surface(j) != 0) {
-            const Vec<Dim> rij = xi - load<Dim>(x, j);
-            found = dot(rij, rij) < neighbors.cutoff_squared;
-          }
+          Vec<Dim> rij;
+          if (surface(j) != 0)
+            found = separation(xi, x, j, rij) < neighbors.cutoff_squared;
         }
         near(i) = found ? 1 : 0;
       });
