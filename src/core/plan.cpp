@@ -155,10 +155,10 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
   } else if (t.band == "surface") {
     band_set = {F::surface};
   }
-  const std::string where = band_set.empty() ? "" : " on the band's candidates";
+  const std::string where = band_set.empty() ? "" : ", on the band's candidates";
   if (t.needs_correction_matrix())
     stages.push_back(stage(StageId::correction_matrix, "correction_matrix",
-                           "L_i^-1, identity where |det L_i| is tiny" + where, {F::volume},
+                           "L_i^-1 (identity where |det L_i| is tiny)" + where, {F::volume},
                            {F::correction}, band_set));
   std::vector<F> normal_inputs = {F::volume, F::colour};
   if (t.normals == "color_gradient_corrected")
