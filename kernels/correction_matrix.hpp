@@ -3,9 +3,9 @@
 //   L_i = sum_j V_j grad W_ij (x) (r_j - r_i),   grad~W_ij = L_i^-1 grad W_ij,
 // so that sum_j V_j (f_j - f_i) grad~W_ij is exact for a linear f at any particle. The inverse
 // is stored; where |det L_i| < min_det (an isolated particle) it falls back to the identity and
-// the particle is counted. It is computed where a particle may join the band (where: the
-// transition band's near_surface, or the surface particles; every particle where empty), the
-// particles whose normal and curvature read it, and is the identity elsewhere.
+// the particle is counted. It is computed where the normals are (where: near_surface, or the
+// surface particles, kernels/normals.hpp; every particle where empty), the particles whose normal
+// and curvature read it, and is the identity elsewhere.
 #include "kernels/matrix.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"

@@ -19,7 +19,7 @@ struct Inputs {
   MatrixField<Dim> inverse; // color_gradient_corrected
   IndexField surface;       // ordoubadi, cover_vector
   VectorField<Dim> cover;   // cover_vector
-  IndexField where;         // the particles that may join the band (below); every one where empty
+  IndexField where;         // the particles to compute on (above); every one where empty
 };
 
 template <int Dim>
@@ -39,9 +39,10 @@ struct Outputs {
 //                            used where it lies within r_c of i
 //   cover_vector             n_i = -b_i on surface particles, zero elsewhere (no filter)
 // With grad W_ij pointing from i towards j, each sum points into the liquid, like the colour
-// gradient; the disk test checks this for every scheme. The normals are computed where a
-// particle may join the band (Inputs::where: the transition band's near_surface, or the surface
-// particles) and are zero elsewhere, since no stage reads a normal off the band: the work of a
+// gradient; the disk test checks this for every scheme. The normals are computed where a stage
+// reads them (Inputs::where): the particles that may join the band (the transition band's
+// near_surface, or the surface particles) and, with shifting, near_surface, whose particles the
+// shifting moves along their normal (src/core/plan.cpp). They are zero elsewhere: the work of a
 // large drop then grows with its surface, not its volume.
 template <Scheme S, int Dim, class Shape>
 struct NormalsFunctor {
@@ -131,7 +132,7 @@ void interface_normals(const NeighborList& neighbors, const smoothing::Kernel<Sh
 }
 
 // near(i) = 1 where a surface particle lies within r_c of i, i itself included: the particles
-// that may join the transition band, on which the correction matrix and the normals are computed.
+// that may join the transition band, and those the shifting moves along their normal.
 // A row's flags are read first, and the distance only of a surface particle's entry: most
 // particles of a large drop have none.
 template <int Dim>

@@ -9,8 +9,8 @@
 // Full shifting in the bulk; on and near the free surface (a surface particle, or one with a
 // surface neighbour within r_c) only the tangential part (I - nhat nhat) dr_i, and none where
 // the particle has no reliable normal, so no particle is pushed through the surface (the normals
-// are those of the last force evaluation, computed on the band's candidates only: a particle that
-// has come within r_c of a surface particle since has none, and waits a step). |dr_i| is
+// are those of the last force evaluation, computed within r_c of a surface particle only: a
+// particle that has come within r_c of one since has none, and waits a step). |dr_i| is
 // capped at max_shift (a guard against a step that would reorder neighbours). Positions only:
 // the velocity is not corrected for the shift.
 // With walls, the wall particles count in the sum with their volume m_w / rho_w, as they count

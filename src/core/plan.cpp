@@ -144,22 +144,29 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
       writes.push_back(F::cover);
     stages.push_back(stage(StageId::detection, "detection", d.str(), {F::colour}, writes));
   }
-  // the particles that may join the band, on which the correction matrix and the normals are
-  // computed: none but the rule's set reads them
-  std::vector<F> band_set;
-  if (t.band == "transition") {
+  // The correction matrix and the normals are computed on the particles that read them: those
+  // that may join the band (the rule's set: band_set) and, with shifting, those within r_c of a
+  // surface particle, which the shifting moves along their normal (kernels/shifting.hpp).
+  const bool near = t.band == "transition" || (t.band == "surface" && s.shifting != "none");
+  if (near)
     stages.push_back(stage(StageId::near_surface, "near_surface",
-                           "a surface particle within r_c: the transition band's candidates",
+                           "a surface particle within r_c: where the correction matrix and the "
+                           "normals are computed",
                            {F::surface}, {F::near_surface}));
+  std::vector<F> band_set, computed_on;
+  if (t.band == "transition")
     band_set = {F::near_surface};
-  } else if (t.band == "surface") {
+  else if (t.band == "surface")
     band_set = {F::surface};
-  }
-  const std::string where = band_set.empty() ? "" : ", on the band's candidates";
+  if (t.band != "filter")
+    computed_on = {near ? F::near_surface : F::surface};
+  const std::string where = t.band == "filter" ? ""
+                            : near             ? ", within r_c of a surface particle"
+                                               : ", on the surface particles";
   if (t.needs_correction_matrix())
     stages.push_back(stage(StageId::correction_matrix, "correction_matrix",
                            "L_i^-1 (identity where |det L_i| is tiny)" + where, {F::volume},
-                           {F::correction}, band_set));
+                           {F::correction}, computed_on));
   std::vector<F> normal_inputs = {F::volume, F::colour};
   if (t.normals == "color_gradient_corrected")
     normal_inputs.push_back(F::correction);
@@ -169,8 +176,8 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
     normal_inputs.push_back(F::cover);
   std::ostringstream eps;
   eps << t.normals << ", |n| > " << t.epsilon_dx << " / dx" << where;
-  stages.push_back(
-      stage(StageId::normals, "normals", eps.str(), normal_inputs, {F::normal, F::nhat}, band_set));
+  stages.push_back(stage(StageId::normals, "normals", eps.str(), normal_inputs,
+                         {F::normal, F::nhat}, computed_on));
   std::vector<F> band_inputs = band_set;
   band_inputs.push_back(F::nhat);
   stages.push_back(stage(StageId::band, "band", t.band, {}, {F::band}, band_inputs));

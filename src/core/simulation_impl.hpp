@@ -423,11 +423,12 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   const int n = p.owned;
   const auto& neighbors = grid_.neighbors();
   const auto& m = interface_;
-  // the particles that may join the band: the rule's set (kernels/normals.hpp), every particle
-  // where empty
+  // the particles that may join the band, the rule's set (kernels/normals.hpp), and those the
+  // correction matrix and the normals are computed on (plan.cpp); every particle where empty
   const IndexField band_set = m.band == normals::Band::transition ? f.near_surface
                               : m.band == normals::Band::surface  ? f.surface
                                                                   : IndexField();
+  const IndexField computed_on = plan_.has_stage(StageId::near_surface) ? f.near_surface : band_set;
   switch (id) {
   case StageId::colour:
     colour::smoothed_colour(neighbors, kernel_, p.x, f.volume, f.colour, n);
@@ -443,13 +444,13 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
     break;
   case StageId::correction_matrix:
     fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
-                                                       f.correction, m.min_det, band_set, n);
+                                                       f.correction, m.min_det, computed_on, n);
     fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
     break;
   case StageId::normals: {
-    const normals::Inputs<Dim> in{p.x,       f.volume, f.colour, f.correction,
-                                  f.surface, f.cover,  band_set};
+    const normals::Inputs<Dim> in{p.x,       f.volume, f.colour,   f.correction,
+                                  f.surface, f.cover,  computed_on};
     compute_normals(m.normals, neighbors, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
     break;
   }

@@ -340,13 +340,9 @@ TEST(Curvature, BandCorrectionMatrixIsExactForALinearNormalUpToTheBandsEdge) {
   EXPECT_GT(worst_eq18_edge, 0.2) << "eq. 18 at the band's edge";
 }
 
-// On the concentric lattice (rings of spacing dx, the outermost at R - dx / 2) with the exact
-// kappa_i = 1 / r_i of the circle through each particle, curvature_at_interface gives the
-// surface ring 1 / (r_i + dx / 2) = 1 / R exactly and every band particle 1 / R to the spread of
-// the rings' depths (within 1 %).
-// The correction matrix and the normals computed on the transition band's candidates only (the
-// particles within r_c of a surface particle) are those computed everywhere, bit for bit, on
-// the candidates, and they give the same band; elsewhere the normals are zero and the matrix is
+// near_surface flags the particles within r_c of a surface particle (checked against every pair).
+// The correction matrix and the normals computed on those only are those computed everywhere, bit
+// for bit, there, and they give the same band; elsewhere the normals are zero and the matrix is
 // the identity. Without the filter (epsilon 0) the deeper particles have normals too, which the
 // band never held: the colour's deficit reaches 2 r_c in. (With the paper's epsilon, on this
 // lattice, they are filtered out.)
@@ -384,6 +380,22 @@ void expect_the_band_from_its_candidates_only(double radius) {
   const auto normal = to_host("normal", p.vector("normal")).real;
   const auto is_near = to_host("near_surface", near).integer;
   EXPECT_EQ(band_of_normals(), all_band);
+  // near_surface against every pair: a surface particle closer than r_c
+  const auto xs = body.positions();
+  const double rc2 = body.scene.support_radius * body.scene.support_radius;
+  for (int i = 0; i < p.n; ++i) {
+    bool expected = false;
+    for (int j = 0; j < p.n && !expected; ++j) {
+      double r2 = 0.0;
+      for (int d = 0; d < Dim; ++d) {
+        const double dd =
+            xs[static_cast<std::size_t>(i) * Dim + d] - xs[static_cast<std::size_t>(j) * Dim + d];
+        r2 += dd * dd;
+      }
+      expected = surface[static_cast<std::size_t>(j)] != 0 && r2 < rc2;
+    }
+    ASSERT_EQ(is_near[static_cast<std::size_t>(i)], expected ? 1 : 0) << "particle " << i;
+  }
   int candidates = 0, kept_deeper = 0;
   for (int i = 0; i < p.n; ++i) {
     const auto k = static_cast<std::size_t>(i);
@@ -416,6 +428,10 @@ TEST(Band, FromItsCandidatesOnlyAsFromEveryParticle3D) {
   expect_the_band_from_its_candidates_only<3>(1.2e-3);
 }
 
+// On the concentric lattice (rings of spacing dx, the outermost at R - dx / 2) with the exact
+// kappa_i = 1 / r_i of the circle through each particle, curvature_at_interface gives the
+// surface ring 1 / (r_i + dx / 2) = 1 / R exactly and every band particle 1 / R to the spread of
+// the rings' depths (within 1 %).
 TEST(Curvature, AtTheInterfaceTheBandReadsOneOverR) {
   const double R = 2e-3, dx = 1e-4;
   Body<2> body(test::scene_from_text("at_interface", disk_scene(2, R, dx, 3.0),

@@ -114,17 +114,18 @@ TEST(Plan, CoverVectorNormalsNeedTheCoverVectorDetection) {
   EXPECT_TRUE(plan.has_field("cover"));
 }
 
-// The correction matrix and the normals run on the band's candidates, which they read of their own
-// particles only (no halo refresh): for the transition band the near_surface stage finds them
-// before the correction matrix, for the surface band they are the surface particles, and the
-// filter band has none (every particle).
+// The correction matrix and the normals run on the particles that read them, which they read of
+// their own particles only (no halo refresh): for the transition band, and for the surface band
+// with shifting, those the near_surface stage finds before the correction matrix; for the surface
+// band the surface particles; for the filter band every particle.
 TEST(Plan, TheNormalsRunOnTheBandsCandidates) {
-  const auto plan_of = [](const std::string& band) {
+  const auto plan_of = [](const std::string& band, const std::string& shifting = "none") {
     return make_plan(tensio::test::scene_from_text(
         "band_" + band, drop,
         {"surface_tension.detection=kernel_summation",
          "surface_tension.normals=color_gradient_corrected", "surface_tension.curvature=sirotkin",
-         "surface_tension.delta=gradient", "surface_tension.band=" + band}));
+         "surface_tension.delta=gradient", "surface_tension.band=" + band,
+         "shifting.method=" + shifting}));
   };
   // the stages near_surface, correction_matrix, normals and band of a plan (null where absent)
   const auto stages = [](const Plan& plan) {
@@ -150,6 +151,14 @@ TEST(Plan, TheNormalsRunOnTheBandsCandidates) {
   const auto s = stages(surface);
   ASSERT_TRUE(!s[0] && s[1] && s[2] && s[3]);
   EXPECT_EQ(s[2]->reads_own, Names{"surface"});
+  EXPECT_EQ(s[3]->reads_own, (Names{"surface", "nhat"}));
+  // the shifting moves the particles within r_c of a surface particle along their normals
+  const Plan shifted = plan_of("surface", "fickian");
+  const auto h = stages(shifted);
+  ASSERT_TRUE(h[0] && h[1] && h[2] && h[3]);
+  EXPECT_EQ(h[1]->reads_own, Names{"near_surface"});
+  EXPECT_EQ(h[2]->reads_own, Names{"near_surface"});
+  EXPECT_EQ(h[3]->reads_own, (Names{"surface", "nhat"}));
   const Plan filter = plan_of("filter");
   const auto f = stages(filter);
   ASSERT_TRUE(!f[0] && f[1] && f[2] && f[3]);
