@@ -104,12 +104,12 @@ struct InterfaceCurvatureFunctor {
       return;
     const Vec<Dim> n_i = load<Dim>(nhat, i);
     double depth = 0.0; // i itself when it is a surface particle
-    for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
-                      [&](const int j, const Vec<Dim>& rij, double) {
-                        const double along = -dot(n_i, rij); // nhat_i . (r_j - r_i)
-                        if (surface(j) != 0 && along > depth)
-                          depth = along;
-                      });
+    for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
+                              [&](const int, const Vec<Dim>& rij, double) {
+                                const double along = -dot(n_i, rij); // nhat_i . (r_j - r_i)
+                                if (along > depth)
+                                  depth = along;
+                              });
     const double s = 0.5 * dx + depth;
     const double shift = kappa(i) * s / (Dim - 1);
     if (compat::fabs(shift) < 0.5)

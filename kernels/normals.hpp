@@ -132,23 +132,16 @@ void interface_normals(const NeighborList& neighbors, const smoothing::Kernel<Sh
 }
 
 // near(i) = 1 where a surface particle lies within r_c of i, i itself included: the particles
-// that may join the transition band, and those the shifting moves along their normal.
-// A row's flags are read first, and the distance only of a surface particle's entry: most
-// particles of a large drop have none.
+// that may join the transition band, and those the shifting moves along their normal. Only a
+// surface neighbour's distance is taken: most particles of a large drop have none.
 template <int Dim>
 void near_surface(const NeighborList& neighbors, const VectorField<Dim>& x,
                   const IndexField& surface, const IndexField& near, int n) {
   Kokkos::parallel_for(
       "tensio::normals::near_surface", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        const Vec<Dim> xi = load<Dim>(x, i);
-        const int end = neighbors.count(i);
         bool found = surface(i) != 0;
-        for (int k = 0; k < end && !found; ++k) {
-          const int j = neighbors.index(i, k);
-          Vec<Dim> rij;
-          if (surface(j) != 0)
-            found = separation(xi, x, j, rij) < neighbors.cutoff_squared;
-        }
+        for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
+                                  [&](const int, const Vec<Dim>&, double) { found = true; });
         near(i) = found ? 1 : 0;
       });
 }

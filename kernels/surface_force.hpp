@@ -50,11 +50,9 @@ struct DeltaFunctor {
       if constexpr (Dim == 3)
         area *= dx;
       double sum = surface(i) != 0 ? kernel.value(0.0) : 0.0;
-      for_each_neighbor(neighbors, x, i, load<Dim>(x, i),
-                        [&](const int j, const Vec<Dim>&, double r) {
-                          if (surface(j) != 0)
-                            sum += kernel.value(r);
-                        });
+      for_each_flagged_neighbor(
+          neighbors, x, surface, i, load<Dim>(x, i),
+          [&](const int, const Vec<Dim>&, double r) { sum += kernel.value(r); });
       delta(i) = lambda * area * sum;
     }
   }
