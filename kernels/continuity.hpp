@@ -8,13 +8,12 @@
 // terms are antisymmetric, so it moves mass between particles and creates none.
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
-#include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::continuity {
 
-template <int Dim, class Shape, bool Diffusion>
-void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                       double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
+template <int Dim, bool Diffusion>
+void density_rate_impl(const NeighborList& neighbors, const PairKernel& pairs, double diffusion,
+                       const VectorField<Dim>& x, const VectorField<Dim>& v,
                        const ScalarField& volume, const ScalarField& rho, const ScalarField& drho,
                        int n) {
   const char* label =
@@ -30,22 +29,16 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
         const double rho_i = rho(i);
         [[maybe_unused]] const double coefficient = diffusion; // captured outside if constexpr
         // the divergence's sum, then (with diffusion) the density's Laplacian
-        const Vec<terms> sums = sum_over_row<terms>(
-            neighbors, gather(x), i, load<Dim>(x, i),
-            [&](const int j, const Vec<Dim>& rij, const double r, const bool inside,
-                Vec<terms>& t) {
-              // grad W_ij = F_ij r_ij
-              const double f_ij = kernel.derivative_over_r(r);
+        // grad W_ij = F_ij r_ij, F_ij zero beyond r_c
+        const Vec<terms> sums = sum_over_pairs<terms>(
+            neighbors, pairs, gather(x), i, load<Dim>(x, i),
+            [&](const int j, const Vec<Dim>& rij, double, const double f_ij, bool, Vec<terms>& t) {
               Vec<Dim> vij;
               for (int d = 0; d < Dim; ++d)
                 vij[d] = vi[d] - v_j(j, d);
-              const double divergence = pair_terms::divergence(volume_j(j), vij, f_ij * rij);
-              t[0] = inside ? divergence : 0.0; // zero beyond r_c
-              if constexpr (Diffusion) {
-                // psi_ij . grad W_ij = -2 (rho_j - rho_i) F_ij
-                const double laplacian = -volume_j(j) * 2.0 * (rho_j(j) - rho_i) * f_ij;
-                t[terms - 1] = inside ? laplacian : 0.0;
-              }
+              t[0] = pair_terms::divergence(volume_j(j), vij, f_ij * rij);
+              if constexpr (Diffusion) // psi_ij . grad W_ij = -2 (rho_j - rho_i) F_ij
+                t[terms - 1] = -volume_j(j) * 2.0 * (rho_j(j) - rho_i) * f_ij;
             });
         const double divergence = sums[0];
         double laplacian = 0.0;
@@ -56,15 +49,14 @@ void density_rate_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
 }
 
 // diffusion = delta h c0 (0: none)
-template <int Dim, class Shape>
-void density_rate(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                  double diffusion, const VectorField<Dim>& x, const VectorField<Dim>& v,
-                  const ScalarField& volume, const ScalarField& rho, const ScalarField& drho,
-                  int n) {
+template <int Dim>
+void density_rate(const NeighborList& neighbors, const PairKernel& pairs, double diffusion,
+                  const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& volume,
+                  const ScalarField& rho, const ScalarField& drho, int n) {
   if (diffusion > 0.0)
-    density_rate_impl<Dim, Shape, true>(neighbors, kernel, diffusion, x, v, volume, rho, drho, n);
+    density_rate_impl<Dim, true>(neighbors, pairs, diffusion, x, v, volume, rho, drho, n);
   else
-    density_rate_impl<Dim, Shape, false>(neighbors, kernel, 0.0, x, v, volume, rho, drho, n);
+    density_rate_impl<Dim, false>(neighbors, pairs, 0.0, x, v, volume, rho, drho, n);
 }
 
 } // namespace tensio::continuity

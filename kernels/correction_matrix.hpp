@@ -8,13 +8,11 @@
 // and curvature read it, and is the identity elsewhere.
 #include "kernels/matrix.hpp"
 #include "kernels/neighbor_list.hpp"
-#include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::correction {
 
-template <int Dim, class Shape>
-int inverse_correction_matrix(const NeighborList& neighbors,
-                              const smoothing::Kernel<Shape, Dim>& kernel,
+template <int Dim>
+int inverse_correction_matrix(const NeighborList& neighbors, const PairKernel& pairs,
                               const VectorField<Dim>& x, const ScalarField& volume,
                               const MatrixField<Dim>& inverse, double min_det,
                               const IndexField& where, int n) {
@@ -26,20 +24,20 @@ int inverse_correction_matrix(const NeighborList& neighbors,
           store_matrix<Dim>(inverse, i, Mat<Dim>::identity());
           return;
         }
-        // L is symmetric: -V_j F_ij r_ij (x) r_ij with grad W_ij = F_ij r_ij, so a pair adds
-        // its Dim (Dim + 1) / 2 distinct entries, row by row (one loop: GCC does not vectorise the
-        // row over a triangular loop nest)
+        // L is symmetric: -V_j F_ij r_ij (x) r_ij with grad W_ij = F_ij r_ij (F_ij zero beyond
+        // r_c), so a pair adds its Dim (Dim + 1) / 2 distinct entries, row by row (one loop: GCC
+        // does not vectorise the row over a triangular loop nest)
         constexpr int entries = Dim * (Dim + 1) / 2;
         const auto volume_j = gather(volume);
         const Vec<entries> upper =
-            sum_over_row<entries>(neighbors, gather(x), i, load<Dim>(x, i),
-                                  [&](const int j, const Vec<Dim>& rij, const double r,
-                                      const bool inside, Vec<entries>& t) {
-                                    const double term = -volume_j(j) * kernel.derivative_over_r(r);
-                                    const double c = inside ? term : 0.0;
-                                    for (int e = 0; e < entries; ++e)
-                                      t[e] = c * rij[upper_row<Dim>(e)] * rij[upper_column<Dim>(e)];
-                                  });
+            sum_over_pairs<entries>(neighbors, pairs, gather(x), i, load<Dim>(x, i),
+                                    [&](const int j, const Vec<Dim>& rij, double, const double f_ij,
+                                        bool, Vec<entries>& t) {
+                                      const double c = -volume_j(j) * f_ij;
+                                      for (int e = 0; e < entries; ++e)
+                                        t[e] =
+                                            c * rij[upper_row<Dim>(e)] * rij[upper_column<Dim>(e)];
+                                    });
         Mat<Dim> L;
         for (int e = 0; e < entries; ++e) {
           L.a[upper_row<Dim>(e)][upper_column<Dim>(e)] = upper[e];

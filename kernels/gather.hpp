@@ -1,6 +1,6 @@
 #pragma once
 // Reads of particle fields at the neighbours' indices inside a SIMD loop over a neighbour row
-// (sum_over_row, kernels/neighbor_list.hpp). A View read through the kernel's closure keeps GCC
+// (sum_over_pairs, kernels/neighbor_list.hpp). A View read through the kernel's closure keeps GCC
 // from vectorising the loop: it reloads the View's pointer from the closure at every pair, and
 // such loads cannot be gathered. A gather holds the pointer in a local, with the strides of the
 // field's layout: compile-time where they are (a CPU's rows), so that the indices of the vector
@@ -50,12 +50,13 @@ KOKKOS_INLINE_FUNCTION auto gather(const Kokkos::View<T* [Dim], P...>& view) {
   return RowGather<T, Dim, row_major>{view.data(), static_cast<int>(view.stride_1())};
 }
 
-// The row of particle i of a neighbour list's index: its entry k is index(i, k).
+// The row of particle i of a neighbour list's index, or of the pairs' kernel (whose stage writes
+// through it): its entry k is index(i, k).
 template <class T, bool Contiguous>
 struct ListRow {
-  const T* data;
+  T* data;
   int stride;
-  KOKKOS_INLINE_FUNCTION T operator()(int k) const {
+  KOKKOS_INLINE_FUNCTION T& operator()(int k) const {
     // (a GPU's column-major rows: k n can pass 2^31 for large n)
     return data[Contiguous ? static_cast<std::ptrdiff_t>(k)
                            : static_cast<std::ptrdiff_t>(k) * stride];

@@ -11,7 +11,6 @@
 // supplies the missing neighbours' pressure (kernels/surface_force.hpp).
 #include "kernels/neighbor_list.hpp"
 #include "kernels/pair_terms.hpp"
-#include "kernels/smoothing_kernels.hpp"
 
 #include <type_traits>
 
@@ -30,8 +29,8 @@ struct Terms {
   double h = 0.0; // the smoothing length of the artificial viscosity
 };
 
-template <int Dim, class Shape, pair_terms::ViscousForm Form, bool Artificial>
-void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
+template <int Dim, pair_terms::ViscousForm Form, bool Artificial>
+void acceleration_impl(const NeighborList& neighbors, const PairKernel& pairs,
                        const Terms<Dim>& terms, const VectorField<Dim>& x,
                        const VectorField<Dim>& v, const ScalarField& m, const ScalarField& rho,
                        const ScalarField& volume, const ScalarField& p, const VectorField<Dim>& a,
@@ -64,25 +63,22 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
         const double rho_i = rho(i);
         const double p_i = p(i) - p_ref;
         const double volume_i = volume(i);
-        const Vec<Dim> force = sum_over_row<Dim>(
-            neighbors, x_j, i, xi,
-            [&](const int j, const Vec<Dim>& rij, const double r, const bool inside,
+        const Vec<Dim> force = sum_over_pairs<Dim>(
+            neighbors, pairs, x_j, i, xi,
+            [&](const int j, const Vec<Dim>& rij, const double r2, const double f_ij, bool,
                 Vec<Dim>& sums) {
+              // F_ij = dW/dr / r, zero beyond r_c, where every term has the factor
               const double volumes = volume_i * volume_i + volume_j(j) * volume_j(j);
-              // F_ij = dW/dr / r, zero beyond r_c (where every term has the factor: a select of
-              // the sums instead stops GCC vectorising the loop)
-              const double f_r = kernel.derivative_over_r(r);
-              const double f_ij = inside ? f_r : 0.0;
               Vec<Dim> vij;
               for (int d = 0; d < Dim; ++d)
                 vij[d] = vi[d] - v_j(j, d);
               Vec<Dim> f =
                   pair_terms::pressure(volumes, rho_i, rho_j(j), p_i, p_j(j) - p_ref, f_ij) * rij;
               if constexpr (Form != ViscousForm::none)
-                f += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, f_ij, r, vij, rij);
+                f += pair_terms::viscous_force<Form, Dim>(volumes, eta_ij, f_ij, r2, vij, rij);
               if constexpr (Artificial)
                 f += pair_terms::artificial<Dim>(artificial, h_squared, m_i, m_j(j), rho_i,
-                                                 rho_j(j), f_ij, r, vij, rij) *
+                                                 rho_j(j), f_ij, r2, vij, rij) *
                      rij;
               sums = f;
             });
@@ -90,16 +86,16 @@ void acceleration_impl(const NeighborList& neighbors, const smoothing::Kernel<Sh
       });
 }
 
-template <int Dim, class Shape>
-void acceleration(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                  const Terms<Dim>& terms, const VectorField<Dim>& x, const VectorField<Dim>& v,
-                  const ScalarField& m, const ScalarField& rho, const ScalarField& volume,
-                  const ScalarField& p, const VectorField<Dim>& a, int n) {
+template <int Dim>
+void acceleration(const NeighborList& neighbors, const PairKernel& pairs, const Terms<Dim>& terms,
+                  const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
+                  const ScalarField& rho, const ScalarField& volume, const ScalarField& p,
+                  const VectorField<Dim>& a, int n) {
   using pair_terms::ViscousForm;
   // the instance of the scene's viscous form (none without viscosity) and artificial viscosity
   const auto with = [&](auto form, auto artificial) {
-    acceleration_impl<Dim, Shape, decltype(form)::value, decltype(artificial)::value>(
-        neighbors, kernel, terms, x, v, m, rho, volume, p, a, n);
+    acceleration_impl<Dim, decltype(form)::value, decltype(artificial)::value>(
+        neighbors, pairs, terms, x, v, m, rho, volume, p, a, n);
   };
   const auto with_form = [&](auto artificial) {
     if (terms.eta <= 0.0)

@@ -12,8 +12,9 @@
 // Verlet skin the list is rebuilt only once a particle has moved skin / 2 since (no pair can then
 // have come within r_c unlisted); every neighbour loop of a step reads a list, and none searches
 // cells: for_each_neighbor hands a loop the pairs within r_c at the current positions, and
-// sum_over_row, the heaviest loops' sum, every entry with whether it is within r_c (so that a
-// SIMD loop can select the others to zero).
+// sum_over_pairs, the heaviest loops' sum, every entry with whether it is within r_c (so that a
+// SIMD loop can select the others to zero) and the pair's F_ij, which the pair_kernel stage
+// computed once for all of them (kernels/pair_kernel.hpp).
 #include "kernels/fields.hpp"
 #include "kernels/gather.hpp"
 #include "kernels/vec.hpp"
@@ -88,20 +89,33 @@ KOKKOS_INLINE_FUNCTION void for_each_flagged_neighbor(const NeighborList& list, 
   }
 }
 
+// The smoothing kernel of each entry of a list's rows, at the positions of one force evaluation
+// (the pair_kernel stage, kernels/pair_kernel.hpp): W_ij and F_ij = dW/dr / r for the entries
+// within r_c, zero beyond, laid out like the list's index. w is empty where no stage of the plan
+// computes a colour.
+using PairValues = Kokkos::View<double**, MemSpace>;
+struct PairKernel {
+  PairValues w; // W_ij
+  PairValues f; // F_ij: grad_i W_ij = F_ij r_ij
+};
+
 // Returns the N sums over the neighbours j of particle i within r_c of the terms
-// term(j, r_ij, |r_ij|, inside, t) writes into the Vec<N> t (zero before). Where the build has
-// SIMD loops (TENSIO_SIMD_SUM), the row is summed in lanes and term is called for every entry of
-// the row, inside telling whether j is within r_c, so:
-// - term leaves the entries beyond r_c at zero by a select, not a branch, and reads what it reads
-//   unconditionally (their r is finite and positive, so the pair's values are too);
+// term(j, r_ij, |r_ij|^2, F_ij, inside, t) writes into the Vec<N> t (zero before), F_ij read from
+// the pairs' kernel (zero beyond r_c). Where the build has SIMD loops (TENSIO_SIMD_SUM), the row
+// is summed in lanes and term is called for every entry of the row, inside telling whether j is
+// within r_c, so:
+// - term leaves the entries beyond r_c at zero: by their F_ij = 0, or by a select, not a branch,
+//   and reads what it reads unconditionally (their r is finite and positive, so the pair's values
+//   are too);
 // - term reads fields through gathers (kernels/gather.hpp), as x is read.
 // A plain loop (GPUs, the default host build) calls term for the entries within r_c only, in the
 // row's order. Either way each particle's sums have one order, whatever the thread count.
 template <int N, int Dim, class X, class F>
-KOKKOS_INLINE_FUNCTION Vec<N> sum_over_row(const NeighborList& list, const X& x, int i,
-                                           const Vec<Dim>& xi, F&& term) {
+KOKKOS_INLINE_FUNCTION Vec<N> sum_over_pairs(const NeighborList& list, const PairKernel& pairs,
+                                             const X& x, int i, const Vec<Dim>& xi, F&& term) {
   static_assert(N >= 1 && N <= 9, "a row sums one to nine terms");
   const auto row = gather_row(list.index, i);
+  const auto f_row = gather_row(pairs.f, i);
   const double cutoff_squared = list.cutoff_squared;
   const int end = list.count(i);
   // scalars, not an array: GCC 12 does not vectorise a reduction of an array section
@@ -121,7 +135,7 @@ KOKKOS_INLINE_FUNCTION Vec<N> sum_over_row(const NeighborList& list, const X& x,
       continue;
 #endif
     Vec<N> t = Vec<N>::zero();
-    term(j, rij, compat::sqrt(r2), inside, t);
+    term(j, rij, r2, f_row(k), inside, t);
     s0 += t[0];
     if constexpr (N > 1)
       s1 += t[1 % N];
@@ -145,6 +159,22 @@ KOKKOS_INLINE_FUNCTION Vec<N> sum_over_row(const NeighborList& list, const X& x,
   for (int s = 0; s < N; ++s)
     result[s] = all[s];
   return result;
+}
+
+// Returns the sum over the entries of particle i's row of term(j, W_ij), W_ij read from the
+// pairs' kernel: zero beyond r_c, so no distance is taken and every entry is summed (an entry
+// beyond r_c adds an exact zero), in the row's order or in SIMD lanes.
+template <class F>
+KOKKOS_INLINE_FUNCTION double sum_of_kernel_values(const NeighborList& list,
+                                                   const PairKernel& pairs, int i, F&& term) {
+  const auto row = gather_row(list.index, i);
+  const auto w_row = gather_row(pairs.w, i);
+  const int end = list.count(i);
+  double s = 0.0;
+  TENSIO_SIMD_SUM(s)
+  for (int k = 0; k < end; ++k)
+    s += term(row(k), w_row(k));
+  return s;
 }
 
 } // namespace tensio

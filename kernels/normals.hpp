@@ -47,6 +47,7 @@ struct Outputs {
 template <Scheme S, int Dim, class Shape>
 struct NormalsFunctor {
   NeighborList neighbors;
+  PairKernel pairs; // F_ij of every scheme but Ordoubadi's, whose images need W at other radii
   smoothing::Kernel<Shape, Dim> kernel;
   Inputs<Dim> in;
   Outputs<Dim> out;
@@ -80,16 +81,15 @@ struct NormalsFunctor {
       const double c_i = in.colour(i);
       // V_j (c_j - c_i) F_ij r_ij, or Russell's V_j (1/c_i + 1/c_j) F_ij r_ij, with
       // grad W_ij = F_ij r_ij; the corrected scheme applies L_i^-1 to the sum
-      const Vec<Dim> sum = sum_over_row<Dim>(
-          neighbors, gather(in.x), i, load<Dim>(in.x, i),
-          [&](const int j, const Vec<Dim>& rij, const double r, const bool inside, Vec<Dim>& t) {
+      const Vec<Dim> sum = sum_over_pairs<Dim>(
+          neighbors, pairs, gather(in.x), i, load<Dim>(in.x, i),
+          [&](const int j, const Vec<Dim>& rij, double, const double f_ij, bool, Vec<Dim>& t) {
             double weight;
             if constexpr (S == Scheme::russell)
               weight = volume_j(j) * (1.0 / c_i + 1.0 / c_j(j));
             else
               weight = volume_j(j) * (c_j(j) - c_i);
-            const double term = weight * kernel.derivative_over_r(r);
-            t = (inside ? term : 0.0) * rij;
+            t = (weight * f_ij) * rij; // F_ij zero beyond r_c
           });
       if constexpr (S == Scheme::color_gradient_corrected)
         return load_matrix<Dim>(in.inverse, i) * sum;
@@ -125,10 +125,11 @@ struct NormalsFunctor {
 };
 
 template <Scheme S, int Dim, class Shape>
-void interface_normals(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                       const Inputs<Dim>& in, double epsilon, const Outputs<Dim>& out, int n) {
+void interface_normals(const NeighborList& neighbors, const PairKernel& pairs,
+                       const smoothing::Kernel<Shape, Dim>& kernel, const Inputs<Dim>& in,
+                       double epsilon, const Outputs<Dim>& out, int n) {
   Kokkos::parallel_for(schemes[static_cast<int>(S)].label, each_particle(n),
-                       NormalsFunctor<S, Dim, Shape>{neighbors, kernel, in, out, epsilon});
+                       NormalsFunctor<S, Dim, Shape>{neighbors, pairs, kernel, in, out, epsilon});
 }
 
 // near(i) = 1 where a surface particle lies within r_c of i, i itself included: the particles

@@ -36,10 +36,11 @@ KOKKOS_INLINE_FUNCTION double viscous(double volumes, double eta, double f_ij) {
   return volumes * eta * f_ij;
 }
 
+// r2 = |r_ij|^2
 template <int Dim>
-KOKKOS_INLINE_FUNCTION double viscous_central(double volumes, double eta, double f_ij, double r,
+KOKKOS_INLINE_FUNCTION double viscous_central(double volumes, double eta, double f_ij, double r2,
                                               const Vec<Dim>& v_ij, const Vec<Dim>& r_ij) {
-  return volumes * eta * (Dim + 2) * f_ij / (r * r) * dot(v_ij, r_ij);
+  return volumes * eta * (Dim + 2) * f_ij / r2 * dot(v_ij, r_ij);
 }
 
 // The viscous term's form (viscosity.form); none where the liquid has no viscosity.
@@ -47,23 +48,23 @@ enum class ViscousForm { none, laplacian, central };
 
 // The viscous pair force on i in the laplacian or the central form.
 template <ViscousForm Form, int Dim>
-KOKKOS_INLINE_FUNCTION Vec<Dim> viscous_force(double volumes, double eta, double f_ij, double r,
+KOKKOS_INLINE_FUNCTION Vec<Dim> viscous_force(double volumes, double eta, double f_ij, double r2,
                                               const Vec<Dim>& v_ij, const Vec<Dim>& r_ij) {
   static_assert(Form != ViscousForm::none, "no viscous force without viscosity");
   if constexpr (Form == ViscousForm::central)
-    return viscous_central<Dim>(volumes, eta, f_ij, r, v_ij, r_ij) * r_ij;
+    return viscous_central<Dim>(volumes, eta, f_ij, r2, v_ij, r_ij) * r_ij;
   else
     return viscous(volumes, eta, f_ij) * v_ij;
 }
 
-// alpha_c0_h = alpha c0 h, h2 = h^2. Without a branch (zero for a receding pair), so that a SIMD
-// loop over the pairs vectorises.
+// alpha_c0_h = alpha c0 h, h2 = h^2, r2 = |r_ij|^2. Without a branch (zero for a receding pair),
+// so that a SIMD loop over the pairs vectorises.
 template <int Dim>
 KOKKOS_INLINE_FUNCTION double artificial(double alpha_c0_h, double h2, double m_i, double m_j,
-                                         double rho_i, double rho_j, double f_ij, double r,
+                                         double rho_i, double rho_j, double f_ij, double r2,
                                          const Vec<Dim>& v_ij, const Vec<Dim>& r_ij) {
   const double approach = dot(v_ij, r_ij);
-  const double pi_ij = -alpha_c0_h * approach / ((r * r + 0.01 * h2) * 0.5 * (rho_i + rho_j));
+  const double pi_ij = -alpha_c0_h * approach / ((r2 + 0.01 * h2) * 0.5 * (rho_i + rho_j));
   return approach < 0.0 ? -m_i * m_j * pi_ij * f_ij : 0.0;
 }
 

@@ -24,7 +24,8 @@ CASES = [("cases/square_droplet.toml", "1e4,1e5,1e6"), ("cases/cube_droplet.toml
 BREAKDOWN = ("cases/square_droplet.toml", "2500,1e6")
 # Stages whose kernel loops over the neighbours of every particle (the rest are per particle)
 NEIGHBOUR_STAGES = {"colour", "continuity_density", "correction_matrix", "normals", "curvature",
-                    "momentum", "near_surface", "surface_delta", "detection", "walls"}
+                    "momentum", "near_surface", "surface_delta", "detection", "walls",
+                    "pair_kernel"}
 
 
 def bench(binary, threads, case, counts, steps, out):

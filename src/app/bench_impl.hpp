@@ -90,9 +90,13 @@ nlohmann::json bench_detection(const Scene& scene, const InitialState& initial, 
   };
   const auto& f = sim.analysis_fields().detection;
   equation_of_state::volumes(p.m, p.rho, f.volume, n);
-  // kernel summation and the combined scheme need the colour: their costs include that pass
-  const double colour_seconds =
-      time([&] { colour::smoothed_colour(sim.neighbors(), kernel, p.x, f.volume, f.colour, n); });
+  // kernel summation and the combined scheme need the colour: their costs include that pass,
+  // with the pairs' W_ij it reads
+  PairKernel pairs;
+  const double colour_seconds = time([&] {
+    pair_kernel::values(sim.neighbors(), kernel, p.x, true, pairs, n);
+    colour::smoothed_colour(sim.neighbors(), pairs, kernel, f.volume, f.colour, n);
+  });
   nlohmann::json seconds;
   for (std::size_t k = 0; k < std::size(detection::analysed); ++k) {
     const auto& d = detection::analysed[k];

@@ -139,6 +139,9 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
       snapshot += field_bytes(f.kind, f.kind == FieldKind::vector ? 3 : dim);
   }
   per += 12.0 + state + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
+  // the pairs' F_ij, and W_ij where a stage computes a colour, in rows as long as the list's
+  if (plan.has_stage(StageId::pair_kernel))
+    per += (keeps_pair_values(plan) ? 16.0 : 8.0) * 1.25 * b.neighbours;
   if (s.skin > 0.0) // the binned positions, with their spare and host copies
     per += 3.0 * 8.0 * dim;
   if (s.implicit_viscosity())

@@ -10,14 +10,15 @@
 namespace tensio {
 
 template <int Dim, class Shape>
-void analyse_detection(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                       const InterfaceModel& model, const walls::WallSet<Dim>& walls,
-                       const Particles<Dim>& p, const DetectionAnalysisFields<Dim>& f) {
+void analyse_detection(const NeighborList& neighbors, const PairKernel& pairs,
+                       const smoothing::Kernel<Shape, Dim>& kernel, const InterfaceModel& model,
+                       const walls::WallSet<Dim>& walls, const Particles<Dim>& p,
+                       const DetectionAnalysisFields<Dim>& f) {
   // the volumes of the ghosts too (parallel/halo.hpp), whose m and rho are current: the colour
   // of an owned particle reads its neighbours'
   const int n = p.owned;
   equation_of_state::volumes(p.m, p.rho, f.volume, p.n);
-  colour::smoothed_colour(neighbors, kernel, p.x, f.volume, f.colour, n);
+  colour::smoothed_colour(neighbors, pairs, kernel, f.volume, f.colour, n);
   if (walls.n > 0)
     walls::colour(walls, kernel, p.x, f.colour, n);
   const auto detect = [&](std::size_t k) {

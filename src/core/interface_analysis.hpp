@@ -18,12 +18,13 @@ using Refresh = std::function<void(const std::vector<std::string>&)>;
 
 // Returns this rank's number of correction-matrix fallbacks.
 template <int Dim, class Shape>
-int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                      const InterfaceModel& model, const Vec<Dim>& centre, const Particles<Dim>& p,
+int analyse_interface(const NeighborList& neighbors, const PairKernel& pairs,
+                      const smoothing::Kernel<Shape, Dim>& kernel, const InterfaceModel& model,
+                      const Vec<Dim>& centre, const Particles<Dim>& p,
                       const InterfaceAnalysisFields<Dim>& f, const Refresh& refresh) {
   const int n = p.owned;
   const auto& d = f.detection;
-  analyse_detection(neighbors, kernel, model, walls::WallSet<Dim>(), p, d);
+  analyse_detection(neighbors, pairs, kernel, model, walls::WallSet<Dim>(), p, d);
   std::vector<std::string> detected = {step_field_entry(StepField::colour).name,
                                        step_field_entry(StepField::cover).name,
                                        step_field_entry(StepField::candidate).name};
@@ -33,7 +34,7 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
   const IndexField& summation = d.surface_of(DetectionMethod::kernel_summation);
   // every scheme and formula on every particle: the correction matrix and the normals everywhere
   const int fallbacks = correction::inverse_correction_matrix(
-      neighbors, kernel, p.x, d.volume, f.correction, model.min_det, IndexField(), n);
+      neighbors, pairs, p.x, d.volume, f.correction, model.min_det, IndexField(), n);
   using S = normals::Scheme;
   for (std::size_t k = 0; k < std::size(normals::schemes); ++k) {
     const S scheme = normals::schemes[k].scheme;
@@ -45,7 +46,8 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
         scheme == S::cover_vector ? d.surface_of(DetectionMethod::cover_vector) : summation,
         d.cover,
         IndexField()};
-    compute_normals(scheme, neighbors, kernel, in, model.epsilon, {f.normal[k], f.nhat[k]}, n);
+    compute_normals(scheme, neighbors, pairs, kernel, in, model.epsilon, {f.normal[k], f.nhat[k]},
+                    n);
   }
   std::vector<std::string> normals = {step_field_entry(StepField::correction).name};
   for (const auto& scheme : normals::schemes) {

@@ -139,25 +139,26 @@ void detect_surface(DetectionMethod method, const InterfaceModel& m, const Neigh
 }
 
 template <int Dim, class Shape>
-void compute_normals(normals::Scheme scheme, const NeighborList& neighbors,
+void compute_normals(normals::Scheme scheme, const NeighborList& neighbors, const PairKernel& pairs,
                      const smoothing::Kernel<Shape, Dim>& kernel, const normals::Inputs<Dim>& in,
                      double epsilon, const normals::Outputs<Dim>& out, int n) {
   using S = normals::Scheme;
   switch (scheme) {
   case S::color_gradient:
-    normals::interface_normals<S::color_gradient>(neighbors, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::color_gradient>(neighbors, pairs, kernel, in, epsilon, out, n);
     break;
   case S::color_gradient_corrected:
-    normals::interface_normals<S::color_gradient_corrected>(neighbors, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::color_gradient_corrected>(neighbors, pairs, kernel, in, epsilon,
+                                                            out, n);
     break;
   case S::russell:
-    normals::interface_normals<S::russell>(neighbors, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::russell>(neighbors, pairs, kernel, in, epsilon, out, n);
     break;
   case S::ordoubadi:
-    normals::interface_normals<S::ordoubadi>(neighbors, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::ordoubadi>(neighbors, pairs, kernel, in, epsilon, out, n);
     break;
   case S::cover_vector:
-    normals::interface_normals<S::cover_vector>(neighbors, kernel, in, epsilon, out, n);
+    normals::interface_normals<S::cover_vector>(neighbors, pairs, kernel, in, epsilon, out, n);
     break;
   }
 }

@@ -263,6 +263,29 @@ void derive_fields(Plan& plan) {
                                    "', which no stage of the plan writes");
 }
 
+bool keeps_pair_values(const Plan& plan) {
+  return plan.has_stage(StageId::colour) || plan.has_stage(StageId::detection_analysis) ||
+         plan.has_stage(StageId::interface_analysis);
+}
+
+namespace {
+
+// The pair_kernel stage after each binning, once the plan's other stages are known (whether it
+// keeps W_ij depends on them): the colour, the correction matrix, the normals, the momentum and
+// the next step's continuity, which runs before the drift, read it (kernels/pair_kernel.hpp).
+void add_pair_kernel(Plan& plan) {
+  const Stage pairs =
+      stage(StageId::pair_kernel, "pair_kernel",
+            keeps_pair_values(plan) ? "W_ij and F_ij = dW/dr / r of every listed pair"
+                                    : "F_ij = dW/dr / r of every listed pair");
+  for (auto* stages : {&plan.setup, &plan.step})
+    for (auto it = stages->begin(); it != stages->end(); ++it)
+      if (it->id == StageId::binning)
+        it = stages->insert(it + 1, pairs);
+}
+
+} // namespace
+
 Plan make_plan(const Scene& s) {
   Plan plan;
   std::string terms = "pressure";
@@ -297,6 +320,8 @@ Plan make_plan(const Scene& s) {
                             "every detection, normal, curvature and delta",
                             {},
                             interface_analysis_fields()});
+    if (plan.setup.size() > 1)
+      add_pair_kernel(plan);
     derive_fields(plan);
     return plan;
   }
@@ -358,6 +383,7 @@ Plan make_plan(const Scene& s) {
                            "every detection method, for the snapshot",
                            {},
                            detection_analysis_fields()});
+  add_pair_kernel(plan);
   derive_fields(plan);
   return plan;
 }

@@ -15,6 +15,7 @@
 #include "kernels/implicit_viscosity.hpp"
 #include "kernels/integration.hpp"
 #include "kernels/momentum.hpp"
+#include "kernels/pair_kernel.hpp"
 #include "kernels/shifting.hpp"
 #include "kernels/state_check.hpp"
 #include "kernels/time_step.hpp"
@@ -117,6 +118,9 @@ public:
   const InterfaceAnalysisFields<Dim>& analysis_fields() const { return analysis_; }
   // The liquid's neighbour list, as the last binning left it.
   const NeighborList& neighbors() const { return grid_.neighbors(); }
+  // The kernel of its pairs at the last force evaluation (where the plan has the pair_kernel
+  // stage).
+  const PairKernel& pair_kernel() const { return pairs_; }
   // How many times the binning has sorted the particles and built the lists (every binning
   // without a Verlet skin).
   long list_builds() const { return list_builds_; }
@@ -160,6 +164,8 @@ private:
   StepFields<Dim> fields_;
   InterfaceAnalysisFields<Dim> analysis_;
   NeighborGrid<Dim> grid_;
+  // W_ij and F_ij of the liquid's list at the last force evaluation (the pair_kernel stage)
+  PairKernel pairs_;
   walls::WallSet<Dim> walls_;
   CellGrid<Dim> wall_grid_; // the wall particles' cells (binned once)
   NeighborListStorage<Dim> wall_neighbors_{"wall_neighbours"};

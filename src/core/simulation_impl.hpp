@@ -304,6 +304,9 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
   case StageId::binning:
     bin();
     break;
+  case StageId::pair_kernel:
+    pair_kernel::values(grid_.neighbors(), kernel_, p.x, keeps_pair_values(plan_), pairs_, n);
+    break;
   case StageId::time_step:
     if (scene_.dt > 0.0) {
       dt_ = scene_.dt;
@@ -328,7 +331,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     integration::kick<Dim>(p.v, p.a, 0.5 * dt_, n);
     break;
   case StageId::continuity_density:
-    continuity::density_rate(grid_.neighbors(), kernel_, diffusion_, p.x, p.v, f.volume, p.rho,
+    continuity::density_rate(grid_.neighbors(), pairs_, diffusion_, p.x, p.v, f.volume, p.rho,
                              f.drho, n);
     break;
   case StageId::drift:
@@ -350,7 +353,7 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     equation_of_state::pressure(eos_, p.m, p.rho, f.p, f.volume, n);
     break;
   case StageId::momentum:
-    momentum::acceleration(grid_.neighbors(), kernel_, terms_, p.x, p.v, p.m, p.rho, f.volume, f.p,
+    momentum::acceleration(grid_.neighbors(), pairs_, terms_, p.x, p.v, p.m, p.rho, f.volume, f.p,
                            p.a, n);
     break;
   case StageId::wall_boundary:
@@ -365,11 +368,13 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, f.volume, p.rho, f.p, p.a, n);
     break;
   case StageId::detection_analysis:
-    analyse_detection(grid_.neighbors(), kernel_, interface_, walls_, p, analysis_.detection);
+    analyse_detection(grid_.neighbors(), pairs_, kernel_, interface_, walls_, p,
+                      analysis_.detection);
     break;
   case StageId::interface_analysis:
     fallbacks_ = analyse_interface(
-        grid_.neighbors(), kernel_, interface_, detail::to_vec<Dim>(scene_.center), p, analysis_,
+        grid_.neighbors(), pairs_, kernel_, interface_, detail::to_vec<Dim>(scene_.center), p,
+        analysis_,
         [this](const std::vector<std::string>& names) { halo_.refresh(particles_, names); });
     fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
@@ -431,7 +436,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   const IndexField computed_on = plan_.has_stage(StageId::near_surface) ? f.near_surface : band_set;
   switch (id) {
   case StageId::colour:
-    colour::smoothed_colour(neighbors, kernel_, p.x, f.volume, f.colour, n);
+    colour::smoothed_colour(neighbors, pairs_, kernel_, f.volume, f.colour, n);
     if (walls_.n > 0)
       walls::colour(walls_, kernel_, p.x, f.colour, n);
     break;
@@ -443,7 +448,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
     normals::near_surface<Dim>(neighbors, p.x, f.surface, f.near_surface, n);
     break;
   case StageId::correction_matrix:
-    fallbacks_ = correction::inverse_correction_matrix(neighbors, kernel_, p.x, f.volume,
+    fallbacks_ = correction::inverse_correction_matrix(neighbors, pairs_, p.x, f.volume,
                                                        f.correction, m.min_det, computed_on, n);
     fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);
@@ -451,7 +456,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   case StageId::normals: {
     const normals::Inputs<Dim> in{p.x,       f.volume, f.colour,   f.correction,
                                   f.surface, f.cover,  computed_on};
-    compute_normals(m.normals, neighbors, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
+    compute_normals(m.normals, neighbors, pairs_, kernel_, in, m.epsilon, {f.normal, f.nhat}, n);
     break;
   }
   case StageId::band:

@@ -7,6 +7,7 @@
 #include "core/neighbor_grid.hpp"
 #include "kernels/equation_of_state.hpp"
 #include "kernels/momentum.hpp"
+#include "kernels/pair_kernel.hpp"
 
 #include <array>
 #include <vector>
@@ -53,7 +54,9 @@ NeighborGrid<Dim> accelerate(Particles<Dim>& p, const smoothing::Kernel<Shape, D
   grid.bin(p);
   equation_of_state::pressure({1000.0, 5.0, 7.0}, p.m, p.rho, p.scalar("p"), p.scalar("volume"),
                               p.n);
-  momentum::acceleration(grid.neighbors(), kernel, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
+  PairKernel pairs;
+  pair_kernel::values(grid.neighbors(), kernel, p.x, false, pairs, p.n);
+  momentum::acceleration(grid.neighbors(), pairs, terms, p.x, p.v, p.m, p.rho, p.scalar("volume"),
                          p.scalar("p"), p.a, p.n);
   return grid;
 }

@@ -5,6 +5,7 @@
 #include "core/interface_stages.hpp"
 #include "core/neighbor_grid.hpp"
 #include "kernels/equation_of_state.hpp"
+#include "kernels/pair_kernel.hpp"
 #include "kernels/shifting.hpp"
 #include "scene/initial_state.hpp"
 #include "scene_fixture.hpp"
@@ -26,6 +27,7 @@ struct Body {
   Particles<Dim> p;
   smoothing::Kernel<Spiky, Dim> kernel;
   NeighborGrid<Dim> grid;
+  PairKernel pairs;
   InterfaceModel model;
 
   static Vec<Dim> corner(const Scene& s, bool upper) {
@@ -43,7 +45,7 @@ struct Body {
     Kokkos::deep_copy(p.m, s.rho0 * std::pow(s.dx, Dim));
     Kokkos::deep_copy(p.rho, s.rho0);
     number_particles(p.id, p.n);
-    grid.bin(p);
+    bin();
     p.allocate_derived({{"volume", FieldKind::scalar},
                         {"colour", FieldKind::scalar},
                         {"surface", FieldKind::index},
@@ -57,8 +59,13 @@ struct Body {
                         {"curvature", FieldKind::scalar},
                         {"delta", FieldKind::scalar}});
     equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), p.n);
-    colour::smoothed_colour(grid.neighbors(), kernel, p.x, p.scalar("volume"), p.scalar("colour"),
+    colour::smoothed_colour(grid.neighbors(), pairs, kernel, p.scalar("volume"), p.scalar("colour"),
                             p.n);
+  }
+  // sorts the particles, builds their list and its pairs' kernel
+  void bin() {
+    grid.bin(p);
+    pair_kernel::values(grid.neighbors(), kernel, p.x, true, pairs, p.n);
   }
   std::vector<double> positions() { return to_host("x", p.x).real; }
   std::vector<int> detect(DetectionMethod method) {
@@ -69,13 +76,13 @@ struct Body {
   }
   // on the particles of where (every particle where it is empty)
   void correct(const IndexField& where = IndexField()) {
-    EXPECT_EQ(correction::inverse_correction_matrix(grid.neighbors(), kernel, p.x,
+    EXPECT_EQ(correction::inverse_correction_matrix(grid.neighbors(), pairs, p.x,
                                                     p.scalar("volume"), p.matrix("correction"),
                                                     model.min_det, where, p.n),
               0);
   }
   void normals(normals::Scheme scheme, double epsilon, const IndexField& where = IndexField()) {
-    compute_normals(scheme, grid.neighbors(), kernel,
+    compute_normals(scheme, grid.neighbors(), pairs, kernel,
                     normals::Inputs<Dim>{p.x, p.scalar("volume"), p.scalar("colour"),
                                          p.matrix("correction"), p.index("surface"),
                                          p.vector("cover"), where},
@@ -621,9 +628,9 @@ TEST(Shifting, MovesNoParticleAcrossTheSurfaceAndEvensOutTheBulk) {
   }
   const int count = p.n;
   const auto refresh = [&]() {
-    body.grid.bin(p);
+    body.bin();
     equation_of_state::volumes(p.m, p.rho, p.scalar("volume"), p.n);
-    colour::smoothed_colour(body.grid.neighbors(), body.kernel, p.x, p.scalar("volume"),
+    colour::smoothed_colour(body.grid.neighbors(), body.pairs, body.kernel, p.scalar("volume"),
                             p.scalar("colour"), p.n);
     body.detect(DetectionMethod::kernel_summation);
     body.correct();

@@ -167,6 +167,61 @@ TEST(Plan, TheNormalsRunOnTheBandsCandidates) {
   EXPECT_FALSE(filter.has_field("near_surface"));
 }
 
+// The pair_kernel stage follows every binning, and every stage that reads the pairs' kernel
+// (kernels/pair_kernel.hpp) reads it at the positions and on the list it was computed for: walking
+// back from the stage through the steps (which repeat), a pair_kernel stage comes before any
+// stage that moves the particles or rebuilds the list. It keeps W_ij where a stage computes a
+// colour; the memory budget counts it.
+TEST(Plan, ThePairsKernelIsReadAtThePositionsItWasComputedFor) {
+  const std::string cases = std::string(TENSIO_SOURCE_DIR) + "/cases/";
+  const auto check = [](const Plan& plan, const std::string& name) {
+    for (const auto* stages : {&plan.setup, &plan.step})
+      for (std::size_t k = 0; k < stages->size(); ++k)
+        if ((*stages)[k].id == StageId::binning) {
+          ASSERT_TRUE(k + 1 < stages->size() && (*stages)[k + 1].id == StageId::pair_kernel)
+              << name << ": " << (*stages)[k].name << " " << k;
+        }
+    // the setup, then two steps: a stage of the second step reads what the first left
+    std::vector<const Stage*> run;
+    for (const auto* stages : {&plan.setup, &plan.step, &plan.step, &plan.output})
+      for (const Stage& s : *stages)
+        run.push_back(&s);
+    const std::size_t second = plan.setup.size() + plan.step.size();
+    for (std::size_t k = second; k < run.size(); ++k) {
+      const StageId id = run[k]->id;
+      if (id != StageId::colour && id != StageId::correction_matrix && id != StageId::normals &&
+          id != StageId::momentum && id != StageId::continuity_density &&
+          id != StageId::detection_analysis)
+        continue;
+      std::size_t back = k;
+      while (back > 0 && run[back - 1]->id != StageId::pair_kernel) {
+        const StageId earlier = run[--back]->id;
+        EXPECT_TRUE(earlier != StageId::drift && earlier != StageId::shifting &&
+                    earlier != StageId::binning)
+            << name << ": " << run[k]->name << " reads the pairs' kernel after " << run[back]->name;
+      }
+      EXPECT_GT(back, 0u) << name << ": " << run[k]->name;
+    }
+  };
+  const Plan drop_plan = make_plan(tensio::test::scene_from_text(
+      "pairs_drop", drop, {"surface_tension.method=A", "shifting.method=fickian"}));
+  check(drop_plan, "drop with shifting");
+  EXPECT_TRUE(keeps_pair_values(drop_plan));
+  const Plan dam = make_plan(load_scene(cases + "dam_break.toml"));
+  check(dam, "dam break");
+  EXPECT_TRUE(keeps_pair_values(dam)); // the snapshots' detection analysis computes a colour
+  const Plan sessile = make_plan(load_scene(cases + "sessile_drop.toml"));
+  check(sessile, "sessile drop");
+  const Plan plain = make_plan(tensio::test::scene_from_text(
+      "pairs_plain", drop, {"surface_tension.method=none", "fluid.sigma=0"}));
+  check(plain, "no surface tension");
+  EXPECT_FALSE(keeps_pair_values(plain));
+  const Plan disk = make_plan(load_scene(cases + "static_disk.toml"));
+  ASSERT_EQ(disk.setup.size(), 3u);
+  EXPECT_EQ(disk.setup[1].id, StageId::pair_kernel);
+  EXPECT_TRUE(keeps_pair_values(disk));
+}
+
 // A stage that reads a derived field no stage writes is an error when the plan is made, naming
 // the stage and the field; the fields are those written, in the order of their first write.
 TEST(Plan, AFieldReadButNeverWrittenIsRefused) {
