@@ -1,5 +1,5 @@
 # TENSIO_NATIVE=ON makes the host backends' neighbour loops SIMD loops (TENSIO_SIMD_SUM,
-# kernels/compat.hpp; sum_over_row, kernels/neighbor_list.hpp): each particle's row is summed in
+# kernels/compat.hpp; sum_over_pairs, kernels/neighbor_list.hpp): each particle's row is summed in
 # vector lanes. They pay only with this processor's own vectors and gathers (on the AMD EPYC of
 # bench/results/cpu/simd.md, 1.4 times the step with AVX-512 gathers in 256-bit vectors; with
 # SSE2's two lanes and emulated gathers they are slower than scalar code), so the build targets

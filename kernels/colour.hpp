@@ -11,6 +11,7 @@ template <int Dim, class Shape>
 void smoothed_colour(const NeighborList& neighbors, const PairKernel& pairs,
                      const smoothing::Kernel<Shape, Dim>& kernel, const ScalarField& volume,
                      const ScalarField& c, int n) {
+  require_pairs(neighbors, pairs.w, "tensio::colour::smoothed_colour");
   Kokkos::parallel_for(
       "tensio::colour::smoothed_colour", each_particle(n), KOKKOS_LAMBDA(const int i) {
         const auto volume_j = gather(volume);

@@ -53,6 +53,7 @@ template <int Dim>
 void density_rate(const NeighborList& neighbors, const PairKernel& pairs, double diffusion,
                   const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& volume,
                   const ScalarField& rho, const ScalarField& drho, int n) {
+  require_pairs(neighbors, pairs.f, "tensio::continuity::density_rate");
   if (diffusion > 0.0)
     density_rate_impl<Dim, true>(neighbors, pairs, diffusion, x, v, volume, rho, drho, n);
   else

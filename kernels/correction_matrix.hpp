@@ -16,6 +16,7 @@ int inverse_correction_matrix(const NeighborList& neighbors, const PairKernel& p
                               const VectorField<Dim>& x, const ScalarField& volume,
                               const MatrixField<Dim>& inverse, double min_det,
                               const IndexField& where, int n) {
+  require_pairs(neighbors, pairs.f, "tensio::correction::inverse_correction_matrix");
   int fallbacks = 0;
   Kokkos::parallel_reduce(
       "tensio::correction::inverse_correction_matrix", each_particle(n),

@@ -50,8 +50,8 @@ KOKKOS_INLINE_FUNCTION auto gather(const Kokkos::View<T* [Dim], P...>& view) {
   return RowGather<T, Dim, row_major>{view.data(), static_cast<int>(view.stride_1())};
 }
 
-// The row of particle i of a neighbour list's index, or of the pairs' kernel (whose stage writes
-// through it): its entry k is index(i, k).
+// The row of particle i of a neighbour list's index or of the pairs' kernel: its entry k is
+// index(i, k). A row to read holds a const T.
 template <class T, bool Contiguous>
 struct ListRow {
   T* data;
@@ -62,8 +62,9 @@ struct ListRow {
                            : static_cast<std::ptrdiff_t>(k) * stride];
   }
 };
+// Row i of a View of rows, to write (the pairs' kernel's stage).
 template <class T, class... P>
-KOKKOS_INLINE_FUNCTION auto gather_row(const Kokkos::View<T**, P...>& view, int i) {
+KOKKOS_INLINE_FUNCTION auto row_of(const Kokkos::View<T**, P...>& view, int i) {
   static_assert(known_layout<Kokkos::View<T**, P...>>, "a list of rows or columns");
   constexpr bool contiguous =
       std::is_same_v<typename Kokkos::View<T**, P...>::array_layout, Kokkos::LayoutRight>;
@@ -71,6 +72,14 @@ KOKKOS_INLINE_FUNCTION auto gather_row(const Kokkos::View<T**, P...>& view, int 
   // on a GPU's layout the start is i itself)
   return ListRow<T, contiguous>{view.data() + static_cast<std::size_t>(i) * view.stride_0(),
                                 static_cast<int>(view.stride_1())};
+}
+// Row i, to read.
+template <class T, class... P>
+KOKKOS_INLINE_FUNCTION auto gather_row(const Kokkos::View<T**, P...>& view, int i) {
+  const auto row = row_of(view, i);
+  constexpr bool contiguous =
+      std::is_same_v<typename Kokkos::View<T**, P...>::array_layout, Kokkos::LayoutRight>;
+  return ListRow<const T, contiguous>{row.data, row.stride};
 }
 
 } // namespace tensio

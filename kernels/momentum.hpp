@@ -92,6 +92,7 @@ void acceleration(const NeighborList& neighbors, const PairKernel& pairs, const 
                   const ScalarField& rho, const ScalarField& volume, const ScalarField& p,
                   const VectorField<Dim>& a, int n) {
   using pair_terms::ViscousForm;
+  require_pairs(neighbors, pairs.f, "tensio::momentum");
   // the instance of the scene's viscous form (none without viscosity) and artificial viscosity
   const auto with = [&](auto form, auto artificial) {
     acceleration_impl<Dim, decltype(form)::value, decltype(artificial)::value>(

@@ -19,6 +19,9 @@
 #include "kernels/gather.hpp"
 #include "kernels/vec.hpp"
 
+#include <stdexcept>
+#include <string>
+
 namespace tensio {
 
 using NeighborIndex = Kokkos::View<int**, MemSpace>;
@@ -98,6 +101,15 @@ struct PairKernel {
   PairValues w; // W_ij
   PairValues f; // F_ij: grad_i W_ij = F_ij r_ij
 };
+
+// Throws std::logic_error, naming the loop, where the pairs' values do not hold the list's rows
+// (a caller that skipped the pair_kernel stage, or a plan without W_ij that computes a colour):
+// on the host, before the loop reads them.
+inline void require_pairs(const NeighborList& list, const PairValues& values, const char* loop) {
+  if (values.extent(0) < list.index.extent(0) || values.extent(1) < list.index.extent(1))
+    throw std::logic_error(std::string(loop) + " reads the pairs' kernel, which was not computed "
+                                               "for this list (the pair_kernel stage)");
+}
 
 // Returns the N sums over the neighbours j of particle i within r_c of the terms
 // term(j, r_ij, |r_ij|^2, F_ij, inside, t) writes into the Vec<N> t (zero before), F_ij read from

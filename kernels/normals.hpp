@@ -128,6 +128,8 @@ template <Scheme S, int Dim, class Shape>
 void interface_normals(const NeighborList& neighbors, const PairKernel& pairs,
                        const smoothing::Kernel<Shape, Dim>& kernel, const Inputs<Dim>& in,
                        double epsilon, const Outputs<Dim>& out, int n) {
+  if (S != Scheme::ordoubadi && S != Scheme::cover_vector)
+    require_pairs(neighbors, pairs.f, schemes[static_cast<int>(S)].label);
   Kokkos::parallel_for(schemes[static_cast<int>(S)].label, each_particle(n),
                        NormalsFunctor<S, Dim, Shape>{neighbors, pairs, kernel, in, out, epsilon});
 }

@@ -22,8 +22,8 @@ void values_impl(const NeighborList& list, const smoothing::Kernel<Shape, Dim>& 
       KOKKOS_LAMBDA(const int i) {
         const auto x_j = gather(x);
         const auto row = gather_row(list.index, i);
-        const auto f_row = gather_row(f, i);
-        const auto w_row = gather_row(w, WithW ? i : 0); // (without w: an empty row, unwritten)
+        const auto f_row = row_of(f, i);
+        const auto w_row = row_of(w, WithW ? i : 0); // (without w: an empty row, unwritten)
         const Vec<Dim> xi = load<Dim>(x, i);
         const int end = list.count(i);
         for (int k = 0; k < end; ++k) {
@@ -38,15 +38,19 @@ void values_impl(const NeighborList& list, const smoothing::Kernel<Shape, Dim>& 
       });
 }
 
-// Sizes the pairs' Views as the list's index (w only where with_w; empty otherwise) and fills
-// them for the rows of the n particles.
+// Sizes the pairs' Views to hold the list's index (w only where with_w; empty otherwise) and
+// fills them for the rows of the n particles. A View is reallocated only when the list has
+// outgrown it, the old one released first: the rows are read by the View's own strides, so a
+// larger one serves (the owned count of a rank changes at most rebuilds).
 template <int Dim, class Shape>
 void values(const NeighborList& list, const smoothing::Kernel<Shape, Dim>& kernel,
             const VectorField<Dim>& x, bool with_w, PairKernel& pairs, int n) {
   const auto sized = [&](PairValues& view, const char* label) {
-    if (view.extent(0) != list.index.extent(0) || view.extent(1) != list.index.extent(1))
-      view = PairValues(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)),
-                        list.index.extent(0), list.index.extent(1));
+    if (view.extent(0) >= list.index.extent(0) && view.extent(1) >= list.index.extent(1))
+      return;
+    view = PairValues();
+    view = PairValues(Kokkos::view_alloc(Kokkos::WithoutInitializing, std::string(label)),
+                      list.index.extent(0), list.index.extent(1));
   };
   sized(pairs.f, "tensio::pair_kernel::f");
   if (with_w) {

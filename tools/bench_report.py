@@ -22,7 +22,8 @@ import numpy as np
 
 CASES = [("cases/square_droplet.toml", "1e4,1e5,1e6"), ("cases/cube_droplet.toml", "1e4,1e5")]
 BREAKDOWN = ("cases/square_droplet.toml", "2500,1e6")
-# Stages whose kernel loops over the neighbours of every particle (the rest are per particle)
+# Stages whose kernel loops over the neighbours of every particle (the rest are per particle); their
+# cycles per interaction are per pair within r_c (pair_kernel also takes the skin's entries)
 NEIGHBOUR_STAGES = {"colour", "continuity_density", "correction_matrix", "normals", "curvature",
                     "momentum", "near_surface", "surface_delta", "detection", "walls",
                     "pair_kernel"}

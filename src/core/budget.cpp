@@ -139,9 +139,14 @@ Budget estimate_budget(const Scene& s, const Plan& plan, const Memory& memory, d
       snapshot += field_bytes(f.kind, f.kind == FieldKind::vector ? 3 : dim);
   }
   per += 12.0 + state + 4.0 * 1.25 * b.neighbours + 16.0 * dim + snapshot;
-  // the pairs' F_ij, and W_ij where a stage computes a colour, in rows as long as the list's
+  // the pairs' F_ij, and W_ij where a step computes a colour, in rows as long as the list's; the
+  // analyses take both for themselves (at the same time as the step's)
+  double pairs = 0.0;
   if (plan.has_stage(StageId::pair_kernel))
-    per += (keeps_pair_values(plan) ? 16.0 : 8.0) * 1.25 * b.neighbours;
+    pairs += keeps_pair_values(plan) ? 16.0 : 8.0;
+  if (plan.has_stage(StageId::detection_analysis) || plan.has_stage(StageId::interface_analysis))
+    pairs += 16.0;
+  per += pairs * 1.25 * b.neighbours;
   if (s.skin > 0.0) // the binned positions, with their spare and host copies
     per += 3.0 * 8.0 * dim;
   if (s.implicit_viscosity())

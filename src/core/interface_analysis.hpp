@@ -18,13 +18,14 @@ using Refresh = std::function<void(const std::vector<std::string>&)>;
 
 // Returns this rank's number of correction-matrix fallbacks.
 template <int Dim, class Shape>
-int analyse_interface(const NeighborList& neighbors, const PairKernel& pairs,
-                      const smoothing::Kernel<Shape, Dim>& kernel, const InterfaceModel& model,
-                      const Vec<Dim>& centre, const Particles<Dim>& p,
+int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
+                      const InterfaceModel& model, const Vec<Dim>& centre, const Particles<Dim>& p,
                       const InterfaceAnalysisFields<Dim>& f, const Refresh& refresh) {
   const int n = p.owned;
   const auto& d = f.detection;
-  analyse_detection(neighbors, pairs, kernel, model, walls::WallSet<Dim>(), p, d);
+  analyse_detection(neighbors, kernel, model, walls::WallSet<Dim>(), p, d);
+  PairKernel pairs; // F_ij of the correction matrix and the normals
+  pair_kernel::values(neighbors, kernel, p.x, false, pairs, n);
   std::vector<std::string> detected = {step_field_entry(StepField::colour).name,
                                        step_field_entry(StepField::cover).name,
                                        step_field_entry(StepField::candidate).name};

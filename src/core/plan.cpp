@@ -264,15 +264,15 @@ void derive_fields(Plan& plan) {
 }
 
 bool keeps_pair_values(const Plan& plan) {
-  return plan.has_stage(StageId::colour) || plan.has_stage(StageId::detection_analysis) ||
-         plan.has_stage(StageId::interface_analysis);
+  return plan.has_stage(StageId::colour);
 }
 
 namespace {
 
-// The pair_kernel stage after each binning, once the plan's other stages are known (whether it
-// keeps W_ij depends on them): the colour, the correction matrix, the normals, the momentum and
-// the next step's continuity, which runs before the drift, read it (kernels/pair_kernel.hpp).
+// The pair_kernel stage after each binning of an integrating plan, once its other stages are
+// known (whether it keeps W_ij depends on them): the colour, the correction matrix, the normals,
+// the momentum and the next step's continuity, which runs before the drift, read it
+// (kernels/pair_kernel.hpp). The analyses, once a snapshot, take their own.
 void add_pair_kernel(Plan& plan) {
   const Stage pairs =
       stage(StageId::pair_kernel, "pair_kernel",
@@ -320,8 +320,6 @@ Plan make_plan(const Scene& s) {
                             "every detection, normal, curvature and delta",
                             {},
                             interface_analysis_fields()});
-    if (plan.setup.size() > 1)
-      add_pair_kernel(plan);
     derive_fields(plan);
     return plan;
   }

@@ -74,7 +74,7 @@ struct Plan {
 };
 
 Plan make_plan(const Scene& scene);
-// Whether the pair_kernel stage keeps W_ij as well as F_ij: where a stage computes a colour.
+// Whether the pair_kernel stage keeps W_ij as well as F_ij: where a step computes a colour.
 bool keeps_pair_values(const Plan& plan);
 // Sets plan.fields from the stages' writes; throws std::logic_error naming the stage and the
 // field where a stage reads a derived field that no stage of the plan writes.

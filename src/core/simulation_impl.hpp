@@ -368,13 +368,11 @@ void Simulation<Dim, Shape>::run_stage(const Stage& stage) {
     walls::momentum(walls_, kernel_, terms_.eta, p.x, p.v, p.m, f.volume, p.rho, f.p, p.a, n);
     break;
   case StageId::detection_analysis:
-    analyse_detection(grid_.neighbors(), pairs_, kernel_, interface_, walls_, p,
-                      analysis_.detection);
+    analyse_detection(grid_.neighbors(), kernel_, interface_, walls_, p, analysis_.detection);
     break;
   case StageId::interface_analysis:
     fallbacks_ = analyse_interface(
-        grid_.neighbors(), pairs_, kernel_, interface_, detail::to_vec<Dim>(scene_.center), p,
-        analysis_,
+        grid_.neighbors(), kernel_, interface_, detail::to_vec<Dim>(scene_.center), p, analysis_,
         [this](const std::vector<std::string>& names) { halo_.refresh(particles_, names); });
     fallbacks_ = static_cast<int>(halo_.sum(static_cast<long>(fallbacks_)));
     fallbacks_max_ = std::max(fallbacks_max_, fallbacks_);

@@ -170,8 +170,8 @@ TEST(Plan, TheNormalsRunOnTheBandsCandidates) {
 // The pair_kernel stage follows every binning, and every stage that reads the pairs' kernel
 // (kernels/pair_kernel.hpp) reads it at the positions and on the list it was computed for: walking
 // back from the stage through the steps (which repeat), a pair_kernel stage comes before any
-// stage that moves the particles or rebuilds the list. It keeps W_ij where a stage computes a
-// colour; the memory budget counts it.
+// stage that moves the particles or rebuilds the list. It keeps W_ij where a step computes a
+// colour. The analyses (the dam break's snapshots, the static disk) take their own.
 TEST(Plan, ThePairsKernelIsReadAtThePositionsItWasComputedFor) {
   const std::string cases = std::string(TENSIO_SOURCE_DIR) + "/cases/";
   const auto check = [](const Plan& plan, const std::string& name) {
@@ -190,8 +190,7 @@ TEST(Plan, ThePairsKernelIsReadAtThePositionsItWasComputedFor) {
     for (std::size_t k = second; k < run.size(); ++k) {
       const StageId id = run[k]->id;
       if (id != StageId::colour && id != StageId::correction_matrix && id != StageId::normals &&
-          id != StageId::momentum && id != StageId::continuity_density &&
-          id != StageId::detection_analysis)
+          id != StageId::momentum && id != StageId::continuity_density)
         continue;
       std::size_t back = k;
       while (back > 0 && run[back - 1]->id != StageId::pair_kernel) {
@@ -209,7 +208,7 @@ TEST(Plan, ThePairsKernelIsReadAtThePositionsItWasComputedFor) {
   EXPECT_TRUE(keeps_pair_values(drop_plan));
   const Plan dam = make_plan(load_scene(cases + "dam_break.toml"));
   check(dam, "dam break");
-  EXPECT_TRUE(keeps_pair_values(dam)); // the snapshots' detection analysis computes a colour
+  EXPECT_FALSE(keeps_pair_values(dam)); // its snapshots' detection analysis takes its own
   const Plan sessile = make_plan(load_scene(cases + "sessile_drop.toml"));
   check(sessile, "sessile drop");
   const Plan plain = make_plan(tensio::test::scene_from_text(
@@ -217,9 +216,7 @@ TEST(Plan, ThePairsKernelIsReadAtThePositionsItWasComputedFor) {
   check(plain, "no surface tension");
   EXPECT_FALSE(keeps_pair_values(plain));
   const Plan disk = make_plan(load_scene(cases + "static_disk.toml"));
-  ASSERT_EQ(disk.setup.size(), 3u);
-  EXPECT_EQ(disk.setup[1].id, StageId::pair_kernel);
-  EXPECT_TRUE(keeps_pair_values(disk));
+  EXPECT_FALSE(disk.has_stage(StageId::pair_kernel)); // the analysis takes its own
 }
 
 // A stage that reads a derived field no stage writes is an error when the plan is made, naming

@@ -23,8 +23,9 @@ TEST(RowSum, SumsThePairsWithinTheCutoffWithTheirKernelAsForEachNeighbor) {
   list.count = IndexField("count", n);
   list.index = NeighborIndex("index", n, n - 1);
   list.cutoff_squared = 1.0;
-  // spiky3 of support r_c = 3 h = 1
-  const smoothing::Kernel<smoothing::Spiky3, 2> kernel(1.0 / 3.0);
+  // spiky3 of support 3 h = 1.5, beyond r_c = 1: the pairs' kernel is zero beyond r_c by its
+  // select, not by the kernel's support
+  const smoothing::Kernel<smoothing::Spiky3, 2> kernel(0.5);
   // a jittered line, spacing 0.1: a row holds every other particle, most beyond r_c = 1
   Kokkos::parallel_for(
       each_particle(n), KOKKOS_LAMBDA(const int i) {
@@ -38,6 +39,8 @@ TEST(RowSum, SumsThePairsWithinTheCutoffWithTheirKernelAsForEachNeighbor) {
   pair_kernel::values(list, kernel, x, true, pairs, n);
   ASSERT_EQ(pairs.w.extent(0), list.index.extent(0));
   ASSERT_EQ(pairs.f.extent(1), list.index.extent(1));
+  PairKernel none;
+  EXPECT_THROW(require_pairs(list, none.f, "a loop"), std::logic_error);
   Kokkos::View<double*[3], MemSpace> expected("expected", n), summed("summed", n);
   Kokkos::View<int*> within("within", n), mismatched("mismatched", n);
   Kokkos::parallel_for(
