@@ -32,6 +32,7 @@ namespace tensio::curvature {
 template <Formula F, int Dim, class Shape>
 struct CurvatureFunctor {
   NeighborList neighbors;
+  PairKernel pairs; // F_ij, and W_ij for morris
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x;
   ScalarField volume;
@@ -53,24 +54,27 @@ struct CurvatureFunctor {
     double numerator = 0.0;
     double denominator = F == Formula::morris ? volume(i) * kernel.value(0.0) : 0.0;
     Mat<Dim> L_band = Mat<Dim>::zero(), dn_grad = Mat<Dim>::zero(); // sirotkin_band
-    for_each_flagged_neighbor(
-        neighbors, x, in_band, i, load<Dim>(x, i), [&](const int j, const Vec<Dim>& rij, double r) {
-          const double volume_j = volume(j);
-          const Vec<Dim> grad = kernel.gradient(rij, r);
-          const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
-          if constexpr (F == Formula::sirotkin) {
-            numerator += volume_j * dot(dn, L_inv * grad);
-          } else if constexpr (F == Formula::sirotkin_band) {
-            L_band.add_outer(volume_j * grad, -1.0 * rij);
-            dn_grad.add_outer(volume_j * grad, dn);
-          } else {
-            numerator += volume_j * dot(dn, grad);
-            if constexpr (F == Formula::morris)
-              denominator += volume_j * kernel.value(r);
-            else
-              denominator -= volume_j * dot(rij, grad); // (r_j - r_i) . grad W_ij
-          }
-        });
+    const auto f_row = gather_row(pairs.f, i);
+    [[maybe_unused]] const auto w_row = gather_row(pairs.w, F == Formula::morris ? i : 0);
+    for_each_flagged_neighbor(neighbors, x, in_band, i, load<Dim>(x, i),
+                              [&](const int k, const int j, const Vec<Dim>& rij) {
+                                const double volume_j = volume(j);
+                                const Vec<Dim> grad = f_row(k) * rij; // grad W_ij = F_ij r_ij
+                                const Vec<Dim> dn = load<Dim>(nhat, j) - n_i;
+                                if constexpr (F == Formula::sirotkin) {
+                                  numerator += volume_j * dot(dn, L_inv * grad);
+                                } else if constexpr (F == Formula::sirotkin_band) {
+                                  L_band.add_outer(volume_j * grad, -1.0 * rij);
+                                  dn_grad.add_outer(volume_j * grad, dn);
+                                } else {
+                                  numerator += volume_j * dot(dn, grad);
+                                  if constexpr (F == Formula::morris)
+                                    denominator += volume_j * w_row(k);
+                                  else
+                                    denominator -=
+                                        volume_j * dot(rij, grad); // (r_j - r_i) . grad W_ij
+                                }
+                              });
     if constexpr (F == Formula::sirotkin) {
       kappa(i) = numerator;
     } else if constexpr (F == Formula::sirotkin_band) {
@@ -105,7 +109,7 @@ struct InterfaceCurvatureFunctor {
     const Vec<Dim> n_i = load<Dim>(nhat, i);
     double depth = 0.0; // i itself when it is a surface particle
     for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
-                              [&](const int, const Vec<Dim>& rij, double) {
+                              [&](int, int, const Vec<Dim>& rij) {
                                 const double along = -dot(n_i, rij); // nhat_i . (r_j - r_i)
                                 if (along > depth)
                                   depth = along;
@@ -118,15 +122,18 @@ struct InterfaceCurvatureFunctor {
 };
 
 template <Formula F, int Dim, class Shape>
-void curvature(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-               const VectorField<Dim>& x, const ScalarField& volume, const VectorField<Dim>& nhat,
-               const IndexField& in_band, const MatrixField<Dim>& inverse, const ScalarField& kappa,
-               double min_det, int n) {
+void curvature(const NeighborList& neighbors, const PairKernel& pairs,
+               const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
+               const ScalarField& volume, const VectorField<Dim>& nhat, const IndexField& in_band,
+               const MatrixField<Dim>& inverse, const ScalarField& kappa, double min_det, int n) {
   const char* labels[] = {"tensio::curvature::morris", "tensio::curvature::sirotkin",
                           "tensio::curvature::adami", "tensio::curvature::sirotkin_band"};
+  require_pairs(neighbors, pairs.f, labels[static_cast<int>(F)]);
+  if (F == Formula::morris)
+    require_pairs(neighbors, pairs.w, labels[static_cast<int>(F)]);
   Kokkos::parallel_for(labels[static_cast<int>(F)], each_particle(n),
-                       CurvatureFunctor<F, Dim, Shape>{neighbors, kernel, x, volume, nhat, in_band,
-                                                       inverse, kappa, min_det});
+                       CurvatureFunctor<F, Dim, Shape>{neighbors, pairs, kernel, x, volume, nhat,
+                                                       in_band, inverse, kappa, min_det});
 }
 
 // kappa_i of the band moved to the interface (in place: each particle reads its own kappa only).

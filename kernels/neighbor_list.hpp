@@ -73,9 +73,10 @@ KOKKOS_INLINE_FUNCTION void for_each_neighbor(const NeighborList& list, const X&
   });
 }
 
-// Calls f(j, r_ij, |r_ij|) for every neighbour j of particle i within r_c that is flagged
-// (flags(j) != 0), in the list's order: the flag is read before the distance is taken, so a loop
-// over a set (the band) pays no distance for the entries off it.
+// Calls f(k, j, r_ij) for every neighbour j of particle i within r_c that is flagged
+// (flags(j) != 0), k its entry in i's row (where the pairs' kernel holds its W_ij and F_ij), in
+// the list's order: the flag is read before the distance is taken, so a loop over a set (the
+// band) pays no distance for the entries off it, and none takes a square root.
 template <int Dim, class X, class F>
 KOKKOS_INLINE_FUNCTION void for_each_flagged_neighbor(const NeighborList& list, const X& x,
                                                       const IndexField& flags, int i,
@@ -88,7 +89,7 @@ KOKKOS_INLINE_FUNCTION void for_each_flagged_neighbor(const NeighborList& list, 
     Vec<Dim> rij;
     const double r2 = separation(xi, x, j, rij);
     if (r2 < list.cutoff_squared)
-      f(j, rij, compat::sqrt(r2));
+      f(k, j, rij);
   }
 }
 

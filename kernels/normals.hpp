@@ -144,7 +144,7 @@ void near_surface(const NeighborList& neighbors, const VectorField<Dim>& x,
       "tensio::normals::near_surface", each_particle(n), KOKKOS_LAMBDA(const int i) {
         bool found = surface(i) != 0;
         for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
-                                  [&](const int, const Vec<Dim>&, double) { found = true; });
+                                  [&](int, int, const Vec<Dim>&) { found = true; });
         near(i) = found ? 1 : 0;
       });
 }

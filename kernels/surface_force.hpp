@@ -33,6 +33,7 @@ enum class Force { csf, css, balanced };
 template <Delta D, int Dim, class Shape>
 struct DeltaFunctor {
   NeighborList neighbors;
+  PairKernel pairs; // W_ij of the kernel delta
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x;
   VectorField<Dim> normal;
@@ -50,24 +51,26 @@ struct DeltaFunctor {
       if constexpr (Dim == 3)
         area *= dx;
       double sum = surface(i) != 0 ? kernel.value(0.0) : 0.0;
-      for_each_flagged_neighbor(
-          neighbors, x, surface, i, load<Dim>(x, i),
-          [&](const int, const Vec<Dim>&, double r) { sum += kernel.value(r); });
+      const auto w_row = gather_row(pairs.w, i);
+      for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
+                                [&](const int k, int, const Vec<Dim>&) { sum += w_row(k); });
       delta(i) = lambda * area * sum;
     }
   }
 };
 
 template <Delta D, int Dim, class Shape>
-void surface_delta(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                   const VectorField<Dim>& x, const VectorField<Dim>& normal,
-                   const IndexField& surface, double lambda, double dx, const ScalarField& delta,
-                   int n) {
+void surface_delta(const NeighborList& neighbors, const PairKernel& pairs,
+                   const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
+                   const VectorField<Dim>& normal, const IndexField& surface, double lambda,
+                   double dx, const ScalarField& delta, int n) {
   const char* labels[] = {"tensio::surface_delta::gradient", "tensio::surface_delta::inverse_dx",
                           "tensio::surface_delta::kernel"};
+  if (D == Delta::kernel)
+    require_pairs(neighbors, pairs.w, labels[static_cast<int>(D)]);
   Kokkos::parallel_for(
       labels[static_cast<int>(D)], each_particle(n),
-      DeltaFunctor<D, Dim, Shape>{neighbors, kernel, x, normal, surface, lambda, dx, delta});
+      DeltaFunctor<D, Dim, Shape>{neighbors, pairs, kernel, x, normal, surface, lambda, dx, delta});
 }
 
 // a_i += f_s,i / rho_i on band particles.

@@ -24,8 +24,8 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
   const int n = p.owned;
   const auto& d = f.detection;
   analyse_detection(neighbors, kernel, model, walls::WallSet<Dim>(), p, d);
-  PairKernel pairs; // F_ij of the correction matrix and the normals
-  pair_kernel::values(neighbors, kernel, p.x, false, pairs, n);
+  PairKernel pairs; // of the correction matrix, the normals, the curvatures and the kernel delta
+  pair_kernel::values(neighbors, kernel, p.x, true, pairs, n);
   std::vector<std::string> detected = {step_field_entry(StepField::colour).name,
                                        step_field_entry(StepField::cover).name,
                                        step_field_entry(StepField::candidate).name};
@@ -75,14 +75,14 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
   refresh({step_field_entry(StepField::band).name});
   for (std::size_t k = 0; k < std::size(curvature::formulas); ++k) {
     const auto formula = curvature::formulas[k].formula;
-    compute_curvature(formula, neighbors, kernel, p.x, d.volume, prescribed, all, f.correction,
-                      f.curvature_prescribed[k], model.min_det, n);
-    compute_curvature(formula, neighbors, kernel, p.x, d.volume, f.nhat[corrected], f.band,
+    compute_curvature(formula, neighbors, pairs, kernel, p.x, d.volume, prescribed, all,
+                      f.correction, f.curvature_prescribed[k], model.min_det, n);
+    compute_curvature(formula, neighbors, pairs, kernel, p.x, d.volume, f.nhat[corrected], f.band,
                       f.correction, f.curvature[k], model.min_det, n);
   }
   for (std::size_t k = 0; k < std::size(surface_force::deltas); ++k)
-    compute_delta(surface_force::deltas[k].value, neighbors, kernel, p.x, f.normal[corrected],
-                  summation, 1.0, model.dx, f.delta[k], n);
+    compute_delta(surface_force::deltas[k].value, neighbors, pairs, kernel, p.x,
+                  f.normal[corrected], summation, 1.0, model.dx, f.delta[k], n);
   return fallbacks;
 }
 

@@ -165,14 +165,15 @@ void compute_normals(normals::Scheme scheme, const NeighborList& neighbors, cons
 
 template <int Dim, class Shape>
 void compute_curvature(curvature::Formula formula, const NeighborList& neighbors,
-                       const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
-                       const ScalarField& volume, const VectorField<Dim>& nhat,
-                       const IndexField& in_band, const MatrixField<Dim>& inverse,
-                       const ScalarField& kappa, double min_det, int n) {
+                       const PairKernel& pairs, const smoothing::Kernel<Shape, Dim>& kernel,
+                       const VectorField<Dim>& x, const ScalarField& volume,
+                       const VectorField<Dim>& nhat, const IndexField& in_band,
+                       const MatrixField<Dim>& inverse, const ScalarField& kappa, double min_det,
+                       int n) {
   using F = curvature::Formula;
   const auto run = [&](auto formula_constant) {
-    curvature::curvature<decltype(formula_constant)::value>(neighbors, kernel, x, volume, nhat,
-                                                            in_band, inverse, kappa, min_det, n);
+    curvature::curvature<decltype(formula_constant)::value>(
+        neighbors, pairs, kernel, x, volume, nhat, in_band, inverse, kappa, min_det, n);
   };
   switch (formula) {
   case F::morris:
@@ -188,22 +189,23 @@ void compute_curvature(curvature::Formula formula, const NeighborList& neighbors
 
 template <int Dim, class Shape>
 void compute_delta(surface_force::Delta option, const NeighborList& neighbors,
-                   const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
-                   const VectorField<Dim>& normal, const IndexField& surface, double lambda,
-                   double dx, const ScalarField& delta, int n) {
+                   const PairKernel& pairs, const smoothing::Kernel<Shape, Dim>& kernel,
+                   const VectorField<Dim>& x, const VectorField<Dim>& normal,
+                   const IndexField& surface, double lambda, double dx, const ScalarField& delta,
+                   int n) {
   using D = surface_force::Delta;
   switch (option) {
   case D::gradient:
-    surface_force::surface_delta<D::gradient>(neighbors, kernel, x, normal, surface, lambda, dx,
-                                              delta, n);
+    surface_force::surface_delta<D::gradient>(neighbors, pairs, kernel, x, normal, surface, lambda,
+                                              dx, delta, n);
     break;
   case D::inverse_dx:
-    surface_force::surface_delta<D::inverse_dx>(neighbors, kernel, x, normal, surface, lambda, dx,
-                                                delta, n);
+    surface_force::surface_delta<D::inverse_dx>(neighbors, pairs, kernel, x, normal, surface,
+                                                lambda, dx, delta, n);
     break;
   case D::kernel:
-    surface_force::surface_delta<D::kernel>(neighbors, kernel, x, normal, surface, lambda, dx,
-                                            delta, n);
+    surface_force::surface_delta<D::kernel>(neighbors, pairs, kernel, x, normal, surface, lambda,
+                                            dx, delta, n);
     break;
   }
 }

@@ -461,16 +461,16 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
     normals::band<Dim>(f.nhat, band_set, f.band, n);
     break;
   case StageId::curvature:
-    compute_curvature(m.curvature, neighbors, kernel_, p.x, f.volume, f.nhat, f.band, f.correction,
-                      f.curvature, m.min_det, n);
+    compute_curvature(m.curvature, neighbors, pairs_, kernel_, p.x, f.volume, f.nhat, f.band,
+                      f.correction, f.curvature, m.min_det, n);
     break;
   case StageId::curvature_at_interface:
     curvature::curvature_at_interface<Dim>(neighbors, p.x, f.nhat, f.surface, f.band, m.dx,
                                            f.curvature, n);
     break;
   case StageId::surface_delta:
-    compute_delta(m.delta, neighbors, kernel_, p.x, f.normal, f.surface, m.lambda, m.dx, f.delta,
-                  n);
+    compute_delta(m.delta, neighbors, pairs_, kernel_, p.x, f.normal, f.surface, m.lambda, m.dx,
+                  f.delta, n);
     break;
   case StageId::wall_adhesion:
     wetting::contact_normals(walls_, contact_angle_, p.x, f.band, f.normal, f.nhat, f.wall_contact,

@@ -248,8 +248,9 @@ double bulk_curvature_error(curvature::Formula formula, double support) {
         band(i) = 1;
       });
   body.correct();
-  compute_curvature(formula, body.grid.neighbors(), body.kernel, p.x, p.scalar("volume"), nhat,
-                    band, p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+  compute_curvature(formula, body.grid.neighbors(), body.pairs, body.kernel, p.x,
+                    p.scalar("volume"), nhat, band, p.matrix("correction"), p.scalar("curvature"),
+                    body.model.min_det, p.n);
   const auto k = to_host("curvature", p.scalar("curvature")).real;
   const auto xs = body.positions();
   double worst = 0.0;
@@ -323,8 +324,9 @@ TEST(Curvature, BandCorrectionMatrixIsExactForALinearNormalUpToTheBandsEdge) {
   linear_normal_on_a_half_band(p.x, nhat, band, p.n);
   body.correct();
   const auto curvature_of = [&](curvature::Formula formula) {
-    compute_curvature(formula, body.grid.neighbors(), body.kernel, p.x, p.scalar("volume"), nhat,
-                      band, p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+    compute_curvature(formula, body.grid.neighbors(), body.pairs, body.kernel, p.x,
+                      p.scalar("volume"), nhat, band, p.matrix("correction"), p.scalar("curvature"),
+                      body.model.min_det, p.n);
     return to_host("curvature", p.scalar("curvature")).real;
   };
   const auto band_corrected = curvature_of(curvature::Formula::sirotkin_band);
@@ -492,11 +494,11 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
       body.normals(normals::Scheme::color_gradient_corrected, body.model.epsilon);
     }
     normals::band<2>(p.vector("nhat"), p.index("surface"), p.index("band"), p.n);
-    compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.kernel, p.x,
-                      p.scalar("volume"), p.vector("nhat"), p.index("band"), p.matrix("correction"),
-                      p.scalar("curvature"), body.model.min_det, p.n);
-    compute_delta(surface_force::Delta::inverse_dx, body.grid.neighbors(), body.kernel, p.x,
-                  p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
+    compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.pairs, body.kernel,
+                      p.x, p.scalar("volume"), p.vector("nhat"), p.index("band"),
+                      p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+    compute_delta(surface_force::Delta::inverse_dx, body.grid.neighbors(), body.pairs, body.kernel,
+                  p.x, p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
     Kokkos::deep_copy(p.a, 0.0);
     surface_force::add_csf_acceleration<2>(0.072, p.scalar("curvature"), p.vector("nhat"),
                                            p.scalar("delta"), p.index("band"), p.rho, p.a, p.n);
@@ -537,7 +539,7 @@ TEST(SurfaceDelta, KernelDeltaIntegratesToOneAcrossAFlatSurface) {
     Body<2> body(test::scene_from_text("slab", slab_scene(support)));
     auto& p = body.p;
     body.detect(DetectionMethod::cover_vector);
-    compute_delta(surface_force::Delta::kernel, body.grid.neighbors(), body.kernel, p.x,
+    compute_delta(surface_force::Delta::kernel, body.grid.neighbors(), body.pairs, body.kernel, p.x,
                   p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
     const auto delta = to_host("delta", p.scalar("delta")).real;
     const auto colour = to_host("colour", p.scalar("colour")).real;
