@@ -2,11 +2,12 @@
 // The pair_kernel stage: the smoothing kernel of every listed pair at the positions of a force
 // evaluation, right after the binning,
 //   W_ij (where the plan computes a colour) and F_ij = dW/dr / r (grad_i W_ij = F_ij r_ij),
-// zero beyond r_c. The colour, the correction matrix, the normals and the momentum of that
-// evaluation read them, and so does the continuity of the next step, which runs before the drift
-// at the same positions and on the same list (src/core/plan.cpp). So a pair takes its square root
-// and its division once a step, not once in each of those loops. The values are those the loops
-// took themselves before, by the same expressions: their sums are bitwise the same.
+// zero beyond r_c. The colour, the correction matrix, the normals, the curvature, the kernel delta
+// and the momentum of that evaluation read them, and so does the continuity of the next step,
+// which runs before the drift at the same positions and on the same list (src/core/plan.cpp). So
+// a pair takes its square root and its division once a step, not once in each of those loops. The
+// values are those the loops took themselves before, by the same expressions: their sums are
+// bitwise the same.
 #include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 

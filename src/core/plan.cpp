@@ -271,7 +271,8 @@ namespace {
 
 // The pair_kernel stage after each binning of an integrating plan, once its other stages are
 // known (whether it keeps W_ij depends on them): the colour, the correction matrix, the normals,
-// the momentum and the next step's continuity, which runs before the drift, read it
+// the curvature, the kernel delta, the momentum and the next step's continuity, which runs before
+// the drift, read it
 // (kernels/pair_kernel.hpp). The analyses, once a snapshot, take their own.
 void add_pair_kernel(Plan& plan) {
   const Stage pairs =
