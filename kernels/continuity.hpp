@@ -32,7 +32,7 @@ void density_rate_impl(const NeighborList& neighbors, const PairKernel& pairs, d
         // grad W_ij = F_ij r_ij, F_ij zero beyond r_c
         const Vec<terms> sums = sum_over_pairs<terms>(
             neighbors, pairs, gather(x), i, load<Dim>(x, i),
-            [&](const int j, const Vec<Dim>& rij, double, const double f_ij, bool, Vec<terms>& t) {
+            [&](const int j, const Vec<Dim>& rij, double, const double f_ij, Vec<terms>& t) {
               Vec<Dim> vij;
               for (int d = 0; d < Dim; ++d)
                 vij[d] = vi[d] - v_j(j, d);

@@ -30,15 +30,13 @@ int inverse_correction_matrix(const NeighborList& neighbors, const PairKernel& p
         // does not vectorise the row over a triangular loop nest)
         constexpr int entries = Dim * (Dim + 1) / 2;
         const auto volume_j = gather(volume);
-        const Vec<entries> upper =
-            sum_over_pairs<entries>(neighbors, pairs, gather(x), i, load<Dim>(x, i),
-                                    [&](const int j, const Vec<Dim>& rij, double, const double f_ij,
-                                        bool, Vec<entries>& t) {
-                                      const double c = -volume_j(j) * f_ij;
-                                      for (int e = 0; e < entries; ++e)
-                                        t[e] =
-                                            c * rij[upper_row<Dim>(e)] * rij[upper_column<Dim>(e)];
-                                    });
+        const Vec<entries> upper = sum_over_pairs<entries>(
+            neighbors, pairs, gather(x), i, load<Dim>(x, i),
+            [&](const int j, const Vec<Dim>& rij, double, const double f_ij, Vec<entries>& t) {
+              const double c = -volume_j(j) * f_ij;
+              for (int e = 0; e < entries; ++e)
+                t[e] = c * rij[upper_row<Dim>(e)] * rij[upper_column<Dim>(e)];
+            });
         Mat<Dim> L;
         for (int e = 0; e < entries; ++e) {
           L.a[upper_row<Dim>(e)][upper_column<Dim>(e)] = upper[e];

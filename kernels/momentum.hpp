@@ -65,7 +65,7 @@ void acceleration_impl(const NeighborList& neighbors, const PairKernel& pairs,
         const double volume_i = volume(i);
         const Vec<Dim> force = sum_over_pairs<Dim>(
             neighbors, pairs, x_j, i, xi,
-            [&](const int j, const Vec<Dim>& rij, const double r2, const double f_ij, bool,
+            [&](const int j, const Vec<Dim>& rij, const double r2, const double f_ij,
                 Vec<Dim>& sums) {
               // F_ij = dW/dr / r, zero beyond r_c, where every term has the factor
               const double volumes = volume_i * volume_i + volume_j(j) * volume_j(j);

@@ -113,13 +113,12 @@ inline void require_pairs(const NeighborList& list, const PairValues& values, co
 }
 
 // Returns the N sums over the neighbours j of particle i within r_c of the terms
-// term(j, r_ij, |r_ij|^2, F_ij, inside, t) writes into the Vec<N> t (zero before), F_ij read from
-// the pairs' kernel (zero beyond r_c). Where the build has SIMD loops (TENSIO_SIMD_SUM), the row
-// is summed in lanes and term is called for every entry of the row, inside telling whether j is
-// within r_c, so:
-// - term leaves the entries beyond r_c at zero: by their F_ij = 0, or by a select, not a branch,
-//   and reads what it reads unconditionally (their r is finite and positive, so the pair's values
-//   are too);
+// term(j, r_ij, |r_ij|^2, F_ij, t) writes into the Vec<N> t (zero before), F_ij read from the
+// pairs' kernel. Where the build has SIMD loops (TENSIO_SIMD_SUM), the row is summed in lanes and
+// term is called for every entry of the row, so:
+// - every term must have the factor F_ij, which is zero beyond r_c, so that the entries beyond
+//   r_c add zeros, and reads what it reads unconditionally (their r is finite and positive, so
+//   the pair's values are too);
 // - term reads fields through gathers (kernels/gather.hpp), as x is read.
 // A plain loop (GPUs, the default host build) calls term for the entries within r_c only, in the
 // row's order. Either way each particle's sums have one order, whatever the thread count.
@@ -129,7 +128,7 @@ KOKKOS_INLINE_FUNCTION Vec<N> sum_over_pairs(const NeighborList& list, const Pai
   static_assert(N >= 1 && N <= 9, "a row sums one to nine terms");
   const auto row = gather_row(list.index, i);
   const auto f_row = gather_row(pairs.f, i);
-  const double cutoff_squared = list.cutoff_squared;
+  [[maybe_unused]] const double cutoff_squared = list.cutoff_squared; // (a plain loop's)
   const int end = list.count(i);
   // scalars, not an array: GCC 12 does not vectorise a reduction of an array section
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0, s8 = 0.0;
@@ -142,13 +141,12 @@ KOKKOS_INLINE_FUNCTION Vec<N> sum_over_pairs(const NeighborList& list, const Pai
       rij[d] = xi[d] - x(j, d);
       r2 += rij[d] * rij[d];
     }
-    const bool inside = r2 < cutoff_squared;
 #if !defined(TENSIO_SIMD_LOOPS)
-    if (!inside) // a plain loop skips the entries that SIMD lanes sum as zeros
+    if (!(r2 < cutoff_squared)) // a plain loop skips the entries that SIMD lanes sum as zeros
       continue;
 #endif
     Vec<N> t = Vec<N>::zero();
-    term(j, rij, r2, f_row(k), inside, t);
+    term(j, rij, r2, f_row(k), t);
     s0 += t[0];
     if constexpr (N > 1)
       s1 += t[1 % N];

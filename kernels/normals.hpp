@@ -83,7 +83,7 @@ struct NormalsFunctor {
       // grad W_ij = F_ij r_ij; the corrected scheme applies L_i^-1 to the sum
       const Vec<Dim> sum = sum_over_pairs<Dim>(
           neighbors, pairs, gather(in.x), i, load<Dim>(in.x, i),
-          [&](const int j, const Vec<Dim>& rij, double, const double f_ij, bool, Vec<Dim>& t) {
+          [&](const int j, const Vec<Dim>& rij, double, const double f_ij, Vec<Dim>& t) {
             double weight;
             if constexpr (S == Scheme::russell)
               weight = volume_j(j) * (1.0 / c_i + 1.0 / c_j(j));

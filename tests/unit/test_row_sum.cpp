@@ -68,12 +68,12 @@ TEST(RowSum, SumsThePairsWithinTheCutoffWithTheirKernelAsForEachNeighbor) {
         expected(i, 2) = w_sum;
         within(i) = count;
         mismatched(i) = wrong;
-        const Vec<2> s = sum_over_pairs<2>(list, pairs, gather(x), i, xi,
-                                           [&](const int j, const Vec<2>& rij, const double r2,
-                                               const double f_ij, const bool inside, Vec<2>& t) {
-                                             t[0] = inside ? compat::sqrt(r2) : 0.0;
-                                             t[1] = j * rij[0] * f_ij;
-                                           });
+        const Vec<2> s = sum_over_pairs<2>(
+            list, pairs, gather(x), i, xi,
+            [&](const int j, const Vec<2>& rij, const double r2, const double f_ij, Vec<2>& t) {
+              t[0] = r2 < 1.0 ? compat::sqrt(r2) : 0.0;
+              t[1] = j * rij[0] * f_ij;
+            });
         summed(i, 0) = s[0];
         summed(i, 1) = s[1];
         summed(i, 2) = sum_of_kernel_values(
