@@ -11,29 +11,25 @@
 
 namespace tensio::binning {
 
-// The cell of each particle; those from `owned` on are ghosts (grid.parts = 2), whose keys follow
-// the owned particles' (cell c of a ghost: key total + c).
+// Sorts the n particles at x by cell, stably: fills key (the cell of each particle; those from
+// `owned` on are ghosts, grid.parts = 2, whose keys follow the owned particles': cell c of a ghost
+// has key total + c), grid.cell_start (the cell offsets) and perm (perm(k) = index before sorting
+// of the k-th particle after sorting). count holds grid.parts * grid.total + 1 entries, all zero,
+// and is left zero: the placement counts each cell back down to zero, so a View zeroed once, when
+// it is allocated, serves every binning without a fill (four launches, not seven).
 template <int Dim>
-void cell_keys(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const IndexField& key, int n,
-               int owned) {
+void sort_by_cell(CellGrid<Dim>& grid, const VectorField<Dim>& x, const IndexField& key,
+                  const IndexField& count, const IndexField& perm, int n, int owned) {
   const int ghost_shift = grid.total;
-  Kokkos::parallel_for(
-      "tensio::binning::cell_key", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        key(i) = grid.key(load<Dim>(x, i)) + (i < owned ? 0 : ghost_shift);
-      });
-}
-
-// Fills grid.cell_start (cell offsets) and perm (perm(k) = index before sorting of the k-th
-// particle after sorting). count must hold grid.parts * grid.total + 1 entries.
-template <int Dim>
-void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& count,
-                  const IndexField& perm, int n) {
   const int total = grid.parts * grid.total;
   const IndexField start = grid.cell_start;
-  Kokkos::deep_copy(count, 0);
+  const CellGrid<Dim> cells = grid;
   Kokkos::parallel_for(
-      "tensio::binning::count", each_particle(n),
-      KOKKOS_LAMBDA(const int i) { Kokkos::atomic_add(&count(key(i)), 1); });
+      "tensio::binning::cell_key", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        const int c = cells.key(load<Dim>(x, i)) + (i < owned ? 0 : ghost_shift);
+        key(i) = c;
+        Kokkos::atomic_add(&count(c), 1);
+      });
   Kokkos::parallel_scan(
       "tensio::binning::cell_offsets", Kokkos::RangePolicy<ExecSpace>(0, total + 1),
       KOKKOS_LAMBDA(const int c, int& offset, const bool final) {
@@ -42,11 +38,10 @@ void sort_by_cell(CellGrid<Dim>& grid, const IndexField& key, const IndexField& 
           start(c) = offset;
         offset += in_cell;
       });
-  Kokkos::deep_copy(count, 0);
   Kokkos::parallel_for(
       "tensio::binning::place", each_particle(n), KOKKOS_LAMBDA(const int i) {
         const int c = key(i);
-        perm(start(c) + Kokkos::atomic_fetch_add(&count(c), 1)) = i;
+        perm(start(c) + Kokkos::atomic_fetch_add(&count(c), -1) - 1) = i;
       });
   Kokkos::parallel_for(
       "tensio::binning::order_within_cells", Kokkos::RangePolicy<ExecSpace>(0, total),

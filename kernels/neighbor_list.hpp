@@ -12,9 +12,8 @@
 // Verlet skin the list is rebuilt only once a particle has moved skin / 2 since (no pair can then
 // have come within r_c unlisted); every neighbour loop of a step reads a list, and none searches
 // cells: for_each_neighbor hands a loop the pairs within r_c at the current positions, and
-// sum_over_pairs, the heaviest loops' sum, every entry with whether it is within r_c (so that a
-// SIMD loop can select the others to zero) and the pair's F_ij, which the pair_kernel stage
-// computed once for all of them (kernels/pair_kernel.hpp).
+// sum_over_pairs, the heaviest loops' sum, every entry with the pair's F_ij, zero beyond r_c,
+// which the pair_kernel stage computed once for all of them (kernels/pair_kernel.hpp).
 #include "kernels/fields.hpp"
 #include "kernels/gather.hpp"
 #include "kernels/vec.hpp"
@@ -114,21 +113,24 @@ inline void require_pairs(const NeighborList& list, const PairValues& values, co
 
 // Returns the N sums over the neighbours j of particle i within r_c of the terms
 // term(j, r_ij, |r_ij|^2, F_ij, t) writes into the Vec<N> t (zero before), F_ij read from the
-// pairs' kernel. Where the build has SIMD loops (TENSIO_SIMD_SUM), the row is summed in lanes and
-// term is called for every entry of the row, so:
+// pairs' kernel. term is called for every entry of the row, within r_c or not (a Verlet skin's
+// rows hold entries beyond), with no branch on the distance: on moving particles that branch
+// is taken at random and its mispredictions cost the momentum loop 2.5 times its time
+// (bench/results/cpu/pair_kernel_simd.md). So:
 // - every term must have the factor F_ij, which is zero beyond r_c, so that the entries beyond
 //   r_c add zeros, and reads what it reads unconditionally (their r is finite and positive, so
-//   the pair's values are too);
+//   the pair's values are too). An added zero leaves a sum's bits as they were (but for the
+//   sign of a sum that is exactly zero);
 // - term reads fields through gathers (kernels/gather.hpp), as x is read.
-// A plain loop (GPUs, the default host build) calls term for the entries within r_c only, in the
-// row's order. Either way each particle's sums have one order, whatever the thread count.
+// Where the build has SIMD loops (TENSIO_SIMD_SUM), the row is summed in lanes; elsewhere (GPUs,
+// the default host build), in the row's order. Either way each particle's sums have one order,
+// whatever the thread count.
 template <int N, int Dim, class X, class F>
 KOKKOS_INLINE_FUNCTION Vec<N> sum_over_pairs(const NeighborList& list, const PairKernel& pairs,
                                              const X& x, int i, const Vec<Dim>& xi, F&& term) {
   static_assert(N >= 1 && N <= 9, "a row sums one to nine terms");
   const auto row = gather_row(list.index, i);
   const auto f_row = gather_row(pairs.f, i);
-  [[maybe_unused]] const double cutoff_squared = list.cutoff_squared; // (a plain loop's)
   const int end = list.count(i);
   // scalars, not an array: GCC 12 does not vectorise a reduction of an array section
   double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0, s4 = 0.0, s5 = 0.0, s6 = 0.0, s7 = 0.0, s8 = 0.0;
@@ -141,10 +143,6 @@ KOKKOS_INLINE_FUNCTION Vec<N> sum_over_pairs(const NeighborList& list, const Pai
       rij[d] = xi[d] - x(j, d);
       r2 += rij[d] * rij[d];
     }
-#if !defined(TENSIO_SIMD_LOOPS)
-    if (!(r2 < cutoff_squared)) // a plain loop skips the entries that SIMD lanes sum as zeros
-      continue;
-#endif
     Vec<N> t = Vec<N>::zero();
     term(j, rij, r2, f_row(k), t);
     s0 += t[0];

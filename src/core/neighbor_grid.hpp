@@ -38,7 +38,7 @@ public:
                                "): make the domain smaller");
     grid_.total = static_cast<int>(total);
     grid_.cell_start = allocate<IndexField>("tensio::binning::cell_start", grid_.total + 1);
-    count_ = allocate<IndexField>("tensio::binning::count", grid_.total + 1);
+    count_ = zeroed_counts(grid_.total + 1);
   }
 
   static constexpr double max_cells = max_grid_cells;
@@ -54,8 +54,7 @@ public:
       key_ = allocate<IndexField>("tensio::binning::key", n);
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
     }
-    binning::cell_keys(grid_, particles.binned(), key_, n, particles.owned);
-    binning::sort_by_cell(grid_, key_, count_, perm_, n);
+    binning::sort_by_cell(grid_, particles.binned(), key_, count_, perm_, n, particles.owned);
     particles.permute_state(perm_);
     list_.template build<Pairs::same_set>(grid_, particles.binned(), particles.binned(),
                                           particles.id, particles.owned);
@@ -68,8 +67,7 @@ public:
       perm_ = allocate<IndexField>("tensio::binning::perm", n);
     }
     set_parts(1);
-    binning::cell_keys(grid_, x, key_, n, n);
-    binning::sort_by_cell(grid_, key_, count_, perm_, n);
+    binning::sort_by_cell(grid_, x, key_, count_, perm_, n, n);
     auto sorted = allocate<VectorField<Dim>>(x.label().c_str(), n);
     binning::gather(x, sorted, perm_, n);
     x = sorted;
@@ -88,8 +86,11 @@ private:
       return;
     grid_.parts = parts;
     grid_.cell_start = allocate<IndexField>("tensio::binning::cell_start", parts * grid_.total + 1);
-    count_ = allocate<IndexField>("tensio::binning::count", parts * grid_.total + 1);
+    count_ = zeroed_counts(parts * grid_.total + 1);
   }
+
+  // the cells' counts of the sort, zero between binnings (binning::sort_by_cell)
+  static IndexField zeroed_counts(int cells) { return IndexField("tensio::binning::count", cells); }
 
   CellGrid<Dim> grid_;
   IndexField key_, count_, perm_;

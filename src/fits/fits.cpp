@@ -12,18 +12,6 @@ using Eigen::Index;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
-// The columns 1, exp(-g t) cos(w t), exp(-g t) sin(w t) of the linear part.
-MatrixXd basis(const VectorXd& t, double g, double w) {
-  MatrixXd m(t.size(), 3);
-  for (Index i = 0; i < t.size(); ++i) {
-    const double e = std::exp(-g * t[i]);
-    m(i, 0) = 1.0;
-    m(i, 1) = e * std::cos(w * t[i]);
-    m(i, 2) = e * std::sin(w * t[i]);
-  }
-  return m;
-}
-
 // The parameters (mean, a, b, g, w) of mean + exp(-g t) (a cos w t + b sin w t).
 VectorXd residuals(const VectorXd& p, const VectorXd& t, const VectorXd& y) {
   VectorXd r(t.size());
@@ -91,17 +79,33 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
     yc[i] = y[i * stride];
   }
 
-  // the grid of the variable projection
+  // the grid of the variable projection: the linear part's columns 1, exp(-g t) cos(w t) and
+  // exp(-g t) sin(w t), whose factors are taken once for each decay and each frequency, not at
+  // each of the grid's points (0.3 s of an oscillating drop's run,
+  // bench/results/cpu/pair_kernel_simd.md)
   constexpr int frequencies = 101, decays = 61;
   const double w_lo = 0.5 * guess, w_hi = 1.5 * guess, g_lo = -0.2 * guess, g_hi = guess;
+  const auto frequency = [&](int iw) { return w_lo + (w_hi - w_lo) * iw / (frequencies - 1); };
+  const auto decay = [&](int ig) { return g_lo + (g_hi - g_lo) * ig / (decays - 1); };
+  MatrixXd decaying(coarse, decays), cosine(coarse, frequencies), sine(coarse, frequencies);
+  for (Index i = 0; i < coarse; ++i) {
+    for (int ig = 0; ig < decays; ++ig)
+      decaying(i, ig) = std::exp(-decay(ig) * tc[i]);
+    for (int iw = 0; iw < frequencies; ++iw) {
+      cosine(i, iw) = std::cos(frequency(iw) * tc[i]);
+      sine(i, iw) = std::sin(frequency(iw) * tc[i]);
+    }
+  }
   double best = INFINITY;
   int best_w = 0, best_g = 0;
   VectorXd p = VectorXd::Zero(5);
+  MatrixXd m(coarse, 3);
+  m.col(0).setOnes();
   for (int iw = 0; iw < frequencies; ++iw)
     for (int ig = 0; ig < decays; ++ig) {
-      const double w = w_lo + (w_hi - w_lo) * iw / (frequencies - 1);
-      const double g = g_lo + (g_hi - g_lo) * ig / (decays - 1);
-      const MatrixXd m = basis(tc, g, w);
+      const double w = frequency(iw), g = decay(ig);
+      m.col(1) = decaying.col(ig).cwiseProduct(cosine.col(iw));
+      m.col(2) = decaying.col(ig).cwiseProduct(sine.col(iw));
       const VectorXd c = m.colPivHouseholderQr().solve(yc);
       const double r = (yc - m * c).squaredNorm();
       if (r < best) {

@@ -466,28 +466,36 @@ void expect_consistent_permutation(bool skin) {
   });
   EXPECT_EQ(fields, skin ? 7 : 6);
 
-  // sorted by cell, and by previous index within a cell (a stable sort)
-  const auto x = to_host("x", p.x).real;
-  const auto start =
-      Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.grid().cell_start);
-  int previous_key = -1, previous_id = -1;
-  for (int k = 0; k < p.n; ++k) {
-    Vec<Dim> xk;
-    for (int d = 0; d < Dim; ++d)
-      xk[d] = x[static_cast<std::size_t>(k) * Dim + d];
-    const int key = grid.grid().key(xk);
-    ASSERT_GE(key, previous_key);
-    if (key == previous_key) {
-      ASSERT_GT(id[k], previous_id);
+  // sorted by cell, and by previous index within a cell (a stable sort), the cells' offsets
+  // those of their particles
+  const auto expect_sorted = [&](const char* binning) {
+    const auto x = to_host("x", p.x).real;
+    const auto now = to_host("id", p.id).integer;
+    const auto start =
+        Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), grid.grid().cell_start);
+    ASSERT_EQ(start(grid.grid().total), p.n) << binning;
+    int previous_key = -1, previous_id = -1;
+    for (int k = 0; k < p.n; ++k) {
+      Vec<Dim> xk;
+      for (int d = 0; d < Dim; ++d)
+        xk[d] = x[static_cast<std::size_t>(k) * Dim + d];
+      const int key = grid.grid().key(xk);
+      ASSERT_GE(key, previous_key) << binning;
+      if (key == previous_key) {
+        ASSERT_GT(now[k], previous_id) << binning;
+      }
+      ASSERT_GE(k, start(key)) << binning;
+      ASSERT_LT(k, start(key + 1)) << binning;
+      previous_key = key;
+      previous_id = now[k];
     }
-    ASSERT_GE(k, start(key));
-    ASSERT_LT(k, start(key + 1));
-    previous_key = key;
-    previous_id = id[k];
-  }
-  // binning an already sorted state changes nothing
+  };
+  expect_sorted("the first binning");
+  // binning an already sorted state changes nothing, and the sort's counts are zero again
+  // between binnings (binning::sort_by_cell fills none)
   grid.bin(p);
   EXPECT_EQ(to_host("id", p.id).integer, id);
+  expect_sorted("the second binning");
 }
 
 TEST(Binning, PermutesEveryStateField2D) {

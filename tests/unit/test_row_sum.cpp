@@ -16,16 +16,14 @@ namespace {
 
 using namespace tensio;
 
-TEST(RowSum, SumsThePairsWithinTheCutoffWithTheirKernelAsForEachNeighbor) {
+template <class Shape>
+void expect_row_sums_of(const smoothing::Kernel<Shape, 2>& kernel) {
   constexpr int n = 60;
   VectorField<2> x("x", n);
   NeighborList list;
   list.count = IndexField("count", n);
   list.index = NeighborIndex("index", n, n - 1);
   list.cutoff_squared = 1.0;
-  // spiky3 of support 3 h = 1.5, beyond r_c = 1: the pairs' kernel is zero beyond r_c by its
-  // select, not by the kernel's support
-  const smoothing::Kernel<smoothing::Spiky3, 2> kernel(0.5);
   // a jittered line, spacing 0.1: a row holds every other particle, most beyond r_c = 1
   Kokkos::parallel_for(
       each_particle(n), KOKKOS_LAMBDA(const int i) {
@@ -95,6 +93,17 @@ TEST(RowSum, SumsThePairsWithinTheCutoffWithTheirKernelAsForEachNeighbor) {
 #endif
     }
   }
+}
+
+// Each kernel's support beyond r_c = 1 (support 2 h or 3 h = 1.5): the pairs' kernel is zero
+// beyond r_c by its select, not by the kernel's support; and its values are the scalar
+// expressions' bits, whatever lanes the stage computes them in (kernel_of_distances, cloned for
+// AVX2 where the build clones it).
+TEST(RowSum, SumsThePairsWithinTheCutoffWithTheirKernelAsForEachNeighbor) {
+  expect_row_sums_of(smoothing::Kernel<smoothing::Spiky3, 2>(0.5));
+  expect_row_sums_of(smoothing::Kernel<smoothing::QuinticSpline, 2>(0.5));
+  expect_row_sums_of(smoothing::Kernel<smoothing::CubicSpline, 2>(0.75));
+  expect_row_sums_of(smoothing::Kernel<smoothing::WendlandC2, 2>(0.75));
 }
 
 TEST(Gather, ReadsRowAndColumnMajorFieldsAndRows) {
