@@ -4,18 +4,19 @@
 # bench/results/cpu/simd.md, 1.4 times the step with AVX-512 gathers in 256-bit vectors; with
 # SSE2's two lanes and emulated gathers they are slower than scalar code), so the build targets
 # the building machine's processor. The flags keep every other result that of a generic x86-64
-# build: no contraction into fused multiply-adds (-ffp-contract=off); -fopenmp-simd honours the loops' pragmas on the Serial
-# backend too; 256-bit vectors measured faster than 512-bit ones (a shorter scalar remainder of
-# a row). Off by default: the lanes sum a row in another order than the row's, and the entries
-# of a Verlet skin's list beyond r_c (summed as zeros) shift the pairs between lanes, so results
-# change in their last bits with the skin, and marginal runs can end otherwise (README.md,
-# "Building by hand").
+# build: no contraction into fused multiply-adds (-ffp-contract=off); -fopenmp-simd honours the
+# loops' pragmas on the Serial backend too; 256-bit vectors measured faster than 512-bit ones (a
+# shorter scalar remainder of a row). Off by default: the lanes sum a row in another order than
+# the row's, and the entries of a Verlet skin's list beyond r_c (summed as zeros) shift the pairs
+# between lanes, so results change in their last bits with the skin, and marginal runs can end
+# otherwise (README.md, "Building by hand").
 option(TENSIO_NATIVE "Vectorise the host backends' neighbour loops for this machine's processor" OFF)
 #
 # Every host build by GCC or Clang (TENSIO_NATIVE or not) takes -fno-math-errno and
 # -fno-trapping-math: with them, a loop of element-wise square roots, divisions and selections
-# (the pair_kernel stage's second pass, kernels/pair_kernel.hpp) is packed into SSE2's two lanes,
-# 2.4 times faster (bench/results/cpu/pair_kernel_simd.md). Neither changes a value: IEEE square
+# (the pair_kernel stage's second pass, kernels/pair_kernel.hpp) is packed into SSE2's two lanes
+# (without them GCC keeps sqrt's errno branch and will not divide for an entry that a selection
+# then discards; bench/results/cpu/pair_kernel_simd.md). Neither changes a value: IEEE square
 # roots and divisions round the same in a vector, nothing reads errno or the floating-point
 # exception flags, and the sums keep their order (no -fassociative-math).
 # On x86-64 (but with TENSIO_NATIVE, which targets this processor itself) that loop is also

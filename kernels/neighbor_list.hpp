@@ -115,7 +115,7 @@ inline void require_pairs(const NeighborList& list, const PairValues& values, co
 // term(j, r_ij, |r_ij|^2, F_ij, t) writes into the Vec<N> t (zero before), F_ij read from the
 // pairs' kernel. term is called for every entry of the row, within r_c or not (a Verlet skin's
 // rows hold entries beyond), with no branch on the distance: on moving particles that branch
-// is taken at random and its mispredictions cost the momentum loop 2.5 times its time
+// is taken at random, and its mispredictions nearly doubled the momentum loop's time
 // (bench/results/cpu/pair_kernel_simd.md). So:
 // - every term must have the factor F_ij, which is zero beyond r_c, so that the entries beyond
 //   r_c add zeros, and reads what it reads unconditionally (their r is finite and positive, so
