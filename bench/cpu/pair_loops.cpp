@@ -6,7 +6,8 @@
 // Kokkos that the build uses, with the build's flags (cmake/TensioHostVector.cmake); -I another
 // checkout of the project measures its loops instead:
 //   K=~/.cache/tensio/kokkos-3.4.01-openmp/kokkos
-//   g++ -O3 -fopenmp -std=c++17 -fno-math-errno -fno-trapping-math -I. -Ibuild/openmp/generated \
+//   g++ -O3 -fopenmp -std=c++17 -fno-math-errno -fno-trapping-math -DTENSIO_HOST_CLONES=1 -I. \
+//     -Ibuild/openmp/generated \
 //     -isystem $K/include bench/cpu/pair_loops.cpp $K/lib/libkokkoscore.a -ldl -o /tmp/pair_loops
 //   OMP_NUM_THREADS=2 OMP_PROC_BIND=spread /tmp/pair_loops [skin_over_dx 0.15] [jitter 0.3]
 // (bench/results/cpu/pair_kernel_simd.md)
