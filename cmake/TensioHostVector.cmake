@@ -19,13 +19,24 @@ option(TENSIO_NATIVE "Vectorise the host backends' neighbour loops for this mach
 # then discards; bench/results/cpu/pair_kernel_simd.md). Neither changes a value: IEEE square
 # roots and divisions round the same in a vector, nothing reads errno or the floating-point
 # exception flags, and the sums keep their order (no -fassociative-math).
-# On x86-64 (but with TENSIO_NATIVE, which targets this processor itself) that loop is also
-# cloned for AVX2 (TENSIO_HOST_CLONES, kernels/compat.hpp): AVX2 without FMA, the processor
-# choosing when the program loads, so a build still runs on any x86-64, bitwise alike.
+# On x86-64 (but with TENSIO_NATIVE, which targets this processor itself), where the compiler
+# clones a function template, that loop is also cloned for AVX2 (TENSIO_HOST_CLONES,
+# kernels/compat.hpp): AVX2 without FMA, the processor choosing when the program loads, so a
+# build still runs on any x86-64, bitwise alike.
 if(_tensio_backend MATCHES "^(SERIAL|OPENMP)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(tensio_kernels INTERFACE -fno-math-errno -fno-trapping-math)
   if(NOT TENSIO_NATIVE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
-    target_compile_definitions(tensio_kernels INTERFACE TENSIO_HOST_CLONES=1)
+    # a function template cloned, as the stage's is: GCC on glibc takes it; Clang (to 19 at
+    # least) does not clone templates, and targets without ifuncs (Mach-O, musl) none
+    include(CheckCXXSourceCompiles)
+    check_cxx_source_compiles("
+      template <int N> __attribute__((target_clones(\"avx2\", \"default\"))) int f(int x) {
+        return N * x;
+      }
+      int main() { return f<2>(0); }" TENSIO_HAS_TEMPLATE_CLONES)
+    if(TENSIO_HAS_TEMPLATE_CLONES)
+      target_compile_definitions(tensio_kernels INTERFACE TENSIO_HOST_CLONES=1)
+    endif()
   endif()
 endif()
 if(TENSIO_NATIVE AND _tensio_backend MATCHES "^(SERIAL|OPENMP)$" AND

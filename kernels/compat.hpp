@@ -122,11 +122,11 @@ inline int concurrency() {
 #endif
 
 // A host function of a neighbour loop compiled twice, for the x86-64 baseline and for AVX2, the
-// processor picking one when the program loads (GCC's and Clang's target_clones): AVX2 without
-// FMA, so every operation rounds as in the baseline, and the results are the same bits on any
-// x86-64. The build defines TENSIO_HOST_CLONES for the Serial and OpenMP backends on x86-64
-// (cmake/TensioHostVector.cmake); elsewhere (GPUs, TENSIO_NATIVE, other processors) the
-// function is an inline function of host and device.
+// processor picking one when the program loads (GCC's target_clones, on glibc's ifuncs): AVX2
+// without FMA, so every operation rounds as in the baseline, and the results are the same bits on
+// any x86-64. The build defines TENSIO_HOST_CLONES for the Serial and OpenMP backends on x86-64
+// where the compiler clones a function template (cmake/TensioHostVector.cmake); elsewhere (GPUs,
+// TENSIO_NATIVE, Clang, other processors) the function is an inline function of host and device.
 #if defined(TENSIO_HOST_CLONES) && !defined(KOKKOS_ENABLE_CUDA) && !defined(KOKKOS_ENABLE_HIP)
 #define TENSIO_CLONED_FUNCTION __attribute__((target_clones("avx2", "default")))
 #else

@@ -119,8 +119,8 @@ inline void require_pairs(const NeighborList& list, const PairValues& values, co
 // (bench/results/cpu/pair_kernel_simd.md). So:
 // - every term must have the factor F_ij, which is zero beyond r_c, so that the entries beyond
 //   r_c add zeros, and reads what it reads unconditionally (their r is finite and positive, so
-//   the pair's values are too). An added zero leaves a sum's bits as they were (but for the
-//   sign of a sum that is exactly zero);
+//   the pair's values are too). An added zero leaves a sum's bits as they were (a sum starts at
+//   +0 and, rounding to nearest, is never -0);
 // - term reads fields through gathers (kernels/gather.hpp), as x is read.
 // Where the build has SIMD loops (TENSIO_SIMD_SUM), the row is summed in lanes; elsewhere (GPUs,
 // the default host build), in the row's order. Either way each particle's sums have one order,
