@@ -79,14 +79,20 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
     yc[i] = y[i * stride];
   }
 
-  // the grid of the variable projection: the linear part's columns 1, exp(-g t) cos(w t) and
-  // exp(-g t) sin(w t), whose factors are taken once for each decay and each frequency, not at
-  // each of the grid's points (0.3 s of an oscillating drop's run,
-  // bench/results/cpu/pair_kernel_simd.md)
+  // The grid of the variable projection. At each (g, w) the linear part (c0, a, b) solves the
+  // normal equations of the columns 1, C = exp(-g t) cos(w t) and S = exp(-g t) sin(w t) with the
+  // signal less its mean, z; their sums over the points are products of tables, one factor a
+  // function of the decay and the other of the frequency: sum_i C_i = sum_i E_i(g) cos_i(w),
+  // sum_i C_i S_i = sum_i E_i(g)^2 cos_i(w) sin_i(w), ..., so that the whole grid's sums are seven
+  // matrix products of the tables (0.15 s of an oscillating drop's run in a QR per grid point,
+  // bench/results/cpu/fit_grid.md). The residual |z - M c|^2 = z.z - 2 c.(M^T z) + c.(M^T M) c
+  // ranks the grid; Levenberg-Marquardt then refines on every point.
   constexpr int frequencies = 101, decays = 61;
   const double w_lo = 0.5 * guess, w_hi = 1.5 * guess, g_lo = -0.2 * guess, g_hi = guess;
   const auto frequency = [&](int iw) { return w_lo + (w_hi - w_lo) * iw / (frequencies - 1); };
   const auto decay = [&](int ig) { return g_lo + (g_hi - g_lo) * ig / (decays - 1); };
+  const double y_mean = yc.mean();
+  const VectorXd z = yc.array() - y_mean;
   MatrixXd decaying(coarse, decays), cosine(coarse, frequencies), sine(coarse, frequencies);
   for (Index i = 0; i < coarse; ++i) {
     for (int ig = 0; ig < decays; ++ig)
@@ -96,23 +102,30 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
       sine(i, iw) = std::sin(frequency(iw) * tc[i]);
     }
   }
+  const MatrixXd decaying2 = decaying.cwiseProduct(decaying);
+  const MatrixXd decaying_z = decaying.array().colwise() * z.array();
+  const MatrixXd sum_c = decaying.transpose() * cosine, sum_s = decaying.transpose() * sine;
+  const MatrixXd sum_cc = decaying2.transpose() * cosine.cwiseProduct(cosine);
+  const MatrixXd sum_ss = decaying2.transpose() * sine.cwiseProduct(sine);
+  const MatrixXd sum_cs = decaying2.transpose() * cosine.cwiseProduct(sine);
+  const MatrixXd sum_cz = decaying_z.transpose() * cosine, sum_sz = decaying_z.transpose() * sine;
+  const double sum_z = z.sum(), sum_zz = z.squaredNorm();
   double best = INFINITY;
   int best_w = 0, best_g = 0;
   VectorXd p = VectorXd::Zero(5);
-  MatrixXd m(coarse, 3);
-  m.col(0).setOnes();
   for (int iw = 0; iw < frequencies; ++iw)
     for (int ig = 0; ig < decays; ++ig) {
-      const double w = frequency(iw), g = decay(ig);
-      m.col(1) = decaying.col(ig).cwiseProduct(cosine.col(iw));
-      m.col(2) = decaying.col(ig).cwiseProduct(sine.col(iw));
-      const VectorXd c = m.colPivHouseholderQr().solve(yc);
-      const double r = (yc - m * c).squaredNorm();
+      Eigen::Matrix3d normal;
+      normal << static_cast<double>(coarse), sum_c(ig, iw), sum_s(ig, iw), sum_c(ig, iw),
+          sum_cc(ig, iw), sum_cs(ig, iw), sum_s(ig, iw), sum_cs(ig, iw), sum_ss(ig, iw);
+      const Eigen::Vector3d projection(sum_z, sum_cz(ig, iw), sum_sz(ig, iw));
+      const Eigen::Vector3d c = normal.colPivHouseholderQr().solve(projection);
+      const double r = sum_zz - 2.0 * c.dot(projection) + c.dot(normal * c);
       if (r < best) {
         best = r;
         best_w = iw;
         best_g = ig;
-        p << c[0], c[1], c[2], g, w;
+        p << c[0] + y_mean, c[1], c[2], decay(ig), frequency(iw);
       }
     }
 

@@ -15,8 +15,9 @@ LineFit fit_line(const std::vector<double>& t, const std::vector<double>& y);
 
 // y(t) = mean + amplitude exp(-decay_rate t) cos(angular_frequency t + phase), by least squares
 // over every point. Variable projection: for each (decay_rate, angular_frequency) of a grid the
-// model is linear in (mean, a, b) of mean + exp(-decay t) (a cos w t + b sin w t), solved by QR;
-// the best point of the grid then starts Levenberg-Marquardt on all five parameters. The grid
+// model is linear in (mean, a, b) of mean + exp(-decay t) (a cos w t + b sin w t), solved by its
+// 3 x 3 normal equations, whose sums over the points the whole grid takes in matrix products; the
+// best point of the grid then starts Levenberg-Marquardt on all five parameters. The grid
 // spans angular frequencies of 0.5 to 1.5 times the guess, and decay rates from -0.2 to 1 times
 // it: a best fit on the grid's edge is reported as not converged.
 struct DampedCosine {

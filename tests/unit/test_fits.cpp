@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace {
 
@@ -54,6 +55,32 @@ TEST(Fits, DampedCosineRecoversPeriodAndDecay) {
   for (std::size_t i = 0; i < flat.size(); ++i)
     flat[i] += 1e-3 * std::cos(10.0 * w * t[i]);
   EXPECT_FALSE(fit_damped_cosine(t, flat, w).converged);
+}
+
+// The grid's normal equations, on a signal whose mean is 1e4 times its amplitude (a drop's extent
+// about its radius) and that grows, without noise: recovered to round-off (errors of about 1e-14
+// measured), and with every third sample taken out (uneven times) too.
+TEST(Fits, DampedCosineExactOnALargeMean) {
+  const double w = 2.0 * pi / 0.013, g = -3.0, amplitude = 3e-7, mean = 3e-3;
+  std::vector<double> t, y, t_uneven, y_uneven;
+  for (int i = 0; i < 2000; ++i) {
+    t.push_back(2e-5 * i);
+    y.push_back(mean + amplitude * std::exp(-g * t.back()) * std::cos(w * t.back() - 2.0));
+    if (i % 3 != 2) {
+      t_uneven.push_back(t.back());
+      y_uneven.push_back(y.back());
+    }
+  }
+  for (const auto& [times, values] : {std::pair{t, y}, std::pair{t_uneven, y_uneven}}) {
+    const DampedCosine fit = fit_damped_cosine(times, values, 0.7 * w);
+    ASSERT_TRUE(fit.converged);
+    EXPECT_NEAR(fit.angular_frequency, w, 1e-12 * w);
+    EXPECT_NEAR(fit.decay_rate, g, 1e-11 * std::fabs(g));
+    EXPECT_NEAR(fit.amplitude, amplitude, 1e-12 * amplitude);
+    EXPECT_NEAR(fit.phase, -2.0, 1e-12);
+    EXPECT_NEAR(fit.mean, mean, 1e-10 * amplitude);
+    EXPECT_LT(fit.rms_residual, 1e-10 * amplitude);
+  }
 }
 
 TEST(Fits, OscillatingDropTheory) {
