@@ -1,15 +1,16 @@
-// The pair loops alone, on a 2D lattice of 316 x 316 particles jittered by a fraction of dx, with
-// a Verlet skin's list (rows to r_c + skin, r_c = 3 dx, spiky3): the pair_kernel stage (W_ij and
-// F_ij, and F_ij alone) and the momentum loop (pressure and laplacian viscosity), each the best of
-// five rounds of 50 launches. Prints the milliseconds per launch and the cycles per pair within
-// r_c, times the threads (the clock read from /proc/cpuinfo). Built and run by hand against the
-// Kokkos that the build uses, with the build's flags (cmake/TensioHostVector.cmake); -I another
-// checkout of the project measures its loops instead:
+// The pair loops alone, on a 2D lattice of side x side particles (316 unless given) jittered by a
+// fraction of dx, with a Verlet skin's list (rows to r_c + skin, r_c = 3 dx, spiky3): the
+// pair_kernel stage (W_ij and F_ij, and F_ij alone) and the momentum loop (pressure and laplacian
+// viscosity), each the best of five rounds of 50 launches. Prints the milliseconds per launch and
+// the cycles per pair within r_c, times the threads (the clock read from /proc/cpuinfo). Built and
+// run by hand against the Kokkos that the build uses, with the build's flags
+// (cmake/TensioHostVector.cmake); -I another checkout of the project measures its loops instead:
 //   K=~/.cache/tensio/kokkos-3.4.01-openmp/kokkos
 //   g++ -O3 -fopenmp -std=c++17 -fno-math-errno -fno-trapping-math -DTENSIO_HOST_CLONES=1 -I. \
 //     -Ibuild/openmp/generated \
 //     -isystem $K/include bench/cpu/pair_loops.cpp $K/lib/libkokkoscore.a -ldl -o /tmp/pair_loops
-//   OMP_NUM_THREADS=2 OMP_PROC_BIND=spread /tmp/pair_loops [skin_over_dx 0.15] [jitter 0.3]
+//   OMP_NUM_THREADS=2 OMP_PROC_BIND=spread /tmp/pair_loops [skin_over_dx] [jitter] [side]
+// (0.15, 0.3 and 316 unless given)
 // (bench/results/cpu/pair_kernel_simd.md)
 #include "kernels/momentum.hpp"
 #include "kernels/pair_kernel.hpp"
@@ -38,9 +39,16 @@ double clock_hz() {
 int main(int argc, char** argv) {
   const double skin = argc > 1 ? std::atof(argv[1]) : 0.15;
   const double jitter = argc > 2 ? std::atof(argv[2]) : 0.3;
+  const int side = argc > 3 ? std::atoi(argv[3]) : 316;
+  if (side < 10 || side > 2000) {
+    std::fprintf(stderr, "pair_loops: the lattice's side is 10 to 2000 particles, not %s\n",
+                 argv[3]);
+    return 2;
+  }
   Kokkos::initialize(argc, argv);
   {
-    constexpr int side = 316, n = side * side, capacity = 64, reach_cells = 4;
+    const int n = side * side;
+    constexpr int capacity = 64, reach_cells = 4;
     const double dx = 1.0e-3, h = dx, cutoff = 3.0 * h, reach = cutoff + skin * dx;
     VectorField<2> x("x", n), v("v", n), a("a", n);
     ScalarField m("m", n), rho("rho", n), volume("volume", n), p("p", n);
