@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using namespace tensio;
 
@@ -37,12 +38,17 @@ double clock_hz() {
 } // namespace
 
 int main(int argc, char** argv) {
-  const double skin = argc > 1 ? std::atof(argv[1]) : 0.15;
-  const double jitter = argc > 2 ? std::atof(argv[2]) : 0.3;
-  const int side = argc > 3 ? std::atoi(argv[3]) : 316;
+  // the positional arguments; Kokkos's own (--kokkos-...) are left to Kokkos::initialize
+  std::vector<const char*> given;
+  for (int k = 1; k < argc; ++k)
+    if (std::string(argv[k]).rfind("--", 0) != 0)
+      given.push_back(argv[k]);
+  const double skin = given.size() > 0 ? std::atof(given[0]) : 0.15;
+  const double jitter = given.size() > 1 ? std::atof(given[1]) : 0.3;
+  const int side = given.size() > 2 ? std::atoi(given[2]) : 316;
   if (side < 10 || side > 2000) {
     std::fprintf(stderr, "pair_loops: the lattice's side is 10 to 2000 particles, not %s\n",
-                 argv[3]);
+                 given[2]);
     return 2;
   }
   Kokkos::initialize(argc, argv);

@@ -62,6 +62,75 @@ LineFit fit_line(const std::vector<double>& t, const std::vector<double>& y) {
   return fit;
 }
 
+namespace detail {
+
+double grid_frequency(double guess, int iw) {
+  const double w_lo = 0.5 * guess, w_hi = 1.5 * guess;
+  return w_lo + (w_hi - w_lo) * iw / (grid_frequencies - 1);
+}
+
+double grid_decay(double guess, int ig) {
+  const double g_lo = -0.2 * guess, g_hi = guess;
+  return g_lo + (g_hi - g_lo) * ig / (grid_decays - 1);
+}
+
+// At each (g, w) the linear part (c0, a, b) solves the normal equations of the columns 1,
+// C = exp(-g t) cos(w t) and S = exp(-g t) sin(w t) with the signal less its mean, z. Their sums
+// over the points are sums of a factor of the decay times a factor of the frequency:
+// sum_i C_i = sum_i E_i(g) cos_i(w), sum_i C_i S_i = sum_i E_i(g)^2 cos_i(w) sin_i(w), ..., so
+// that the whole grid's sums are seven matrix products of tables (a QR of the points at each grid
+// point took 0.085 to 0.136 s for 1602 points, this 0.016 to 0.028 s:
+// bench/results/cpu/fit_grid.md). The residual |z - M c|^2 = z.z - 2 c.(M^T z) + c.(M^T M) c
+// ranks the grid.
+GridPoint damped_cosine_grid(const std::vector<double>& t_in, const std::vector<double>& y_in,
+                             double guess) {
+  GridPoint best;
+  const Index n = static_cast<Index>(t_in.size());
+  if (n == 0 || y_in.size() != t_in.size())
+    return best;
+  const VectorXd t = Eigen::Map<const VectorXd>(t_in.data(), n);
+  const VectorXd y = Eigen::Map<const VectorXd>(y_in.data(), n);
+  const double y_mean = y.mean();
+  const VectorXd z = y.array() - y_mean;
+  MatrixXd decaying(n, grid_decays), cosine(n, grid_frequencies), sine(n, grid_frequencies);
+  for (Index i = 0; i < n; ++i) {
+    for (int ig = 0; ig < grid_decays; ++ig)
+      decaying(i, ig) = std::exp(-grid_decay(guess, ig) * t[i]);
+    for (int iw = 0; iw < grid_frequencies; ++iw) {
+      cosine(i, iw) = std::cos(grid_frequency(guess, iw) * t[i]);
+      sine(i, iw) = std::sin(grid_frequency(guess, iw) * t[i]);
+    }
+  }
+  const MatrixXd decaying2 = decaying.cwiseProduct(decaying);
+  const MatrixXd decaying_z = decaying.array().colwise() * z.array();
+  const MatrixXd sum_c = decaying.transpose() * cosine, sum_s = decaying.transpose() * sine;
+  const MatrixXd sum_cc = decaying2.transpose() * cosine.cwiseProduct(cosine);
+  const MatrixXd sum_ss = decaying2.transpose() * sine.cwiseProduct(sine);
+  const MatrixXd sum_cs = decaying2.transpose() * cosine.cwiseProduct(sine);
+  const MatrixXd sum_cz = decaying_z.transpose() * cosine, sum_sz = decaying_z.transpose() * sine;
+  const double sum_z = z.sum(), sum_zz = z.squaredNorm();
+  for (int iw = 0; iw < grid_frequencies; ++iw)
+    for (int ig = 0; ig < grid_decays; ++ig) {
+      Eigen::Matrix3d normal;
+      normal << static_cast<double>(n), sum_c(ig, iw), sum_s(ig, iw), sum_c(ig, iw), sum_cc(ig, iw),
+          sum_cs(ig, iw), sum_s(ig, iw), sum_cs(ig, iw), sum_ss(ig, iw);
+      const Eigen::Vector3d projection(sum_z, sum_cz(ig, iw), sum_sz(ig, iw));
+      const Eigen::Vector3d c = normal.colPivHouseholderQr().solve(projection);
+      const double r = sum_zz - 2.0 * c.dot(projection) + c.dot(normal * c);
+      if (r < best.residual) {
+        best.residual = r;
+        best.frequency_index = iw;
+        best.decay_index = ig;
+        best.mean = c[0] + y_mean;
+        best.a = c[1];
+        best.b = c[2];
+      }
+    }
+  return best;
+}
+
+} // namespace detail
+
 DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vector<double>& y_in,
                                double guess) {
   DampedCosine fit;
@@ -73,61 +142,17 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
   // the grid sees at most about 4000 of the points (every stride-th), the refinement all of them
   const Index stride = std::max<Index>(1, n / 4000);
   const Index coarse = (n + stride - 1) / stride;
-  VectorXd tc(coarse), yc(coarse);
+  std::vector<double> tc(static_cast<std::size_t>(coarse)), yc(tc.size());
   for (Index i = 0; i < coarse; ++i) {
-    tc[i] = t[i * stride];
-    yc[i] = y[i * stride];
+    tc[static_cast<std::size_t>(i)] = t[i * stride];
+    yc[static_cast<std::size_t>(i)] = y[i * stride];
   }
-
-  // The grid of the variable projection. At each (g, w) the linear part (c0, a, b) solves the
-  // normal equations of the columns 1, C = exp(-g t) cos(w t) and S = exp(-g t) sin(w t) with the
-  // signal less its mean, z; their sums over the points are products of tables, one factor a
-  // function of the decay and the other of the frequency: sum_i C_i = sum_i E_i(g) cos_i(w),
-  // sum_i C_i S_i = sum_i E_i(g)^2 cos_i(w) sin_i(w), ..., so that the whole grid's sums are seven
-  // matrix products of the tables (0.15 s of an oscillating drop's run in a QR per grid point,
-  // bench/results/cpu/fit_grid.md). The residual |z - M c|^2 = z.z - 2 c.(M^T z) + c.(M^T M) c
-  // ranks the grid; Levenberg-Marquardt then refines on every point.
-  constexpr int frequencies = 101, decays = 61;
-  const double w_lo = 0.5 * guess, w_hi = 1.5 * guess, g_lo = -0.2 * guess, g_hi = guess;
-  const auto frequency = [&](int iw) { return w_lo + (w_hi - w_lo) * iw / (frequencies - 1); };
-  const auto decay = [&](int ig) { return g_lo + (g_hi - g_lo) * ig / (decays - 1); };
-  const double y_mean = yc.mean();
-  const VectorXd z = yc.array() - y_mean;
-  MatrixXd decaying(coarse, decays), cosine(coarse, frequencies), sine(coarse, frequencies);
-  for (Index i = 0; i < coarse; ++i) {
-    for (int ig = 0; ig < decays; ++ig)
-      decaying(i, ig) = std::exp(-decay(ig) * tc[i]);
-    for (int iw = 0; iw < frequencies; ++iw) {
-      cosine(i, iw) = std::cos(frequency(iw) * tc[i]);
-      sine(i, iw) = std::sin(frequency(iw) * tc[i]);
-    }
-  }
-  const MatrixXd decaying2 = decaying.cwiseProduct(decaying);
-  const MatrixXd decaying_z = decaying.array().colwise() * z.array();
-  const MatrixXd sum_c = decaying.transpose() * cosine, sum_s = decaying.transpose() * sine;
-  const MatrixXd sum_cc = decaying2.transpose() * cosine.cwiseProduct(cosine);
-  const MatrixXd sum_ss = decaying2.transpose() * sine.cwiseProduct(sine);
-  const MatrixXd sum_cs = decaying2.transpose() * cosine.cwiseProduct(sine);
-  const MatrixXd sum_cz = decaying_z.transpose() * cosine, sum_sz = decaying_z.transpose() * sine;
-  const double sum_z = z.sum(), sum_zz = z.squaredNorm();
-  double best = INFINITY;
-  int best_w = 0, best_g = 0;
-  VectorXd p = VectorXd::Zero(5);
-  for (int iw = 0; iw < frequencies; ++iw)
-    for (int ig = 0; ig < decays; ++ig) {
-      Eigen::Matrix3d normal;
-      normal << static_cast<double>(coarse), sum_c(ig, iw), sum_s(ig, iw), sum_c(ig, iw),
-          sum_cc(ig, iw), sum_cs(ig, iw), sum_s(ig, iw), sum_cs(ig, iw), sum_ss(ig, iw);
-      const Eigen::Vector3d projection(sum_z, sum_cz(ig, iw), sum_sz(ig, iw));
-      const Eigen::Vector3d c = normal.colPivHouseholderQr().solve(projection);
-      const double r = sum_zz - 2.0 * c.dot(projection) + c.dot(normal * c);
-      if (r < best) {
-        best = r;
-        best_w = iw;
-        best_g = ig;
-        p << c[0] + y_mean, c[1], c[2], decay(ig), frequency(iw);
-      }
-    }
+  const detail::GridPoint grid = detail::damped_cosine_grid(tc, yc, guess);
+  const int best_w = grid.frequency_index, best_g = grid.decay_index;
+  VectorXd p(5);
+  p << grid.mean, grid.a, grid.b, detail::grid_decay(guess, best_g),
+      detail::grid_frequency(guess, best_w);
+  const double w_lo = 0.5 * guess, w_hi = 1.5 * guess; // the grid's span
 
   // Levenberg-Marquardt from the grid's best point
   double lambda = 1e-3, cost = residuals(p, t, y).squaredNorm();
@@ -158,8 +183,9 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
   fit.angular_frequency = p[4];
   fit.phase = std::atan2(-p[2], p[1]);
   fit.rms_residual = std::sqrt(cost / static_cast<double>(n));
-  fit.converged = settled && std::isfinite(cost) && best_w > 0 && best_w < frequencies - 1 &&
-                  best_g > 0 && best_g < decays - 1 && fit.amplitude > 0.0 &&
+  fit.converged = settled && std::isfinite(cost) && best_w > 0 &&
+                  best_w < detail::grid_frequencies - 1 && best_g > 0 &&
+                  best_g < detail::grid_decays - 1 && fit.amplitude > 0.0 &&
                   fit.angular_frequency > w_lo && fit.angular_frequency < w_hi;
   return fit;
 }

@@ -1,6 +1,7 @@
 #pragma once
 // Least-squares fits of the references' time series and shapes, on the host with Eigen.
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace tensio {
@@ -31,6 +32,27 @@ struct DampedCosine {
 };
 DampedCosine fit_damped_cosine(const std::vector<double>& t, const std::vector<double>& y,
                                double angular_frequency_guess);
+
+namespace detail {
+// The variable projection's grid of fit_damped_cosine: grid_frequencies angular frequencies from
+// 0.5 to 1.5 times the guess, grid_decays decay rates from -0.2 to 1 times it, evenly spaced.
+constexpr int grid_frequencies = 101, grid_decays = 61;
+double grid_frequency(double guess, int frequency_index);
+double grid_decay(double guess, int decay_index);
+// The grid point of least residual over the points (t, y), with the linear part there: y is
+// fitted by mean + exp(-g t) (a cos w t + b sin w t) at g = grid_decay(guess, decay_index) and
+// w = grid_frequency(guess, frequency_index).
+struct GridPoint {
+  int decay_index = 0;
+  int frequency_index = 0;
+  double mean = 0.0;
+  double a = 0.0;
+  double b = 0.0;
+  double residual = INFINITY; // the sum of the squared residuals
+};
+GridPoint damped_cosine_grid(const std::vector<double>& t, const std::vector<double>& y,
+                             double guess);
+} // namespace detail
 
 // The circle (dimension 2) or sphere (3) through points (x, y[, z] of each, packed), by Kasa's
 // algebraic least squares: |p|^2 = 2 c . p + (r^2 - |c|^2) is linear in c and r^2 - |c|^2,

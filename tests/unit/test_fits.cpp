@@ -57,8 +57,8 @@ TEST(Fits, DampedCosineRecoversPeriodAndDecay) {
   EXPECT_FALSE(fit_damped_cosine(t, flat, w).converged);
 }
 
-// The grid's normal equations, on a signal whose mean is 1e4 times its amplitude (a drop's extent
-// about its radius) and that grows, without noise: recovered to round-off (errors of about 1e-14
+// The whole fit, on a signal whose mean is 1e4 times its amplitude (a drop's extent about its
+// radius) and that grows, without noise: recovered to round-off (errors of 1e-13 and less
 // measured), and with every third sample taken out (uneven times) too.
 TEST(Fits, DampedCosineExactOnALargeMean) {
   const double w = 2.0 * pi / 0.013, g = -3.0, amplitude = 3e-7, mean = 3e-3;
@@ -81,6 +81,104 @@ TEST(Fits, DampedCosineExactOnALargeMean) {
     EXPECT_NEAR(fit.mean, mean, 1e-10 * amplitude);
     EXPECT_LT(fit.rms_residual, 1e-10 * amplitude);
   }
+}
+
+// The least squares of y by c0 + c1 C + c2 S over the points, by modified Gram-Schmidt on the
+// three columns (as the grid's QR did before it summed normal equations): the coefficients, and
+// the residual's sum of squares taken point by point.
+struct ThreeColumnFit {
+  double c[3] = {0.0, 0.0, 0.0};
+  double residual = 0.0;
+};
+ThreeColumnFit three_column_fit(const std::vector<double> (&columns)[3],
+                                const std::vector<double>& y) {
+  const std::size_t n = y.size();
+  std::vector<double> q[3] = {columns[0], columns[1], columns[2]};
+  double r[3][3] = {};
+  for (int k = 0; k < 3; ++k) {
+    for (int l = 0; l < k; ++l) {
+      double dot = 0.0;
+      for (std::size_t i = 0; i < n; ++i)
+        dot += q[l][i] * q[k][i];
+      r[l][k] = dot;
+      for (std::size_t i = 0; i < n; ++i)
+        q[k][i] -= dot * q[l][i];
+    }
+    double norm = 0.0;
+    for (std::size_t i = 0; i < n; ++i)
+      norm += q[k][i] * q[k][i];
+    r[k][k] = std::sqrt(norm);
+    for (std::size_t i = 0; i < n; ++i)
+      q[k][i] /= r[k][k];
+  }
+  double qy[3] = {};
+  std::vector<double> left = y;
+  for (int k = 0; k < 3; ++k) {
+    for (std::size_t i = 0; i < n; ++i)
+      qy[k] += q[k][i] * left[i];
+    for (std::size_t i = 0; i < n; ++i)
+      left[i] -= qy[k] * q[k][i];
+  }
+  ThreeColumnFit fit;
+  for (int k = 2; k >= 0; --k) {
+    double s = qy[k];
+    for (int l = k + 1; l < 3; ++l)
+      s -= r[k][l] * fit.c[l];
+    fit.c[k] = s / r[k][k];
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const double e =
+        y[i] - fit.c[0] * columns[0][i] - fit.c[1] * columns[1][i] - fit.c[2] * columns[2][i];
+    fit.residual += e * e;
+  }
+  return fit;
+}
+
+// The grid of the variable projection picks the point whose least squares, taken point by point
+// at every one of its 6161 points, leaves the least residual, with that point's coefficients and
+// residual: a noisy signal of 2.5 periods on a mean 500 times its amplitude, the guess 15 % off.
+TEST(Fits, DampedCosineGridIsTheLeastResidualOfEveryPoint) {
+  const double w = 2.0 * pi / 0.02, g = 6.0, amplitude = 2e-6, mean = 1e-3, guess = 0.85 * w;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.3 * amplitude);
+  std::vector<double> t, y;
+  for (int i = 0; i < 500; ++i) {
+    t.push_back(1e-4 * i);
+    y.push_back(mean + amplitude * std::exp(-g * t.back()) * std::cos(w * t.back() + 2.5) +
+                noise(rng));
+  }
+  const detail::GridPoint grid = detail::damped_cosine_grid(t, y, guess);
+  ThreeColumnFit best;
+  best.residual = INFINITY;
+  int best_w = -1, best_g = -1;
+  for (int iw = 0; iw < detail::grid_frequencies; ++iw)
+    for (int ig = 0; ig < detail::grid_decays; ++ig) {
+      std::vector<double> columns[3] = {std::vector<double>(t.size(), 1.0),
+                                        std::vector<double>(t.size()),
+                                        std::vector<double>(t.size())};
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        const double e = std::exp(-detail::grid_decay(guess, ig) * t[i]);
+        columns[1][i] = e * std::cos(detail::grid_frequency(guess, iw) * t[i]);
+        columns[2][i] = e * std::sin(detail::grid_frequency(guess, iw) * t[i]);
+      }
+      const ThreeColumnFit fit = three_column_fit(columns, y);
+      if (fit.residual < best.residual) {
+        best = fit;
+        best_w = iw;
+        best_g = ig;
+      }
+    }
+  // an inner point, so that the test sees the grid's sums rather than its edge
+  ASSERT_GT(best_w, 0);
+  ASSERT_LT(best_w, detail::grid_frequencies - 1);
+  ASSERT_GT(best_g, 0);
+  ASSERT_LT(best_g, detail::grid_decays - 1);
+  EXPECT_EQ(grid.frequency_index, best_w);
+  EXPECT_EQ(grid.decay_index, best_g);
+  EXPECT_NEAR(grid.residual, best.residual, 1e-8 * best.residual);
+  EXPECT_NEAR(grid.mean, best.c[0], 1e-8 * amplitude);
+  EXPECT_NEAR(grid.a, best.c[1], 1e-8 * amplitude);
+  EXPECT_NEAR(grid.b, best.c[2], 1e-8 * amplitude);
 }
 
 TEST(Fits, OscillatingDropTheory) {
