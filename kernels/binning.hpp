@@ -18,15 +18,14 @@ namespace tensio::binning {
 // and is left zero: the placement counts each cell back down to zero, so a View zeroed once, when
 // it is allocated, serves every binning without a fill (four launches, not seven).
 template <int Dim>
-void sort_by_cell(CellGrid<Dim>& grid, const VectorField<Dim>& x, const IndexField& key,
+void sort_by_cell(const CellGrid<Dim>& grid, const VectorField<Dim>& x, const IndexField& key,
                   const IndexField& count, const IndexField& perm, int n, int owned) {
   const int ghost_shift = grid.total;
   const int total = grid.parts * grid.total;
   const IndexField start = grid.cell_start;
-  const CellGrid<Dim> cells = grid;
   Kokkos::parallel_for(
       "tensio::binning::cell_key", each_particle(n), KOKKOS_LAMBDA(const int i) {
-        const int c = cells.key(load<Dim>(x, i)) + (i < owned ? 0 : ghost_shift);
+        const int c = grid.key(load<Dim>(x, i)) + (i < owned ? 0 : ghost_shift);
         key(i) = c;
         Kokkos::atomic_add(&count(c), 1);
       });

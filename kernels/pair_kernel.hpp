@@ -15,58 +15,66 @@
 
 namespace tensio::pair_kernel {
 
-// One row's pairs in one pass: a GPU's thread per row, whose rows are strided (column-major).
-template <bool WithW, int Dim, class Shape, class Row, class Out, class X>
-KOKKOS_INLINE_FUNCTION void row_in_one_pass(const smoothing::Kernel<Shape, Dim>& kernel,
-                                            const Row& row, const Out& f_row, const Out& w_row,
-                                            const X& x_j, const Vec<Dim>& xi, int end,
-                                            double cutoff_squared) {
-  for (int k = 0; k < end; ++k) {
-    Vec<Dim> rij;
-    const double r2 = separation(xi, x_j, row(k), rij);
-    const bool inside = r2 < cutoff_squared;
-    const double r = compat::sqrt(r2);
-    f_row(k) = inside ? kernel.derivative_over_r(r) : 0.0;
-    if (WithW) // (not if constexpr: CUDA's lambdas capture nothing first named there)
-      w_row(k) = inside ? kernel.value(r) : 0.0;
+// F_ij and (with WithW) W_ij of an entry at the squared distance r2: the kernel's expressions of
+// r = sqrt(r2), selected to zero where r2 >= cutoff_squared. Both are taken for every entry, so
+// that a loop of entries has no branch.
+struct EntryValues {
+  double f = 0.0;
+  double w = 0.0;
+};
+template <bool WithW, int Dim, class Shape>
+KOKKOS_INLINE_FUNCTION EntryValues entry_values(const smoothing::Kernel<Shape, Dim>& kernel,
+                                                double r2, double cutoff_squared) {
+  const double r = compat::sqrt(r2);
+  const bool inside = r2 < cutoff_squared;
+  EntryValues v;
+  const double f_ij = kernel.derivative_over_r(r);
+  v.f = inside ? f_ij : 0.0;
+  if constexpr (WithW) {
+    const double w_ij = kernel.value(r);
+    v.w = inside ? w_ij : 0.0;
   }
+  return v;
 }
 
-// The kernel of each of a contiguous row's end distances: f holds r^2 and is overwritten with
-// F_ij, w (with WithW) gets W_ij, both zero where r^2 >= cutoff_squared. A loop of loads, square
-// roots, divisions, selections and stores, which the compiler packs into vector instructions:
-// SSE2's two lanes in the x86-64 baseline and, where the build clones it (TENSIO_HOST_CLONES,
-// kernels/compat.hpp), AVX2's four on a processor that has them. Each value is the same
-// expression of the same r^2, so the same bits in every lane.
+// The entries of a contiguous row whose r^2 f holds: f is overwritten with F_ij, and w (with
+// WithW) gets W_ij. A loop of loads, square roots, divisions, selections and stores, which the
+// compiler packs into vector instructions: SSE2's two lanes in the x86-64 baseline and, where the
+// build clones it (TENSIO_HOST_CLONES, kernels/compat.hpp), AVX2's four on a processor that has
+// them. Each value is the same expression of the same r^2, so the same bits in every lane.
 template <bool WithW, int Dim, class Shape>
 TENSIO_CLONED_FUNCTION void kernel_of_distances(const smoothing::Kernel<Shape, Dim>& kernel,
                                                 double* f, double* w, int end,
                                                 double cutoff_squared) {
   for (int k = 0; k < end; ++k) {
-    const double r2 = f[k];
-    const double r = compat::sqrt(r2);
-    const double f_ij = kernel.derivative_over_r(r);
-    if (WithW) {
-      const double w_ij = kernel.value(r);
-      w[k] = r2 < cutoff_squared ? w_ij : 0.0;
-    }
-    f[k] = r2 < cutoff_squared ? f_ij : 0.0;
+    const EntryValues v = entry_values<WithW>(kernel, f[k], cutoff_squared);
+    if constexpr (WithW)
+      w[k] = v.w;
+    f[k] = v.f;
   }
 }
 
-// One row's pairs in two passes over a contiguous row (a CPU's): the distances, gathered, into
-// the row of F_ij, then the kernel of each entry (kernel_of_distances), where one loop's gathers
-// would keep it all scalar.
+// One row's pairs. A contiguous row (a CPU's) in two passes: the distances, gathered, into the
+// row of F_ij, then kernel_of_distances, where one loop's gathers would keep it all scalar. A
+// strided row (a GPU's thread per row, column-major) in one.
 template <bool WithW, int Dim, class Shape, class Row, class Out, class X>
-KOKKOS_INLINE_FUNCTION void row_in_two_passes(const smoothing::Kernel<Shape, Dim>& kernel,
-                                              const Row& row, const Out& f_row, const Out& w_row,
-                                              const X& x_j, const Vec<Dim>& xi, int end,
-                                              double cutoff_squared) {
-  for (int k = 0; k < end; ++k) {
-    Vec<Dim> rij;
-    f_row(k) = separation(xi, x_j, row(k), rij);
+KOKKOS_INLINE_FUNCTION void row_values(const smoothing::Kernel<Shape, Dim>& kernel, const Row& row,
+                                       const Out& f_row, const Out& w_row, const X& x_j,
+                                       const Vec<Dim>& xi, int end, double cutoff_squared) {
+  Vec<Dim> rij;
+  if constexpr (std::is_same_v<PairValues::array_layout, Kokkos::LayoutRight>) {
+    for (int k = 0; k < end; ++k)
+      f_row(k) = separation(xi, x_j, row(k), rij);
+    kernel_of_distances<WithW>(kernel, f_row.data, w_row.data, end, cutoff_squared);
+  } else {
+    for (int k = 0; k < end; ++k) {
+      const EntryValues v =
+          entry_values<WithW>(kernel, separation(xi, x_j, row(k), rij), cutoff_squared);
+      f_row(k) = v.f;
+      if constexpr (WithW)
+        w_row(k) = v.w;
+    }
   }
-  kernel_of_distances<WithW>(kernel, f_row.data, w_row.data, end, cutoff_squared);
 }
 
 template <bool WithW, int Dim, class Shape>
@@ -74,7 +82,6 @@ void values_impl(const NeighborList& list, const smoothing::Kernel<Shape, Dim>& 
                  const VectorField<Dim>& x, const PairKernel& pairs, int n) {
   const PairValues w = pairs.w, f = pairs.f;
   const double cutoff_squared = list.cutoff_squared;
-  constexpr bool contiguous_rows = std::is_same_v<PairValues::array_layout, Kokkos::LayoutRight>;
   Kokkos::parallel_for(
       WithW ? "tensio::pair_kernel::values" : "tensio::pair_kernel::gradient", each_particle(n),
       KOKKOS_LAMBDA(const int i) {
@@ -84,10 +91,7 @@ void values_impl(const NeighborList& list, const smoothing::Kernel<Shape, Dim>& 
         const auto w_row = row_of(w, WithW ? i : 0); // (without w: an empty row, unwritten)
         const Vec<Dim> xi = load<Dim>(x, i);
         const int end = list.count(i);
-        if (contiguous_rows)
-          row_in_two_passes<WithW>(kernel, row, f_row, w_row, x_j, xi, end, cutoff_squared);
-        else
-          row_in_one_pass<WithW>(kernel, row, f_row, w_row, x_j, xi, end, cutoff_squared);
+        row_values<WithW>(kernel, row, f_row, w_row, x_j, xi, end, cutoff_squared);
       });
 }
 

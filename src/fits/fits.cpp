@@ -65,12 +65,12 @@ LineFit fit_line(const std::vector<double>& t, const std::vector<double>& y) {
 namespace detail {
 
 double grid_frequency(double guess, int iw) {
-  const double w_lo = 0.5 * guess, w_hi = 1.5 * guess;
+  const double w_lo = grid_frequency_low * guess, w_hi = grid_frequency_high * guess;
   return w_lo + (w_hi - w_lo) * iw / (grid_frequencies - 1);
 }
 
 double grid_decay(double guess, int ig) {
-  const double g_lo = -0.2 * guess, g_hi = guess;
+  const double g_lo = grid_decay_low * guess, g_hi = grid_decay_high * guess;
   return g_lo + (g_hi - g_lo) * ig / (grid_decays - 1);
 }
 
@@ -152,7 +152,8 @@ DampedCosine fit_damped_cosine(const std::vector<double>& t_in, const std::vecto
   VectorXd p(5);
   p << grid.mean, grid.a, grid.b, detail::grid_decay(guess, best_g),
       detail::grid_frequency(guess, best_w);
-  const double w_lo = 0.5 * guess, w_hi = 1.5 * guess; // the grid's span
+  const double w_lo = detail::grid_frequency_low * guess;
+  const double w_hi = detail::grid_frequency_high * guess;
 
   // Levenberg-Marquardt from the grid's best point
   double lambda = 1e-3, cost = residuals(p, t, y).squaredNorm();

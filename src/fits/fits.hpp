@@ -37,6 +37,8 @@ namespace detail {
 // The variable projection's grid of fit_damped_cosine: grid_frequencies angular frequencies from
 // 0.5 to 1.5 times the guess, grid_decays decay rates from -0.2 to 1 times it, evenly spaced.
 constexpr int grid_frequencies = 101, grid_decays = 61;
+constexpr double grid_frequency_low = 0.5, grid_frequency_high = 1.5; // times the guess
+constexpr double grid_decay_low = -0.2, grid_decay_high = 1.0;        // times the guess
 double grid_frequency(double guess, int frequency_index);
 double grid_decay(double guess, int decay_index);
 // The grid point of least residual over the points (t, y), with the linear part there: y is
