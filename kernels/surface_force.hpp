@@ -93,10 +93,14 @@ void add_csf_acceleration(double sigma, const ScalarField& kappa, const VectorFi
 // The kernel support of a band particle i is cut by the free surface; the neighbours it misses
 // would carry the interface's pressure, sigma kappa_i, and their share of the pressure term is
 //   m_i a_i += (sigma kappa_i - p_ref) sum_j (V_i^2 + V_j^2) grad W_ij   (over i's neighbours j),
-// since sum_j over a full support vanishes. kappa_i is the band's Shepard average of the curvature,
-//   kappa_i = sum_{j in band} V_j W_ij kappa_j / sum_{j in band} V_j W_ij   (i itself included):
-// the curvature of eq. 18 alone lets a surface ripple about 4.5 dx long grow from round-off at
-// R/dx = 68 (a static drop stops within 2 ms), the average holds it. A uniform pressure p = sigma
+// since sum_j over a full support vanishes. kappa_i is a Shepard average of the curvature over the
+// band particles j of the set S (i itself included when in S),
+//   kappa_i = sum_{j in band and S} V_j W_ij kappa_j / sum_{j in band and S} V_j W_ij:
+// S the band (surface_tension.balanced_curvature = "band"), or the surface particles ("surface":
+// the interface's own curvature, without the band's inner layers, which eq. 18 reads 25 % low;
+// a particle with no such j in its support keeps its own kappa_i). The curvature of eq. 18 alone
+// lets a surface ripple about 4.5 dx long grow from round-off at R/dx = 68 (a static drop stops
+// within 2 ms), the average holds it. A uniform pressure p = sigma
 // kappa meets this term with its exact opposite, at every particle, for any particle arrangement,
 // kernel and support: the static drop's discrete balance holds with no delta and no lambda (on a
 // flat surface the sum integrates to one across the band, like the pressure jump it replaces).
@@ -106,8 +110,8 @@ void add_balanced_csf_acceleration(const NeighborList& neighbors,
                                    const smoothing::Kernel<Shape, Dim>& kernel, double sigma,
                                    double reference_pressure, const VectorField<Dim>& x,
                                    const ScalarField& kappa, const IndexField& in_band,
-                                   const ScalarField& m, const ScalarField& volume,
-                                   const VectorField<Dim>& a, int n) {
+                                   const IndexField& averaged, const ScalarField& m,
+                                   const ScalarField& volume, const VectorField<Dim>& a, int n) {
   const double w_zero = kernel.value(0.0);
   Kokkos::parallel_for(
       "tensio::surface_force::balanced_csf", each_particle(n), KOKKOS_LAMBDA(const int i) {
@@ -116,19 +120,22 @@ void add_balanced_csf_acceleration(const NeighborList& neighbors,
         const double volume_i_squared = volume(i) * volume(i);
         Vec<Dim> sum = Vec<Dim>::zero();
         const double w0 = w_zero * volume(i);
-        double kappa_sum = w0 * kappa(i), weight = w0;
+        const bool own = averaged(i) != 0;
+        double kappa_sum = own ? w0 * kappa(i) : 0.0, weight = own ? w0 : 0.0;
         for_each_neighbor(
             neighbors, x, i, load<Dim>(x, i),
             [&](const int j, const Vec<Dim>& rij, const double r) {
               const double volume_j = volume(j);
               sum += ((volume_i_squared + volume_j * volume_j) * kernel.derivative(r) / r) * rij;
-              if (in_band(j) != 0) {
+              if (in_band(j) != 0 && averaged(j) != 0) {
                 const double w = kernel.value(r) * volume_j;
                 kappa_sum += w * kappa(j);
                 weight += w;
               }
             });
-        const double scale = (sigma * kappa_sum / weight - reference_pressure) / m(i);
+        const double interface_pressure =
+            weight > 0.0 ? sigma * kappa_sum / weight : sigma * kappa(i);
+        const double scale = (interface_pressure - reference_pressure) / m(i);
         for (int d = 0; d < Dim; ++d)
           a(i, d) += scale * sum[d];
       });

@@ -27,6 +27,8 @@ struct InterfaceModel {
   normals::Band band = normals::Band::filter;
   surface_force::Force force = surface_force::Force::csf;
   double artificial_stress = 0.3; // Monaghan's eps of the css force
+  // the balanced force averages the surface particles' curvature, not the band's
+  bool balanced_curvature_surface = false;
   double lambda = 1.0;
   double threshold = 0.9;
   double candidate_threshold = 0.97;
@@ -101,6 +103,7 @@ inline InterfaceModel resolve_interface_model(const Scene& s) {
             : t.force == "balanced" ? surface_force::Force::balanced
                                     : surface_force::Force::csf;
   m.artificial_stress = t.artificial_stress;
+  m.balanced_curvature_surface = t.balanced_curvature == "surface";
   if (t.needs_delta())
     m.delta = delta_option(t.delta);
   m.band = band_rule(t.band);

@@ -223,11 +223,16 @@ Stage surface_force_stage(const SurfaceTension& t) {
                  {F::volume, F::nhat, F::delta, F::band});
   }
   if (t.force == "balanced") {
+    const bool surface = t.balanced_curvature == "surface";
     force << "balanced CSF: a += (sigma kappa_i - p_ref) sum_j (V_i^2 + V_j^2) grad W_ij / m_i on "
-             "the band, kappa_i the band's Shepard average; the pressure term's p_ref = (d - 1) "
-             "sigma / R of the liquid's volume";
-    return stage(StageId::surface_force, "surface_force", force.str(),
-                 {F::curvature, F::volume, F::band});
+             "the band, kappa_i the "
+          << (surface ? "surface particles'" : "band's")
+          << " Shepard average; the pressure term's p_ref = (d - 1) sigma / R of the liquid's "
+             "volume";
+    std::vector<F> inputs = {F::curvature, F::volume, F::band};
+    if (surface)
+      inputs.push_back(F::surface);
+    return stage(StageId::surface_force, "surface_force", force.str(), inputs);
   }
   force << "CSF: a += -sigma kappa nhat delta / rho on the band";
   return stage(StageId::surface_force, "surface_force", force.str(),

@@ -485,9 +485,9 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
       surface_force::add_css_acceleration(neighbors, kernel_, m.sigma, m.dx, m.artificial_stress,
                                           p.x, f.nhat, f.delta, f.band, p.m, f.volume, p.a, n);
     else if (m.force == surface_force::Force::balanced)
-      surface_force::add_balanced_csf_acceleration(neighbors, kernel_, m.sigma,
-                                                   terms_.reference_pressure, p.x, f.curvature,
-                                                   f.band, p.m, f.volume, p.a, n);
+      surface_force::add_balanced_csf_acceleration(
+          neighbors, kernel_, m.sigma, terms_.reference_pressure, p.x, f.curvature, f.band,
+          m.balanced_curvature_surface ? f.surface : f.band, p.m, f.volume, p.a, n);
     else
       surface_force::add_csf_acceleration<Dim>(m.sigma, f.curvature, f.nhat, f.delta, f.band, p.rho,
                                                p.a, n);

@@ -101,6 +101,10 @@ void read_surface_tension(Reader& r, Scene& s) {
   t.delta = r.string_or("surface_tension.delta", t.delta);
   t.band = r.string_or("surface_tension.band", t.band);
   t.curvature_at = r.string("surface_tension.curvature_at");
+  t.balanced_curvature = r.string("surface_tension.balanced_curvature");
+  if (t.force != "balanced" && r.has("surface_tension.balanced_curvature"))
+    r.fail_pair("surface_tension.balanced_curvature", "surface_tension.force",
+                "only the balanced force averages the curvature");
   t.coefficient = r.number_or("surface_tension.coefficient", t.coefficient);
   t.normalise_delta = r.boolean_or("surface_tension.normalise_delta", t.force == "css");
   if (t.normalise_delta && r.has("surface_tension.coefficient"))
@@ -146,6 +150,11 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.band != "filter")
     r.fail_pair("surface_tension.band", "surface_tension.detection",
                 "a " + t.band + " band is made from the surface set");
+  if (t.balanced_curvature == "surface" && (no_surface_set || t.band == "filter"))
+    r.fail_pair("surface_tension.balanced_curvature", "surface_tension.band",
+                "the surface particles' curvature needs a band made from the surface set "
+                "(transition or surface), not a " +
+                    t.band + " band" + (no_surface_set ? " without detection" : ""));
   if (no_surface_set && t.curvature_at == "interface")
     r.fail_pair("surface_tension.curvature_at", "surface_tension.detection",
                 "the depth below the interface is measured from the surface set");

@@ -73,6 +73,7 @@ ResolvedKeys state_keys(const Scene& s) {
       {"surface_tension.artificial_stress", exact(t.artificial_stress)},
       {"surface_tension.curvature", t.curvature},
       {"surface_tension.curvature_at", t.curvature_at},
+      {"surface_tension.balanced_curvature", t.balanced_curvature},
       {"surface_tension.delta", t.needs_delta() ? t.delta : "none"},
       {"surface_tension.band", t.band},
       {"surface_tension.coefficient", !t.needs_delta()    ? "none"

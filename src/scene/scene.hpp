@@ -39,6 +39,8 @@ struct SurfaceTension {
   bool normalise_delta{};
   bool allow_correction_matrix{};
   std::string curvature_at; // particle, interface
+  // the balanced force's curvature: the Shepard average over the band, or the surface particles
+  std::string balanced_curvature; // band, surface
   // [detection]
   double threshold{};
   double candidate_threshold{};

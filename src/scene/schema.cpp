@@ -337,6 +337,13 @@ std::vector<KeySpec> make_keys() {
                        "surface, kappa / (1 + kappa s / (d - 1)) with s the particle's depth below "
                        "the outermost particles + dx / 2 (needs a surface set)."),
                    {"particle", "interface"}),
+      with_choices(key("surface_tension.balanced_curvature", T::string, "", "\"band\"",
+                       "Whose curvature the balanced force's interface pressure sigma kappa_i "
+                       "averages, over i's support (force = \"balanced\"): `band` (the band "
+                       "particles) or `surface` (the surface particles of the band: the "
+                       "interface's own curvature, without the band's inner layers, which eq. 18 "
+                       "reads about 25 % low; needs a transition or surface band)."),
+                   {"band", "surface"}),
       with_choices(key("surface_tension.delta", T::string, "", "set by the preset",
                        described("Surface delta (custom only)", surface_force::deltas)),
                    names_of(surface_force::deltas)),

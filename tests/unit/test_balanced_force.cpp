@@ -10,11 +10,13 @@
 #include "kernels/surface_force.hpp"
 #include "momentum_fixture.hpp"
 #include "scene/initial_state.hpp"
+#include "scene/resolved.hpp"
 #include "scene_fixture.hpp"
 #include "setup_fixture.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <string>
@@ -56,10 +58,12 @@ struct Accelerations {
 };
 
 // The pressure term with p_ref, then the balanced force with the curvature `kappa` on the particles
-// that `band` marks (host arrays by particle index after binning).
+// that `band` marks, averaged over the band particles that `averaged` marks (every band particle
+// where it is empty; host arrays by particle index after binning).
 template <int Dim>
 Accelerations accelerations(Particles<Dim>& p, double dx, double p_ref,
-                            const std::vector<double>& kappa, const std::vector<int>& band) {
+                            const std::vector<double>& kappa, const std::vector<int>& band,
+                            const std::vector<int>& averaged = {}) {
   const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(dx); // r_c = 3 dx
   momentum::Terms<Dim> terms;
   terms.reference_pressure = p_ref;
@@ -68,9 +72,14 @@ Accelerations accelerations(Particles<Dim>& p, double dx, double p_ref,
   out.pressure_only = to_host("a", p.a).real;
   from_host(HostField{"curvature", 1, false, kappa, {}}, p.scalar("curvature"));
   from_host(HostField{"band", 1, true, {}, band}, p.index("band"));
+  IndexField averaged_set = p.index("band");
+  if (!averaged.empty()) {
+    averaged_set = IndexField("averaged", p.n);
+    from_host(HostField{"averaged", 1, true, {}, averaged}, averaged_set);
+  }
   surface_force::add_balanced_csf_acceleration(grid.neighbors(), kernel, sigma, p_ref, p.x,
-                                               p.scalar("curvature"), p.index("band"), p.m,
-                                               p.scalar("volume"), p.a, p.n);
+                                               p.scalar("curvature"), p.index("band"), averaged_set,
+                                               p.m, p.scalar("volume"), p.a, p.n);
   out.total = to_host("a", p.a).real;
   return out;
 }
@@ -104,32 +113,37 @@ TEST(BalancedForce, UniformLaplacePressureIsInBalanceAtEveryParticle3D) {
 }
 
 // With a curvature that varies, the force on band particle i is (sigma kappa_bar_i - p_ref)
-// sum_j (V_i^2 + V_j^2) grad W_ij / m_i, kappa_bar_i = sum_{j in band, j = i too} V_j W_ij
-// kappa_j / sum V_j W_ij (kernels/surface_force.hpp): checked against the same sums on the host;
-// particles outside the band get nothing.
-TEST(BalancedForce, TakesTheBandsShepardAveragedCurvature) {
+// sum_j (V_i^2 + V_j^2) grad W_ij / m_i, kappa_bar_i = sum_{j in band and S, j = i too} V_j W_ij
+// kappa_j / sum V_j W_ij (kernels/surface_force.hpp), S the band itself or a set of surface
+// particles, and kappa_i itself where S has no band particle in i's support: checked against
+// the same sums on the host; particles outside the band get nothing.
+void expect_shepard_averaged_curvature(bool surface_set) {
   constexpr int Dim = 2;
   const double dx = 1e-4, p_ref = 30.0;
   Particles<Dim> p = jittered_drop<Dim>(dx, 1000.0, 40.0);
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> spread(0.5, 1.5);
   std::vector<double> kappa(p.n);
-  std::vector<int> band(p.n);
+  std::vector<int> band(p.n), averaged(p.n);
   for (int i = 0; i < p.n; ++i) {
     kappa[i] = 588.0 * spread(gen);
     band[i] = i % 3 != 0;
+    averaged[i] = surface_set ? i % 7 == 1 || i == 0 : band[i];
   }
-  // kappa and band are indexed after binning; the draws above are as good in any order
-  const Accelerations a = accelerations(p, dx, p_ref, kappa, band);
+  // kappa, band and S are indexed after binning; the draws above are as good in any order.
+  // Particle 0 is in S but not in the band, so it must not be averaged.
+  const Accelerations a = accelerations(p, dx, p_ref, kappa, band, averaged);
   const auto x = to_host("x", p.x).real;
   const auto m = to_host("m", p.m).real;
   const auto rho = to_host("rho", p.rho).real;
   const smoothing::Kernel<smoothing::Spiky3, Dim> kernel(dx);
-  int checked = 0;
+  int checked = 0, own = 0;
   for (int i = 0; i < p.n; ++i) {
     double sum[Dim] = {0.0, 0.0};
     const double vi = m[i] / rho[i];
-    double weighted = kernel.value(0.0) * vi * kappa[i], weight = kernel.value(0.0) * vi;
+    const bool in_s = band[i] != 0 && averaged[i] != 0;
+    double weighted = in_s ? kernel.value(0.0) * vi * kappa[i] : 0.0;
+    double weight = in_s ? kernel.value(0.0) * vi : 0.0;
     for (int j = 0; j < p.n; ++j) {
       if (j == i)
         continue;
@@ -141,12 +155,13 @@ TEST(BalancedForce, TakesTheBandsShepardAveragedCurvature) {
       const double f = (vi * vi + vj * vj) * kernel.derivative(r) / r;
       sum[0] += f * rx;
       sum[1] += f * ry;
-      if (band[j] != 0) {
+      if (band[j] != 0 && averaged[j] != 0) {
         weighted += kernel.value(r) * vj * kappa[j];
         weight += kernel.value(r) * vj;
       }
     }
-    const double scale = band[i] != 0 ? (sigma * weighted / weight - p_ref) / m[i] : 0.0;
+    const double kappa_bar = weight > 0.0 ? weighted / weight : kappa[i];
+    const double scale = band[i] != 0 ? (sigma * kappa_bar - p_ref) / m[i] : 0.0;
     for (int d = 0; d < Dim; ++d) {
       const double force = a.total[2 * i + d] - a.pressure_only[2 * i + d];
       EXPECT_NEAR(force, scale * sum[d],
@@ -154,8 +169,19 @@ TEST(BalancedForce, TakesTheBandsShepardAveragedCurvature) {
           << "particle " << i << " component " << d;
     }
     checked += band[i] != 0;
+    own += band[i] != 0 && weight == 0.0;
   }
   EXPECT_GT(checked, 50);
+  if (surface_set) {
+    EXPECT_GT(checked - own, 50) << "most band particles average a set S that is not the band";
+  }
+}
+
+TEST(BalancedForce, TakesTheBandsShepardAveragedCurvature) {
+  expect_shepard_averaged_curvature(false);
+}
+TEST(BalancedForce, TakesTheSurfaceParticlesShepardAveragedCurvature) {
+  expect_shepard_averaged_curvature(true);
 }
 
 const std::string disk = "[case]\ndimension = 2\nreference = \"laplace\"\n[geometry]\nshape = "
@@ -184,6 +210,36 @@ TEST(BalancedForce, RunsNoDeltaStageAndRefusesTheDeltasKeys) {
                        {"walls.type=box", "walls.min=[-2e-3, -2e-3]", "walls.max=[2e-3, 2e-3]",
                         "walls.contact_angle=90"},
                        "walls.type and surface_tension.force");
+}
+
+// surface_tension.balanced_curvature = "surface": the plan's force reads the surface flags (so that
+// several ranks refresh them in the halo) and says whose average it takes; the key is refused
+// with another force, and with a band not made from the surface set, naming the keys.
+TEST(BalancedForce, AveragesTheSurfaceParticlesCurvatureWhereAsked) {
+  const auto force_stage = [](const Plan& plan) {
+    return *std::find_if(plan.step.begin(), plan.step.end(),
+                         [](const Stage& s) { return s.id == StageId::surface_force; });
+  };
+  const Stage band = force_stage(make_plan(test::scene_from_text("balanced", disk + custom)));
+  EXPECT_EQ(band.reads, (std::vector<std::string>{"curvature", "volume", "band"}));
+  EXPECT_NE(band.detail.find("the band's Shepard average"), std::string::npos) << band.detail;
+  const Scene s = test::scene_from_text("balanced_surface", disk + custom,
+                                        {"surface_tension.balanced_curvature=surface"});
+  EXPECT_EQ(s.surface_tension.balanced_curvature, "surface");
+  const Stage surface = force_stage(make_plan(s));
+  EXPECT_EQ(surface.reads, (std::vector<std::string>{"curvature", "volume", "band", "surface"}));
+  EXPECT_NE(surface.detail.find("the surface particles' Shepard average"), std::string::npos)
+      << surface.detail;
+  EXPECT_NE(to_text(state_keys(s)).find("surface_tension.balanced_curvature = surface"),
+            std::string::npos);
+  test::expect_refused("balanced_curvature_csf", disk + custom,
+                       {"surface_tension.force=csf", "surface_tension.delta=gradient",
+                        "surface_tension.balanced_curvature=band"},
+                       "surface_tension.balanced_curvature and surface_tension.force");
+  test::expect_refused(
+      "balanced_curvature_filter", disk + custom,
+      {"surface_tension.band=filter", "surface_tension.balanced_curvature=surface"},
+      "surface_tension.balanced_curvature and surface_tension.band");
 }
 
 // The equation of state with a background pressure p_b: p = p_b at rho0, its density inverts its
