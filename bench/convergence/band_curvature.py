@@ -62,6 +62,9 @@ def main(directories):
         text = " ".join("%d:%.3f" % (k, v) for k, v in layers(first, radius, dx))
         rows = [mode2_response(run.snapshot(files[k]), radius)
                 for k in range(10, 70, 10) if k < len(files)]
+        if not rows:
+            sys.exit("%s: the mode-2 medians need at least 11 snapshots, the run has %d"
+                     % (directory, len(files)))
         s0, s2, b0, b2 = np.median(np.array(rows), axis=0)
         print("%s R/dx %.0f | kappa R by layer %s | surface %.4f, mode 2 %.3f | band %.4f, "
               "mode 2 %.3f" % (directory, radius / dx, text, s0, s2, b0, b2))

@@ -150,11 +150,19 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.band != "filter")
     r.fail_pair("surface_tension.band", "surface_tension.detection",
                 "a " + t.band + " band is made from the surface set");
-  if (t.balanced_curvature == "surface" && (no_surface_set || t.band == "filter"))
-    r.fail_pair("surface_tension.balanced_curvature", "surface_tension.band",
-                "the surface particles' curvature needs a band made from the surface set "
-                "(transition or surface), not a " +
-                    t.band + " band" + (no_surface_set ? " without detection" : ""));
+  if (t.balanced_curvature == "surface") {
+    if (no_surface_set)
+      r.fail_pair("surface_tension.balanced_curvature", "surface_tension.detection",
+                  "the surface particles' curvature needs a surface set");
+    else if (t.band == "filter")
+      r.fail_pair("surface_tension.balanced_curvature", "surface_tension.band",
+                  "a filter band need not hold a surface particle within r_c of each of its "
+                  "particles: use a transition band");
+    else if (t.band == "surface")
+      r.fail_pair("surface_tension.balanced_curvature", "surface_tension.band",
+                  "a surface band holds surface particles only, so \"surface\" averages what "
+                  "\"band\" does: use a transition band");
+  }
   if (no_surface_set && t.curvature_at == "interface")
     r.fail_pair("surface_tension.curvature_at", "surface_tension.detection",
                 "the depth below the interface is measured from the surface set");

@@ -342,7 +342,8 @@ std::vector<KeySpec> make_keys() {
                        "averages, over i's support (force = \"balanced\"): `band` (the band "
                        "particles) or `surface` (the surface particles of the band: the "
                        "interface's own curvature, without the band's inner layers, which eq. 18 "
-                       "reads about 25 % low; needs a transition or surface band)."),
+                       "reads about 25 % low; a particle with none in its support keeps its own "
+                       "kappa_i; needs a transition band)."),
                    {"band", "surface"}),
       with_choices(key("surface_tension.delta", T::string, "", "set by the preset",
                        described("Surface delta (custom only)", surface_force::deltas)),
@@ -360,7 +361,7 @@ std::vector<KeySpec> make_keys() {
                        "`balanced`, the free surface's pressure condition p = sigma kappa written "
                        "with the momentum equation's pressure operator, (sigma kappa_i - p_ref) "
                        "sum_j (V_i^2 + V_j^2) grad W_ij / m_i on the band, kappa_i the band's "
-                       "average curvature and p_ref, the Laplace pressure of the liquid's volume, "
+                       "average curvature (see balanced_curvature) and p_ref, the Laplace pressure of the liquid's volume, "
                        "taken out of the pressure term and the equation of state's background "
                        "pressure (a drop at rest is at rho0); a uniform Laplace pressure balances "
                        "it at every particle (no delta, no lambda; no walls)."),

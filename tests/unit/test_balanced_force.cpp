@@ -174,6 +174,7 @@ void expect_shepard_averaged_curvature(bool surface_set) {
   EXPECT_GT(checked, 50);
   if (surface_set) {
     EXPECT_GT(checked - own, 50) << "most band particles average a set S that is not the band";
+    EXPECT_GT(own, 0) << "some band particles have no particle of S in their support";
   }
 }
 
@@ -236,10 +237,37 @@ TEST(BalancedForce, AveragesTheSurfaceParticlesCurvatureWhereAsked) {
                        {"surface_tension.force=csf", "surface_tension.delta=gradient",
                         "surface_tension.balanced_curvature=band"},
                        "surface_tension.balanced_curvature and surface_tension.force");
+  for (const char* band : {"surface_tension.band=filter", "surface_tension.band=surface"})
+    test::expect_refused("balanced_curvature_band", disk + custom,
+                         {band, "surface_tension.balanced_curvature=surface"},
+                         "surface_tension.balanced_curvature and surface_tension.band");
   test::expect_refused(
-      "balanced_curvature_filter", disk + custom,
-      {"surface_tension.band=filter", "surface_tension.balanced_curvature=surface"},
-      "surface_tension.balanced_curvature and surface_tension.band");
+      "balanced_curvature_no_detection", disk + custom,
+      {"surface_tension.detection=none", "surface_tension.balanced_curvature=surface"},
+      "surface_tension.balanced_curvature and surface_tension.detection");
+}
+
+// The simulation hands the force the set the scene names: on a drop at its Laplace pressure the
+// surface particles' average and the band's give the band different accelerations after the
+// setup's forces.
+TEST(BalancedForce, TheSimulationAveragesTheSetTheSceneNames) {
+  const std::vector<std::string> laplace = {"geometry.lattice=concentric",
+                                            "geometry.initial_pressure=laplace", "fluid.c0=2.0"};
+  std::vector<std::string> surface = laplace;
+  surface.push_back("surface_tension.balanced_curvature=surface");
+  const auto accelerations = [](const std::vector<std::string>& keys) {
+    const Scene scene = test::scene_from_text("balanced_set", disk + custom, keys);
+    return find_field(test::after_setup<2>(scene, make_initial_state(scene)), "a")->real;
+  };
+  const std::vector<double> band = accelerations(laplace), by_surface = accelerations(surface);
+  ASSERT_EQ(band.size(), by_surface.size());
+  double largest = 0.0, difference = 0.0;
+  for (std::size_t k = 0; k < band.size(); ++k) {
+    largest = std::max(largest, std::fabs(band[k]));
+    difference = std::max(difference, std::fabs(by_surface[k] - band[k]));
+  }
+  EXPECT_GT(largest, 0.0);
+  EXPECT_GT(difference, 1e-3 * largest);
 }
 
 // The equation of state with a background pressure p_b: p = p_b at rho0, its density inverts its
