@@ -100,10 +100,10 @@ void add_csf_acceleration(double sigma, const ScalarField& kappa, const VectorFi
 // the interface's own curvature, without the band's inner layers, which eq. 18 reads 25 % low;
 // a particle with no such j in its support keeps its own kappa_i). The curvature of eq. 18 alone
 // lets a surface ripple about 4.5 dx long grow from round-off at R/dx = 68 (a static drop stops
-// within 2 ms), the average holds it. A uniform pressure p = sigma
-// kappa meets this term with its exact opposite, at every particle, for any particle arrangement,
-// kernel and support: the static drop's discrete balance holds with no delta and no lambda (on a
-// flat surface the sum integrates to one across the band, like the pressure jump it replaces).
+// within 2 ms), the average holds it. A uniform pressure p = sigma kappa meets this term with its
+// exact opposite, at every particle, for any particle arrangement, kernel and support: the static
+// drop's discrete balance holds with no delta and no lambda (on a flat surface the sum integrates
+// to one across the band, like the pressure jump it replaces).
 // Elsewhere the missing neighbours carry p_ref.
 template <int Dim, class Shape>
 void add_balanced_csf_acceleration(const NeighborList& neighbors,

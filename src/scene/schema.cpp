@@ -361,10 +361,11 @@ std::vector<KeySpec> make_keys() {
                        "`balanced`, the free surface's pressure condition p = sigma kappa written "
                        "with the momentum equation's pressure operator, (sigma kappa_i - p_ref) "
                        "sum_j (V_i^2 + V_j^2) grad W_ij / m_i on the band, kappa_i the band's "
-                       "average curvature (see balanced_curvature) and p_ref, the Laplace pressure of the liquid's volume, "
-                       "taken out of the pressure term and the equation of state's background "
-                       "pressure (a drop at rest is at rho0); a uniform Laplace pressure balances "
-                       "it at every particle (no delta, no lambda; no walls)."),
+                       "average curvature (see balanced_curvature) and p_ref, the Laplace "
+                       "pressure of the liquid's volume, taken out of the pressure term and the "
+                       "equation of state's background pressure (a drop at rest is at rho0); a "
+                       "uniform Laplace pressure balances it at every particle (no delta, no "
+                       "lambda; no walls)."),
                    {"csf", "css", "balanced"}),
       bounded(key("surface_tension.artificial_stress", T::number, "", "0.3",
                   "css: Monaghan's (2000) eps: each pair's stress is scaled by 1 - eps (W(r) / "
