@@ -6,10 +6,15 @@ labels start with PREFIX, in all kernels, and the run's wall time. The kernel ti
 shift less than the wall time on a shared machine.
 
 Usage: /usr/bin/python3 bench/cpu/kernel_ab.py OLD_TENSIO NEW_TENSIO --timer LIBKERNEL_TIMER.so
-           [--rounds 3] [--threads 2] [--prefix tensio::binning::neighbour_list,...]"""
+           [--rounds 3] [--threads 2] [--prefix tensio::binning::neighbour_list,...]
+           [--case LABEL "ARGS" ...]
+--case (repeatable) replaces the four cases below with the tensio arguments ARGS (one string,
+split as a shell would), for example --case "static drop" "run cases/static_drop.toml --set
+run.t_end=0.01"."""
 import argparse
 import json
 import os
+import shlex
 import subprocess
 import tempfile
 
@@ -59,12 +64,14 @@ def main():
     parser.add_argument("--rounds", type=int, default=3)
     parser.add_argument("--threads", type=int, default=2)
     parser.add_argument("--prefix", default=LIST_KERNELS)
+    parser.add_argument("--case", nargs=2, action="append", metavar=("LABEL", "ARGS"))
     a = parser.parse_args()
     prefixes = tuple(a.prefix.split(","))
+    cases = [(label, shlex.split(args)) for label, args in a.case] if a.case else CASES
     best = {}
     with tempfile.TemporaryDirectory() as work:
         for _ in range(a.rounds):
-            for name, args in CASES:
+            for name, args in cases:
                 for build in (a.old, a.new):
                     r = run(build, args, a.threads, a.timer, prefixes, work)
                     key = (name, build)
@@ -72,7 +79,7 @@ def main():
                                  for x, y in zip(best.get(key, r), r)]
     print("| case | build | selected kernels (s) | all kernels (s) | wall (s) |")
     print("|---|---|---|---|---|")
-    for name, _ in CASES:
+    for name, _ in cases:
         for build in (a.old, a.new):
             s, e, w = best[(name, build)]
             wall = f"{w:.2f}" if w is not None else "-"
