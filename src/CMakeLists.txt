@@ -25,8 +25,8 @@ if(TENSIO_BACKEND STREQUAL "CUDA")
   target_compile_options(tensio_scene PRIVATE --host-only)
 endif()
 
-# Host-side maths of the references: least-squares fits with Eigen.
-add_library(tensio_fits STATIC fits/fits.cpp)
+# Host-side maths of the references: least-squares fits and the viscous normal mode, with Eigen.
+add_library(tensio_fits STATIC fits/fits.cpp fits/normal_mode.cpp)
 target_include_directories(tensio_fits PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tensio_fits PRIVATE Eigen3::Eigen)
 tensio_warnings(tensio_fits)

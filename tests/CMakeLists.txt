@@ -12,6 +12,7 @@ add_executable(tensio_unit_tests
   unit/test_interface.cpp
   unit/test_launch_counter.cpp
   unit/test_neighbors.cpp
+  unit/test_normal_mode.cpp
   unit/test_plan.cpp
   unit/test_puddle.cpp
   unit/test_reliability.cpp
@@ -316,11 +317,13 @@ tensio_validation(oscillating_droplet_A oscillating_droplet.toml
         "metrics.periods_fitted > 3.5" "metrics.decay_rate_error > -0.12"
         "metrics.decay_rate_error < 0.12" "metrics.amplitude_decay < 1")
 # the same drop at a deformation of 2.7 % of R: measured period error -4.0 % (the small amplitude
-# does not bring the error down at R/dx = 17), decay rate error -7.5 %
+# does not bring the error down at R/dx = 17), decay rate error -7.5 %; the viscous normal mode's
+# decay rate is 0.957269 x Lamb's 4.15225 /s = 3.97483 /s (tests/unit/test_normal_mode.cpp)
 tensio_validation(oscillating_small_A oscillating_small.toml
   CHECK "status == completed" "metrics.period_error < 0.05" "metrics.periods_fitted > 3.5"
         "metrics.decay_rate_error > -0.15" "metrics.decay_rate_error < 0.15"
-        "metrics.fit_rms_over_amplitude < 0.1")
+        "metrics.fit_rms_over_amplitude < 0.1" "metrics.decay_rate_normal_mode > 3.9748"
+        "metrics.decay_rate_normal_mode < 3.9749" "metrics.period_error_normal_mode < 0.05")
 add_test(NAME tools.plot_run_draws_references_and_a_movie
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/check_plots.py
     ${_out}/validation_oscillating_small_A particles.png diagnostics.png deformation.png)

@@ -68,7 +68,15 @@ STUDY = [
       "error_decay_rate_error": ("decay rate error", 0.10,
                                  {"A": 0.85, "A_consistent": 0.85, "A_central": 0.85,
                                   "balanced": 0.5, "balanced_central": 0.12,
-                                  "balanced_interface": 0.22})}),
+                                  "balanced_interface": 0.22}),
+      # against the viscous normal mode (src/fits/normal_mode.hpp), measured on the methods rerun
+      # since it exists: balanced_interface's second level period 0.31 %, decay rate 12.6 % low
+      # (1.14 % and 63.3 % on the coarsest); balanced_central's 2.34 % and 4.7 % low (6.18 % and
+      # 44.3 %), whose decay rate has no bound: it crosses the theory at R/dx = 68 (9.4 % high)
+      "error_period_error_normal_mode": ("period error (normal mode)", 0.005,
+                                         {"balanced_interface": 0.01}),
+      "error_decay_rate_error_normal_mode": ("decay rate error (normal mode)", 0.10,
+                                             {"balanced_interface": 0.17})}),
     ("rounded_square", "bench/convergence/rounded_square.toml",
      math.sqrt((6.25e-6 + 12.5e-6 + math.pi * 1.5625e-6) / math.pi),
      # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %; css stops as
@@ -165,6 +173,9 @@ def assess(case, radius, columns, rows, planned):
         for column, (name, target, ci_bounds) in columns.items():
             levels = sorted(((float(r["geometry.dx"]), error_of(r, column)) for r in of_method),
                             reverse=True)
+            completed = [r for r in of_method if r["status"] == "completed"]
+            if completed and all(r.get(column, "") == "" for r in completed):
+                continue  # rows from before the column existed: not measured, not failed
             fine = [e for dx, e in levels if radius / dx >= TARGET_RESOLUTION - 1e-9]
             reached = (target is not None and bool(fine) and
                        all(e is not None and e <= target for e in fine))
@@ -269,7 +280,10 @@ def report(tables, results, plot_path, work, out, tensio_threads):
         "(`geometry.corner_radius = 1.25e-3`, L / 4: the same start at every resolution, where "
         "the sharp corner's curvature grows as 1 / dx). The errors are against the analytic references of "
         "`src/references/` (Laplace pressure (d - 1) sigma / R; the period and the decay rate of the "
-        "linear theory of the mode-2 oscillation, 2D and 3D, by the damped-cosine fit). The order is "
+        "linear theory of the mode-2 oscillation, 2D and 3D, by the damped-cosine fit: Rayleigh's "
+        "omega0 and Lamb's decay rate, and in the columns marked (normal mode) the viscous "
+        "normal mode, exact in linear theory, which only the runs since it exists report). The "
+        "order is "
         "the least-squares slope of log |error| against log dx over every completed level "
         "(`all`) and between the two finest (`finest pair`).", "",
         f"![error against resolution]({os.path.basename(plot_path)})", "",
@@ -337,7 +351,8 @@ def main():
     parser.add_argument("--levels", type=int, default=0,
                         help="run only the coarsest N resolutions of each case")
     parser.add_argument("--cases", nargs="+", metavar="CASE",
-                        help="run only these cases of STUDY (the report needs every case)")
+                        help="run (and with --check, check) only these cases of STUDY; the report "
+                        "needs every case")
     parser.add_argument("--check", action="store_true",
                         help="assert completion and falling errors (CI), write no report")
     args = parser.parse_args()
@@ -365,7 +380,7 @@ def main():
     except sweep.SweepError as e:
         print(f"convergence: error: {e}", file=sys.stderr)
         return 2
-    if args.cases:
+    if args.cases and not args.check:
         return 0
     if args.check:
         failures = check(results)

@@ -6,8 +6,11 @@
 //   single-particle noise of the extent.
 // The period and the decay rate come from a damped cosine fitted to the deformation over the
 // whole run (fits/fits.hpp): T = 2 pi / omega, against eq. 24, and the amplitude's decay rate
-// against linear theory, 4 nu / R^2 in 2D (5 nu / R^2 in 3D). The viscous shift of the frequency,
-// omega^2 = omega0^2 - gamma^2, is below 1e-4 of omega0 for the cases here and is not applied.
+// against linear theory, 4 nu / R^2 in 2D (5 nu / R^2 in 3D): Rayleigh's inviscid frequency and
+// Lamb's small-viscosity decay rate. The *_normal_mode metrics take instead the viscous normal
+// mode (fits/normal_mode.hpp), exact in linear theory at any viscosity: its stress-free surface
+// layer lowers the damping by a share of order sqrt(Oh) (4.3 % below Lamb's, and omega 0.065 %
+// below omega0, for cases/oscillating_small.toml).
 // The zero crossings of the y-extent (T = 2 x the mean time between crossings, with a hysteresis
 // of a quarter of its standard deviation) give period_zero_crossings and the half-period
 // amplitudes, amplitude_decay being the last one's over the first's.
@@ -40,6 +43,11 @@ double Oscillation::decay_rate_theory() const {
   const double R = equivalent_radius(scene_);
   const double n = mode, nu = scene_.mu / scene_.rho0;
   return (scene_.dimension == 2 ? 2.0 * n * (n - 1.0) : (n - 1.0) * (2.0 * n + 1.0)) * nu / (R * R);
+}
+
+NormalMode Oscillation::normal_mode() const {
+  return viscous_normal_mode(scene_.dimension, mode, equivalent_radius(scene_), scene_.rho0,
+                             scene_.sigma, scene_.mu);
 }
 
 std::vector<double> Oscillation::values(const Observation& o, const std::vector<Observation>&,
@@ -119,6 +127,18 @@ nlohmann::json Oscillation::summary(const std::vector<Observation>& series,
     m["decay_rate_error"] = decay_theory > 0.0
                                 ? nlohmann::json((fit.decay_rate - decay_theory) / decay_theory)
                                 : nlohmann::json(nullptr);
+    const NormalMode exact = normal_mode();
+    if (exact.converged) {
+      const double period_exact = 2.0 * pi / exact.angular_frequency;
+      m["period_normal_mode"] = period_exact;
+      m["decay_rate_normal_mode"] = exact.decay_rate;
+      m["period_error_normal_mode"] = std::fabs(period - period_exact) / period_exact;
+      m["period_error_normal_mode_signed"] = (period - period_exact) / period_exact;
+      m["decay_rate_error_normal_mode"] =
+          exact.decay_rate > 0.0
+              ? nlohmann::json((fit.decay_rate - exact.decay_rate) / exact.decay_rate)
+              : nlohmann::json(nullptr);
+    }
     m["periods_fitted"] = (t.back() - t.front()) / period;
     m["deformation_amplitude"] = fit.amplitude;
     m["fit_rms_over_amplitude"] = fit.rms_residual / fit.amplitude;
@@ -127,6 +147,10 @@ nlohmann::json Oscillation::summary(const std::vector<Observation>& series,
          {"period", "period_error", "period_error_signed", "decay_rate", "decay_rate_error"})
       m[k] = nullptr;
   }
+  for (const char* k : {"period_normal_mode", "decay_rate_normal_mode", "period_error_normal_mode",
+                        "period_error_normal_mode_signed", "decay_rate_error_normal_mode"})
+    if (!m.contains(k))
+      m[k] = nullptr;
   const Crossings c = zero_crossings(series);
   m["zero_crossings"] = c.times.size();
   m["mean_y_extent"] = c.mean;

@@ -1,4 +1,5 @@
 #pragma once
+#include "fits/normal_mode.hpp"
 #include "references/reference.hpp"
 
 namespace tensio {
@@ -22,6 +23,9 @@ public:
   // the amplitude's decay rate of linear theory for a small viscosity: 2 n (n - 1) nu / R^2 in
   // 2D, (n - 1) (2 n + 1) nu / R^2 in 3D (Lamb)
   double decay_rate_theory() const;
+  // the viscous normal mode of mode n = 2 at the scene's viscosity (fits/normal_mode.hpp), of
+  // which the two above are the limits
+  NormalMode normal_mode() const;
 };
 
 } // namespace tensio

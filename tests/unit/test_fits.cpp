@@ -193,6 +193,11 @@ TEST(Fits, OscillatingDropTheory) {
               1e-12 * o.period_theory());
   EXPECT_NEAR(o.period_theory(), 0.02119, 1e-5);
   EXPECT_NEAR(o.decay_rate_theory(), 4.0 * 3e-6 / (R * R), 1e-12 * o.decay_rate_theory());
+  // the viscous normal mode of the scene's drop (tests/unit/test_normal_mode.cpp)
+  const NormalMode exact = o.normal_mode();
+  ASSERT_TRUE(exact.converged);
+  EXPECT_NEAR(exact.decay_rate / o.decay_rate_theory(), 0.957269, 2e-6);
+  EXPECT_NEAR(exact.angular_frequency / o.angular_frequency_theory(), 0.999353, 2e-6);
   // 3D (Lamb): omega0^2 = 8 sigma / (rho R^3), decay 5 nu / R^2
   const Scene ball = test::scene_from_text(
       "oscillation_theory_3d",
