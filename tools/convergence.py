@@ -174,8 +174,9 @@ def assess(case, radius, columns, rows, planned):
             levels = sorted(((float(r["geometry.dx"]), error_of(r, column)) for r in of_method),
                             reverse=True)
             completed = [r for r in of_method if r["status"] == "completed"]
-            if completed and all(r.get(column, "") == "" for r in completed):
-                continue  # rows from before the column existed: not measured, not failed
+            if column.endswith("_normal_mode") and completed and \
+                    all(r.get(column, "") == "" for r in completed):
+                continue  # rows from before the normal mode's columns: not measured, not failed
             fine = [e for dx, e in levels if radius / dx >= TARGET_RESOLUTION - 1e-9]
             reached = (target is not None and bool(fine) and
                        all(e is not None and e <= target for e in fine))

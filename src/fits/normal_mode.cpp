@@ -45,7 +45,7 @@ Complex bessel_i_ratio(double v, Complex z) {
     d = 1.0 / d;
     const Complex delta = c * d;
     f *= delta;
-    if (std::abs(delta - 1.0) < 1e-16)
+    if (std::abs(delta - 1.0) < 1e-15)
       break;
   }
   return f;
@@ -94,7 +94,8 @@ NormalMode viscous_normal_mode(int dimension, int n, double radius, double rho, 
     if (!std::isfinite(s.real()) || !std::isfinite(s.imag()))
       return mode;
     if (std::abs(step) < 1e-13 * std::abs(s)) {
-      mode.converged = s.imag() > 0.0 && s.real() < 0.0;
+      // an overdamped mode's roots are real: their imaginary part is round-off
+      mode.converged = s.imag() > 1e-8 * std::abs(s) && s.real() < 0.0;
       break;
     }
   }

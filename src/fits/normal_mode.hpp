@@ -16,7 +16,8 @@ struct NormalMode {
 // linearised Navier-Stokes equations with a stress-free surface held by surface tension
 // (Chandrasekhar 1959, Proc. London Math. Soc. 9, 141; Reid 1960, Q. Appl. Math. 18, 86; the
 // plane problem in the same way with cylindrical functions), found by Newton's method from
-// Lamb's s0 = -gamma_Lamb + i omega0. mu = 0 gives Rayleigh's omega0 and gamma = 0.
+// Lamb's s0 = -gamma_Lamb + i omega0. mu = 0 gives Rayleigh's omega0 and gamma = 0. Above a
+// critical Oh (for n = 2 about 0.85 in 2D, 0.77 in 3D) the mode is overdamped, and not converged.
 NormalMode viscous_normal_mode(int dimension, int n, double radius, double rho, double sigma,
                                double mu);
 

@@ -111,6 +111,11 @@ nlohmann::json Oscillation::summary(const std::vector<Observation>& series,
                                     const HostFields*) const {
   const double theory = period_theory(), decay_theory = decay_rate_theory();
   nlohmann::json m = {{"period_theory", theory}, {"decay_rate_theory", decay_theory}};
+  const NormalMode exact = normal_mode();
+  if (exact.converged) {
+    m["period_normal_mode"] = 2.0 * pi / exact.angular_frequency;
+    m["decay_rate_normal_mode"] = exact.decay_rate;
+  }
   std::vector<double> t, deformation;
   for (const auto& o : series) {
     t.push_back(o.time);
@@ -127,11 +132,8 @@ nlohmann::json Oscillation::summary(const std::vector<Observation>& series,
     m["decay_rate_error"] = decay_theory > 0.0
                                 ? nlohmann::json((fit.decay_rate - decay_theory) / decay_theory)
                                 : nlohmann::json(nullptr);
-    const NormalMode exact = normal_mode();
     if (exact.converged) {
       const double period_exact = 2.0 * pi / exact.angular_frequency;
-      m["period_normal_mode"] = period_exact;
-      m["decay_rate_normal_mode"] = exact.decay_rate;
       m["period_error_normal_mode"] = std::fabs(period - period_exact) / period_exact;
       m["period_error_normal_mode_signed"] = (period - period_exact) / period_exact;
       m["decay_rate_error_normal_mode"] =

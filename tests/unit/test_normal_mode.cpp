@@ -1,7 +1,8 @@
 // The viscous normal mode of a free drop (fits/normal_mode.hpp) against its limits: Rayleigh's
 // frequency without viscosity, Lamb's decay rate at a small viscosity, the plane capillary wave's
-// exact root at a high mode (Lamb 1932, section 349), and the root of the same characteristic
-// equations found independently (mpmath, 30 digits) at the small oscillating drop's viscosity.
+// exact root at a high mode (Lamb 1932, section 349), the root of the same characteristic
+// equations found with other numerics (mpmath, 30 digits) at the small oscillating drop's
+// viscosity, and no oscillating root where the mode is overdamped.
 #include "fits/normal_mode.hpp"
 
 #include <gtest/gtest.h>
@@ -96,6 +97,17 @@ TEST(NormalMode, SmallOscillatingDropsRoot) {
   EXPECT_NEAR(disk.angular_frequency / (std::sqrt(6.0) * omega_scale), 0.999353, 2e-6);
   EXPECT_NEAR(ball.decay_rate / (5.0 * nu / (R * R)), 0.952281, 2e-6);
   EXPECT_NEAR(ball.angular_frequency / (std::sqrt(8.0) * omega_scale), 0.999248, 2e-6);
+}
+
+TEST(NormalMode, OverdampedModeHasNoOscillatingRoot) {
+  // the critical Oh of mode 2 (found by continuation with mpmath): 0.8451 in 2D, 0.7665 in 3D;
+  // above it the roots are real, and Newton's real limit is not an oscillation
+  EXPECT_TRUE(viscous_normal_mode(2, 2, 1.0, 1.0, 1.0, 0.8).converged);
+  EXPECT_TRUE(viscous_normal_mode(3, 2, 1.0, 1.0, 1.0, 0.7).converged);
+  for (double oh : {0.9, 2.0, 100.0})
+    EXPECT_FALSE(viscous_normal_mode(2, 2, 1.0, 1.0, 1.0, oh).converged) << "2D, Oh = " << oh;
+  for (double oh : {0.8, 2.0, 100.0})
+    EXPECT_FALSE(viscous_normal_mode(3, 2, 1.0, 1.0, 1.0, oh).converged) << "3D, Oh = " << oh;
 }
 
 } // namespace
