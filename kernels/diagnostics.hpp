@@ -1,10 +1,11 @@
 #pragma once
 // Reductions over the particles for diagnostics.csv and the case metrics: kinetic energy, the
-// largest speed, the centre of mass and the extent of the liquid. Sums depend on the order of
-// the partial sums, so these values (never the particle state) may differ in the last bits
-// between thread counts.
+// largest speed, the centre of mass and the extent of the liquid. The sums are reproducible
+// (kernels/reproducible_sum.hpp), so that these values, like the particle state, have the same
+// bits for any thread count and on any number of ranks; a max or a min is so in any order.
 #include "kernels/fields.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/reproducible_sum.hpp"
 #include "kernels/vec.hpp"
 
 namespace tensio::diagnostics {
@@ -19,29 +20,33 @@ struct Totals {
   Vec<Dim> upper = Vec<Dim>::zero(); // largest coordinate of any particle
 };
 
-// sum_i m_i |v_i|^2 / 2
+// The terms of the sums of Totals: m_i, m_i |v_i|^2 / 2 and m_i x_i.
 template <int Dim>
-double kinetic_energy(const VectorField<Dim>& v, const ScalarField& m, int n) {
-  double energy = 0.0;
-  Kokkos::parallel_reduce(
-      "tensio::diagnostics::kinetic_energy", each_particle(n),
-      KOKKOS_LAMBDA(const int i, double& s) {
-        const Vec<Dim> vi = load<Dim>(v, i);
-        s += 0.5 * m(i) * dot(vi, vi);
-      },
-      energy);
-  return energy;
-}
+struct TotalTerms {
+  VectorField<Dim> x, v;
+  ScalarField m;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, double (&t)[2 + Dim]) const {
+    const Vec<Dim> vi = load<Dim>(v, i);
+    t[0] = m(i);
+    t[1] = 0.5 * m(i) * dot(vi, vi);
+    for (int d = 0; d < Dim; ++d)
+      t[2 + d] = m(i) * x(i, d);
+  }
+};
 
+// The totals of the first n particles; count is the number of particles over every rank, and
+// ranks combines the sums' passes over them (empty: one rank). The extent and the largest
+// speed are this rank's.
 template <int Dim>
 Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const ScalarField& m,
-                   int n) {
+                   int n, long count, const reproducible::SumRanks& ranks = {}) {
   Totals<Dim> t;
+  const auto sums =
+      reproducible::sums<2 + Dim>("tensio::diagnostics::largest_terms", "tensio::diagnostics::sums",
+                                  TotalTerms<Dim>{x, v, m}, n, count, ranks);
+  t.mass = sums[0];
+  t.kinetic_energy = sums[1];
   double max_speed2 = 0.0;
-  Kokkos::parallel_reduce(
-      "tensio::diagnostics::mass", each_particle(n),
-      KOKKOS_LAMBDA(const int i, double& s) { s += m(i); }, t.mass);
-  t.kinetic_energy = kinetic_energy<Dim>(v, m, n);
   Kokkos::parallel_reduce(
       "tensio::diagnostics::max_speed", each_particle(n),
       KOKKOS_LAMBDA(const int i, double& s) {
@@ -54,10 +59,7 @@ Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const S
       Kokkos::Max<double>(max_speed2));
   t.max_speed = n > 0 ? std::sqrt(max_speed2) : 0.0;
   for (int d = 0; d < Dim; ++d) {
-    double moment = 0.0, lo = 0.0, hi = 0.0;
-    Kokkos::parallel_reduce(
-        "tensio::diagnostics::moment", each_particle(n),
-        KOKKOS_LAMBDA(const int i, double& s) { s += m(i) * x(i, d); }, moment);
+    double lo = 0.0, hi = 0.0;
     Kokkos::parallel_reduce(
         "tensio::diagnostics::lower", each_particle(n),
         KOKKOS_LAMBDA(const int i, double& s) {
@@ -72,7 +74,7 @@ Totals<Dim> totals(const VectorField<Dim>& x, const VectorField<Dim>& v, const S
             s = x(i, d);
         },
         Kokkos::Max<double>(hi));
-    t.center_of_mass[d] = moment / t.mass;
+    t.center_of_mass[d] = sums[2 + d] / t.mass;
     t.lower[d] = lo;
     t.upper[d] = hi;
   }

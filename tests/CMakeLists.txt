@@ -5,6 +5,7 @@ add_executable(tensio_unit_tests
   unit/test_momentum.cpp
   unit/test_balanced_force.cpp
   unit/test_delta_normalisation.cpp
+  unit/test_diagnostics.cpp
   unit/test_fits.cpp
   unit/test_implicit_viscosity.cpp
   unit/test_instance.cpp

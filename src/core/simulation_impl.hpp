@@ -228,18 +228,16 @@ HostFields Simulation<Dim, Shape>::output_fields() {
 template <int Dim, class Shape>
 diagnostics::Totals<Dim> Simulation<Dim, Shape>::totals() const {
   const auto& p = particles_;
-  auto t = diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned);
   if (!halo_.active())
-    return t;
-  std::vector<double> sums{t.mass, t.kinetic_energy};
-  for (int d = 0; d < Dim; ++d)
-    sums.push_back(t.center_of_mass[d] * t.mass);
-  parallel::sum(sums);
-  t.mass = sums[0];
-  t.kinetic_energy = sums[1];
+    return diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned, p.owned);
+  // the sums' grids and integer parts over every rank: the same bits as on one
+  reproducible::SumRanks ranks;
+  ranks.max = [](std::vector<double>& values) { parallel::max(values); };
+  ranks.sum = [](std::vector<long>& values) { parallel::sum(values); };
+  auto t = diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned,
+                                    parallel::sum(static_cast<long>(p.owned)), ranks);
   t.max_speed = parallel::max(t.max_speed);
   for (int d = 0; d < Dim; ++d) {
-    t.center_of_mass[d] = sums[2 + d] / t.mass;
     t.lower[d] = parallel::min(p.owned > 0 ? t.lower[d] : 1e300);
     t.upper[d] = parallel::max(p.owned > 0 ? t.upper[d] : -1e300);
   }

@@ -1,5 +1,6 @@
-# The same run with OMP_NUM_THREADS=1 and 2 writes bitwise identical snapshots and checkpoint
-# states.
+# The same run with OMP_NUM_THREADS=1 and 2 writes bitwise identical snapshots, checkpoints (with
+# their diagnostics series) and diagnostics.csv: the diagnostics' sums are reproducible
+# (kernels/reproducible_sum.hpp).
 # -DTENSIO=<program> -DCOMPARE=<h5compare> -DSCENE=<file> -DOUT=<dir> [-DSET=<key=value>]
 file(REMOVE_RECURSE "${OUT}")
 set(extra)
@@ -20,10 +21,13 @@ if(count LESS 3)
   message(FATAL_ERROR "expected several snapshots, found ${count}")
 endif()
 foreach(file ${snapshots})
-  # the checkpoint's diagnostics series holds sums whose last bits may depend on the thread count
-  execute_process(COMMAND "${COMPARE}" "${OUT}/t1/${file}" "${OUT}/t2/${file}" --ignore history_
-                  RESULT_VARIABLE rc)
+  execute_process(COMMAND "${COMPARE}" "${OUT}/t1/${file}" "${OUT}/t2/${file}" RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${file} differs between 1 and 2 threads")
   endif()
 endforeach()
+execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${OUT}/t1/diagnostics.csv"
+                        "${OUT}/t2/diagnostics.csv" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "diagnostics.csv differs between 1 and 2 threads")
+endif()

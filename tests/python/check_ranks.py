@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A run on several ranks against the same run on one (issue 19): the final checkpoints' state
 (positions, velocities, accelerations, densities, masses, matched by particle id) must be
-bitwise equal, and the summary must say how many ranks ran, what migrated and which were empty.
+bitwise equal, so must diagnostics.csv's totals (kinetic energy, centre of mass, extent), and the summary must say how many ranks ran, what migrated and which were empty.
 
 Usage: check_ranks.py TENSIO MPIEXEC SCENE OUT --ranks N [--set key=value ...]
          [--expect-migration] [--expect-empty] [--restart-at T] [--geometry-only]
@@ -17,6 +17,7 @@ step, time, reason, particle and position.
 With --restart-at T the one-rank run also writes a checkpoint at T, from which the N-rank run
 restarts: a restart on N ranks from a one-rank checkpoint must end where the one-rank run does."""
 import argparse
+import csv
 import json
 import os
 import shutil
@@ -77,6 +78,26 @@ def same_snapshots(one, many):
     print(f"snapshots: {len(a)}, the last with {len(names)} fields"
           f"{', differing: ' + ', '.join(differ) if differ else ', all equal by id'}")
     return not differ and indexed == len(b)
+
+
+# diagnostics.csv's columns of the stepper's totals (kernels/diagnostics.hpp): reproducible
+# sums, a max and min, so the same text on any number of ranks; the case's own columns are sums
+# on the host over the particles in memory order (one rank) or in the ids' order (several)
+TOTALS = ("step", "t", "dt", "dt_limit", "kinetic_energy", "max_speed", "com_x", "com_y", "com_z",
+          "lower_x", "upper_x", "lower_y", "upper_y", "lower_z", "upper_z")
+
+
+def same_totals(one, many):
+    def columns(directory):
+        with open(os.path.join(directory, "diagnostics.csv")) as f:
+            rows = list(csv.DictReader(f))
+        return [{k: r[k] for k in TOTALS if k in r} for r in rows]
+
+    a, b = columns(one), columns(many)
+    differ = sorted({k for ra, rb in zip(a, b) for k in ra if ra[k] != rb.get(k)})
+    print(f"diagnostics.csv: {len(a)} rows against {len(b)}"
+          f"{', differing: ' + ', '.join(differ) if differ else ', the totals equal as text'}")
+    return len(a) == len(b) and len(a) > 1 and not differ
 
 
 def close(a, b):
@@ -148,6 +169,8 @@ def main():
             worst = 0.0 if same else float(np.max(np.abs(a[name] - b[name])))
             print(f"{name}: {'bitwise equal' if same else f'differs, by up to {worst:.3e}'}")
             failed |= not same
+        if args.restart_at is None:
+            failed |= not same_totals(one, many)
     elif not snapshots(one):
         sys.exit("check_ranks: the geometry-only run wrote no snapshot")
     failed |= not same_snapshots(one, many)

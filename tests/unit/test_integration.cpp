@@ -134,7 +134,9 @@ TEST(StateCheck, OneSurveyGivesTheMaximaAndTheEnergy) {
   EXPECT_EQ(survey.first_bad, s.n);
   EXPECT_EQ(survey.max_speed_squared, top_v2);
   EXPECT_EQ(survey.max_acceleration_squared, top_a2);
-  EXPECT_EQ(survey.kinetic_energy, diagnostics::kinetic_energy<2>(s.v, s.m, s.n));
+  // the survey's plain sum against the diagnostics' reproducible one (kernels/diagnostics.hpp)
+  const double energy = diagnostics::totals<2>(s.x, s.v, s.m, s.n, s.n).kinetic_energy;
+  EXPECT_NEAR(survey.kinetic_energy, energy, 1e-13 * energy);
   EXPECT_EQ(state_check::fastest<2>(s.v, survey.max_speed_squared, s.n), 400);
 }
 
