@@ -76,9 +76,10 @@ int analyse_interface(const NeighborList& neighbors, const smoothing::Kernel<Sha
   for (std::size_t k = 0; k < std::size(curvature::formulas); ++k) {
     const auto formula = curvature::formulas[k].formula;
     compute_curvature(formula, neighbors, pairs, kernel, p.x, d.volume, prescribed, all,
-                      f.correction, f.curvature_prescribed[k], model.min_det, n);
+                      f.correction, summation, model.dx, f.curvature_prescribed[k], model.min_det,
+                      n);
     compute_curvature(formula, neighbors, pairs, kernel, p.x, d.volume, f.nhat[corrected], f.band,
-                      f.correction, f.curvature[k], model.min_det, n);
+                      f.correction, summation, model.dx, f.curvature[k], model.min_det, n);
   }
   for (std::size_t k = 0; k < std::size(surface_force::deltas); ++k)
     compute_delta(surface_force::deltas[k].value, neighbors, pairs, kernel, p.x,

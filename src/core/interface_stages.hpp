@@ -8,6 +8,7 @@
 #include "kernels/detection.hpp"
 #include "kernels/detection_table.hpp"
 #include "kernels/normals.hpp"
+#include "kernels/surface_fit.hpp"
 #include "kernels/surface_force.hpp"
 #include "scene/scene.hpp"
 
@@ -171,8 +172,8 @@ void compute_curvature(curvature::Formula formula, const NeighborList& neighbors
                        const PairKernel& pairs, const smoothing::Kernel<Shape, Dim>& kernel,
                        const VectorField<Dim>& x, const ScalarField& volume,
                        const VectorField<Dim>& nhat, const IndexField& in_band,
-                       const MatrixField<Dim>& inverse, const ScalarField& kappa, double min_det,
-                       int n) {
+                       const MatrixField<Dim>& inverse, const IndexField& surface, double dx,
+                       const ScalarField& kappa, double min_det, int n) {
   using F = curvature::Formula;
   const auto run = [&](auto formula_constant) {
     curvature::curvature<decltype(formula_constant)::value>(
@@ -187,6 +188,9 @@ void compute_curvature(curvature::Formula formula, const NeighborList& neighbors
     return run(std::integral_constant<F, F::adami>{});
   case F::sirotkin_band:
     return run(std::integral_constant<F, F::sirotkin_band>{});
+  case F::surface_fit:
+    return curvature::surface_fit<Dim, Shape>(neighbors, kernel, x, nhat, surface, in_band, dx,
+                                              kappa, n);
   }
 }
 

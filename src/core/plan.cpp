@@ -192,6 +192,8 @@ void add_interface_stages(const Scene& s, std::vector<Stage>& stages) {
     std::vector<F> inputs = {F::volume, F::nhat, F::band};
     if (t.curvature == "sirotkin")
       inputs.push_back(F::correction);
+    if (t.curvature == "surface_fit")
+      inputs.push_back(F::surface);
     stages.push_back(stage(StageId::curvature, "curvature", t.curvature, inputs, {F::curvature}));
   }
   if (t.needs_curvature() && t.curvature_at == "interface")

@@ -460,7 +460,7 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
     break;
   case StageId::curvature:
     compute_curvature(m.curvature, neighbors, pairs_, kernel_, p.x, f.volume, f.nhat, f.band,
-                      f.correction, f.curvature, m.min_det, n);
+                      f.correction, f.surface, m.dx, f.curvature, m.min_det, n);
     break;
   case StageId::curvature_at_interface:
     curvature::curvature_at_interface<Dim>(neighbors, p.x, f.nhat, f.surface, f.band, m.dx,

@@ -166,6 +166,13 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.curvature_at == "interface")
     r.fail_pair("surface_tension.curvature_at", "surface_tension.detection",
                 "the depth below the interface is measured from the surface set");
+  if (no_surface_set && t.curvature == "surface_fit")
+    r.fail_pair("surface_tension.curvature", "surface_tension.detection",
+                "the surface fit runs through the surface particles");
+  if (t.curvature == "surface_fit" && t.curvature_at == "interface")
+    r.fail_pair("surface_tension.curvature_at", "surface_tension.curvature",
+                "the surface fit gives the interface's curvature already (half a spacing beyond "
+                "the surface particles)");
   if (no_surface_set && t.needs_delta() && t.delta != "gradient")
     r.fail_pair("surface_tension.delta", "surface_tension.detection",
                 "the " + t.delta + " delta is made from the surface set");

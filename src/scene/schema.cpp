@@ -329,7 +329,12 @@ std::vector<KeySpec> make_keys() {
                        "Curvature formula (custom only): the paper's `morris`, `sirotkin` and "
                        "`adami`, or `sirotkin_band`, eq. 18 with the correction matrix of the "
                        "band's own neighbours (exact for a linear normal over the set it sums; "
-                       "eq. 18 reads about 25 % low on the band's innermost layer)."),
+                       "eq. 18 reads about 25 % low on the band's innermost layer), or "
+                       "`surface_fit`, from positions: a quadratic height function fitted by "
+                       "weighted least squares to the surface particles within r_c in the frame "
+                       "of the particle's normal, its curvature moved half a spacing out to the "
+                       "interface (second order; needs a surface set, and is at the interface "
+                       "already)."),
                    names_of(curvature::formulas)),
       with_choices(key("surface_tension.curvature_at", T::string, "", "\"particle\"",
                        "Where the band's curvature is taken: `particle` (the level set through "

@@ -249,8 +249,8 @@ double bulk_curvature_error(curvature::Formula formula, double support) {
       });
   body.correct();
   compute_curvature(formula, body.grid.neighbors(), body.pairs, body.kernel, p.x,
-                    p.scalar("volume"), nhat, band, p.matrix("correction"), p.scalar("curvature"),
-                    body.model.min_det, p.n);
+                    p.scalar("volume"), nhat, band, p.matrix("correction"), p.index("surface"),
+                    body.scene.dx, p.scalar("curvature"), body.model.min_det, p.n);
   const auto k = to_host("curvature", p.scalar("curvature")).real;
   const auto xs = body.positions();
   double worst = 0.0;
@@ -325,8 +325,8 @@ TEST(Curvature, BandCorrectionMatrixIsExactForALinearNormalUpToTheBandsEdge) {
   body.correct();
   const auto curvature_of = [&](curvature::Formula formula) {
     compute_curvature(formula, body.grid.neighbors(), body.pairs, body.kernel, p.x,
-                      p.scalar("volume"), nhat, band, p.matrix("correction"), p.scalar("curvature"),
-                      body.model.min_det, p.n);
+                      p.scalar("volume"), nhat, band, p.matrix("correction"), p.index("surface"),
+                      body.scene.dx, p.scalar("curvature"), body.model.min_det, p.n);
     return to_host("curvature", p.scalar("curvature")).real;
   };
   const auto band_corrected = curvature_of(curvature::Formula::sirotkin_band);
@@ -496,7 +496,8 @@ TEST(SurfaceForce, PointsIntoTheDrop) {
     normals::band<2>(p.vector("nhat"), p.index("surface"), p.index("band"), p.n);
     compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.pairs, body.kernel,
                       p.x, p.scalar("volume"), p.vector("nhat"), p.index("band"),
-                      p.matrix("correction"), p.scalar("curvature"), body.model.min_det, p.n);
+                      p.matrix("correction"), p.index("surface"), body.scene.dx,
+                      p.scalar("curvature"), body.model.min_det, p.n);
     compute_delta(surface_force::Delta::inverse_dx, body.grid.neighbors(), body.pairs, body.kernel,
                   p.x, p.vector("normal"), p.index("surface"), 1.0, 1e-4, p.scalar("delta"), p.n);
     Kokkos::deep_copy(p.a, 0.0);
@@ -677,6 +678,85 @@ TEST(Shifting, MovesNoParticleAcrossTheSurfaceAndEvensOutTheBulk) {
   EXPECT_LT(spread_after, 0.5 * spread_before) << spread_before << " -> " << spread_after;
   std::printf("bulk colour spread %.3e -> %.3e, outer radius %.6e -> %.6e m\n", spread_before,
               spread_after, outer, largest_radius());
+}
+
+} // namespace
+
+namespace {
+
+// nhat = r_hat (outward) on every particle of a disk or sphere about the origin.
+template <int Dim>
+void radial_normals(const VectorField<Dim>& x, const VectorField<Dim>& nhat, int n) {
+  Kokkos::parallel_for(
+      "test::radial_normals", each_particle(n), KOKKOS_LAMBDA(const int i) {
+        const Vec<Dim> r = load<Dim>(x, i);
+        store<Dim>(nhat, i, (1.0 / norm(r)) * r);
+      });
+}
+
+// The mean and the largest |kappa R / (d - 1) - 1| over the surface particles of the concentric
+// lattice at R / dx = per_radius (r_c = 3 dx, radial normals, the kernel summation's surface):
+// with surface_fit, or with eq. 18 moved to the interface (curvature_at = "interface").
+template <int Dim>
+std::pair<double, double> surface_curvature_error(double per_radius, bool fit) {
+  const double R = 2e-3, dx = R / per_radius;
+  Body<Dim> body(test::scene_from_text("surface_fit", disk_scene(Dim, R, dx, 3.0),
+                                       {"geometry.lattice=concentric"}));
+  auto& p = body.p;
+  const auto surface = body.detect(DetectionMethod::kernel_summation);
+  radial_normals<Dim>(p.x, p.vector("nhat"), p.n);
+  normals::near_surface<Dim>(body.grid.neighbors(), p.x, p.index("surface"),
+                             p.index("near_surface"), p.n);
+  normals::band<Dim>(p.vector("nhat"), p.index("near_surface"), p.index("band"), p.n);
+  const auto kappa = p.scalar("curvature");
+  if (fit) {
+    curvature::surface_fit<Dim, Spiky>(body.grid.neighbors(), body.kernel, p.x, p.vector("nhat"),
+                                       p.index("surface"), p.index("band"), dx, kappa, p.n);
+  } else {
+    body.correct();
+    compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.pairs, body.kernel,
+                      p.x, p.scalar("volume"), p.vector("nhat"), p.index("band"),
+                      p.matrix("correction"), p.index("surface"), dx, kappa, body.model.min_det,
+                      p.n);
+    curvature::curvature_at_interface<Dim>(body.grid.neighbors(), p.x, p.vector("nhat"),
+                                           p.index("surface"), p.index("band"), dx, kappa, p.n);
+  }
+  const auto k = to_host("curvature", kappa).real;
+  double sum = 0.0, worst = 0.0;
+  int count = 0;
+  for (int i = 0; i < p.n; ++i)
+    if (surface[i] != 0) {
+      const double e = std::fabs(k[i] * R / (Dim - 1) - 1.0);
+      sum += e;
+      worst = std::max(worst, e);
+      ++count;
+    }
+  EXPECT_GT(count, 20);
+  return {sum / count, worst};
+}
+
+// On the concentric lattice the surface fit is second order: measured mean errors 0.885, 0.215,
+// 0.053 % at R / dx = 10, 20, 40 in 2D and 3.31, 0.78 % at 6, 12 in 3D, where eq. 18 moved to
+// the interface, the best divergence of the normals here, is first order (7.54, 3.53, 1.71 %;
+// 13.2, 6.06 %): its one-sided support on the surface layer reads the curvature of the layers
+// below.
+TEST(Curvature, SurfaceFitIsSecondOrderOnTheSurface) {
+  double previous = 0.0;
+  for (double q : {10.0, 20.0, 40.0}) {
+    const auto fit = surface_curvature_error<2>(q, true),
+               eq18 = surface_curvature_error<2>(q, false);
+    EXPECT_LT(fit.second, 0.15 * eq18.first) << "2D, R/dx " << q;
+    if (previous > 0.0) {
+      EXPECT_GT(std::log2(previous / fit.first), 1.8) << "2D, R/dx " << q;
+    }
+    previous = fit.first;
+  }
+  EXPECT_LT(previous, 1e-3);
+  const auto coarse = surface_curvature_error<3>(6.0, true),
+             fine = surface_curvature_error<3>(12.0, true);
+  EXPECT_LT(fine.second, 0.15 * surface_curvature_error<3>(12.0, false).first);
+  EXPECT_GT(std::log2(coarse.first / fine.first), 1.8);
+  EXPECT_LT(fine.first, 0.01);
 }
 
 } // namespace

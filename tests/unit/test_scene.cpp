@@ -649,6 +649,34 @@ TEST(Scene, LaplaceStartNeedsARoundBodyAndASurfaceForce) {
 
 // The normalised delta computes lambda: a coefficient beside it is refused, and the resolved
 // scene says "computed" rather than the preset's value.
+// The surface fit runs through the surface set and gives the interface's curvature already: it
+// is refused without a surface set and beside curvature_at = "interface", each pair of keys named;
+// the plan's curvature stage reads the surface flags.
+TEST(Scene, SurfaceFitNeedsASurfaceSetAndIsAtTheInterface) {
+  const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+                             "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
+                             "delta = \"gradient\"\nband = \"transition\"\n";
+  const std::string none =
+      errors_of("fit_no_surface", disk + custom,
+                {"surface_tension.detection=none", "surface_tension.band=filter"});
+  EXPECT_NE(none.find("surface_tension.curvature and surface_tension.detection"), std::string::npos)
+      << none;
+  const std::string twice =
+      errors_of("fit_at_interface", disk + custom, {"surface_tension.curvature_at=interface"});
+  EXPECT_NE(twice.find("surface_tension.curvature_at and surface_tension.curvature"),
+            std::string::npos)
+      << twice;
+  const Scene s = scene_from_text("fit", disk + custom);
+  EXPECT_EQ(s.surface_tension.curvature, "surface_fit");
+  const Plan plan = make_plan(s);
+  bool reads_surface = false;
+  for (const Stage& stage : plan.step)
+    if (stage.id == StageId::curvature)
+      for (const std::string& r : stage.reads)
+        reads_surface = reads_surface || r == "surface";
+  EXPECT_TRUE(reads_surface);
+}
+
 // The interface curvature is measured from the surface set: without one, the key is named.
 TEST(Scene, CurvatureAtTheInterfaceNeedsASurfaceSet) {
   const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
