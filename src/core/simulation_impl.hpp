@@ -548,9 +548,12 @@ void Simulation<Dim, Shape>::check_state() {
     found = {s.first_bad, state_check::reason<Dim>(why, s.first_bad)};
   Failure stop = culprit(found);
   if (!stop.failed && scene_.energy_check) {
-    if (kinetic_energy_limit_ < 0.0) // the first check sets the budget from the initial motion
-      kinetic_energy_limit_ =
-          kinetic_energy_limit(scene_, eos_.c0, totals().mass, s.kinetic_energy);
+    if (kinetic_energy_limit_ < 0.0) { // the first check sets the budget from the initial motion
+      // from the reproducible totals, so that the checkpoint's budget has the same bits for any
+      // thread count and on any number of ranks
+      const auto t = totals();
+      kinetic_energy_limit_ = kinetic_energy_limit(scene_, eos_.c0, t.mass, t.kinetic_energy);
+    }
     if (s.kinetic_energy > kinetic_energy_limit_)
       stop = culprit({state_check::fastest<Dim>(p.v, s.max_speed_squared, n, p.id),
                       state_check::kinetic_energy});
