@@ -1,23 +1,23 @@
 #pragma once
-// curvature = "surface_fit": the interface's curvature from the surface particles' positions,
-// not from a divergence of the normals. At band particle i, in the frame of its normal nhat_i
-// (tangential coordinates u (2D) or u, v (3D), height h along nhat_i), a quadratic height
-//   h = c0 + c1 u + c2 u^2 / 2                                        (2D)
-//   h = c0 + c1 u + c2 v + (c3 u^2 + 2 c4 u v + c5 v^2) / 2           (3D)
-// is fitted by weighted least squares (weights W(|r_j - r_i|)) to the surface particles j within
-// r_c, i too when it is one. The curve's curvature at its foot,
-//   kappa_s = -c2 / (1 + c1^2)^(3/2)                                              (2D)
-//   kappa_s = -((1 + c2^2) c3 - 2 c1 c2 c4 + (1 + c1^2) c5) / (1 + c1^2 + c2^2)^(3/2)  (3D, the
-//             sum of the principal curvatures),
-// positive for a convex drop, is that of the surface through the outermost particles' centres;
-// the interface lies half a spacing beyond (as curvature_at = "interface" takes it), so kappa_i =
-// kappa_s / (1 + kappa_s (dx / 2) / (d - 1)), the parallel curve's (surface's). The fit is
-// second-order accurate for a smooth surface, where the divergence of the normals over the
-// band's one-sided support is first order (eq. 18 reads 1.036 (d - 1) / R on the surface layer of
-// a disk at R/dx = 34, whose own curvature is 1.015 (d - 1) / R). Zero where fewer surface
-// particles than unknowns, or too few spread along the surface, are in the support (a pivot of
-// the normal equations below 1e-12 of the largest diagonal), or where |kappa_s| dx / (2 (d - 1))
-// >= 1/2, a feature the surface does not resolve.
+// curvature = "surface_fit": the interface's curvature as the surface divergence of the normals,
+// fitted over the surface particles only. At band particle i, in the frame of its normal nhat_i
+// (tangential coordinates u (2D) or u, v (3D)), the tangential components of the surface
+// particles' normals are fitted by weighted least squares (weights W_ij) as linear functions,
+//   nhat_j . t1 = a1 + b1 u_j (+ c1 v_j),   nhat_j . t2 = a2 + b2 u_j + c2 v_j   (3D),
+// over the surface particles j within r_c whose normal is within 60 degrees of nhat_i (the same
+// side of the liquid, not a film's other face), i too when it is one. Their slopes are the
+// curvature of the surface through the surface particles, kappa_s = b1 (2D), b1 + c2 (3D, the
+// sum of the principal curvatures), positive for a convex drop; exact on a circle or a sphere.
+// The interface lies half a spacing beyond the surface particles' centres (as curvature_at =
+// "interface" takes it), so kappa_i = kappa_s / (1 + kappa_s (dx / 2) / (d - 1)), the parallel
+// curve's (surface's). Eq. 18 sums the divergence over the band's one-sided support, the layers
+// below included, and reads the surface layer's curvature first order high (1.017 (d - 1) / R at
+// the interface of a disk at R/dx = 40 with exact normals); the fit over the surface particles
+// has no inward bias. The positions enter only through u and v: the heights of a stepped surface
+// (the Cartesian lattice's) do not enter the fit. Zero where the support holds no more surface
+// particles than unknowns, or too few spread along the surface (a pivot of the normal equations
+// below 1e-12 of the largest diagonal), or where |kappa_s| dx / (2 (d - 1)) >= 1/2, a feature the
+// surface does not resolve.
 #include "kernels/compat.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
@@ -68,7 +68,7 @@ KOKKOS_INLINE_FUNCTION bool solve_small(double (&a)[N][N], double (&b)[N], doubl
 
 template <int Dim, class Shape>
 struct SurfaceFitFunctor {
-  static constexpr int unknowns = Dim == 2 ? 3 : 6;
+  static constexpr int unknowns = Dim; // 1, u (2D); 1, u, v (3D)
   NeighborList neighbors;
   smoothing::Kernel<Shape, Dim> kernel;
   VectorField<Dim> x;
@@ -77,20 +77,6 @@ struct SurfaceFitFunctor {
   IndexField in_band;
   double dx;
   ScalarField kappa;
-
-  // the basis of the height function at tangential coordinates (u, v)
-  KOKKOS_INLINE_FUNCTION static void basis(double u, double v, double (&phi)[unknowns]) {
-    phi[0] = 1.0;
-    phi[1] = u;
-    if constexpr (Dim == 2) {
-      phi[2] = 0.5 * u * u;
-    } else {
-      phi[2] = v;
-      phi[3] = 0.5 * u * u;
-      phi[4] = u * v;
-      phi[5] = 0.5 * v * v;
-    }
-  }
 
   KOKKOS_INLINE_FUNCTION void operator()(const int i) const {
     kappa(i) = 0.0;
@@ -116,39 +102,50 @@ struct SurfaceFitFunctor {
       t2[2] = n_i[0] * t1[1] - n_i[1] * t1[0];
     }
     const double inv_dx = 1.0 / dx;
-    double a[unknowns][unknowns] = {}, b[unknowns] = {};
+    double a[unknowns][unknowns] = {}, b1[unknowns] = {}, b2[unknowns] = {};
     int points = 0;
-    const auto add = [&](const Vec<Dim>& d, double w) {
+    // a surface particle j at r_j - r_i = d with normal n_j: its tangential coordinates in units
+    // of dx (so that the normal equations' entries are of one order) against n_j . t1, n_j . t2
+    const auto add = [&](const Vec<Dim>& d, const Vec<Dim>& n_j, double w) {
       double phi[unknowns];
-      // in units of dx, so that the normal equations' entries are of one order
-      basis(dot(d, t1) * inv_dx, Dim == 3 ? dot(d, t2) * inv_dx : 0.0, phi);
-      const double h = dot(d, n_i) * inv_dx;
+      phi[0] = 1.0;
+      phi[1] = dot(d, t1) * inv_dx;
+      if constexpr (Dim == 3)
+        phi[2] = dot(d, t2) * inv_dx;
+      const double y1 = dot(n_j, t1), y2 = Dim == 3 ? dot(n_j, t2) : 0.0;
       for (int p = 0; p < unknowns; ++p) {
-        b[p] += w * phi[p] * h;
+        b1[p] += w * phi[p] * y1;
+        b2[p] += w * phi[p] * y2;
         for (int q = 0; q < unknowns; ++q)
           a[p][q] += w * phi[p] * phi[q];
       }
       ++points;
     };
     if (surface(i) != 0)
-      add(Vec<Dim>::zero(), kernel.value(0.0));
+      add(Vec<Dim>::zero(), n_i, kernel.value(0.0));
     for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
-                              [&](int, int, const Vec<Dim>& rij) {
-                                add(-1.0 * rij, kernel.value(norm(rij))); // r_j - r_i
+                              [&](int, const int j, const Vec<Dim>& rij) {
+                                const Vec<Dim> n_j = load<Dim>(nhat, j);
+                                // the same side of the liquid: not a film's other face
+                                if (dot(n_j, n_i) > 0.5)
+                                  add(-1.0 * rij, n_j, kernel.value(norm(rij))); // r_j - r_i
                               });
-    if (points < unknowns || !solve_small<unknowns>(a, b, 1e-12))
+    if (points <= unknowns)
       return;
-    // the slopes c1, c2 are dimensionless; the second derivatives come in units of 1 / dx
-    double kappa_s;
-    if constexpr (Dim == 2) {
-      const double slope = 1.0 + b[1] * b[1];
-      kappa_s = -b[2] * inv_dx / (slope * compat::sqrt(slope));
-    } else {
-      const double slope = 1.0 + b[1] * b[1] + b[2] * b[2];
-      kappa_s =
-          -((1.0 + b[2] * b[2]) * b[3] - 2.0 * b[1] * b[2] * b[4] + (1.0 + b[1] * b[1]) * b[5]) *
-          inv_dx / (slope * compat::sqrt(slope));
+    double a2[unknowns][unknowns];
+    for (int p = 0; p < unknowns; ++p)
+      for (int q = 0; q < unknowns; ++q)
+        a2[p][q] = a[p][q];
+    if (!solve_small<unknowns>(a, b1, 1e-12))
+      return;
+    // the surface divergence of the normals, d(n . t1)/du + d(n . t2)/dv, in units of 1 / dx
+    double kappa_s = b1[1];
+    if constexpr (Dim == 3) {
+      if (!solve_small<unknowns>(a2, b2, 1e-12))
+        return;
+      kappa_s += b2[2];
     }
+    kappa_s *= inv_dx;
     const double shift = kappa_s * 0.5 * dx / (Dim - 1);
     if (compat::fabs(shift) < 0.5)
       kappa(i) = kappa_s / (1.0 + shift);

@@ -37,7 +37,8 @@ import sweep  # noqa: E402
 STUDY = [
     ("static_drop", "bench/convergence/static_drop.toml", 1.7e-3,
      # second level measured: A 6.3 %, A_unit45 10.8 %, A_consistent 4.05 %, css 3.32 %,
-     # balanced 6.34 %, balanced_interface 4.07 %, balanced_fit 0.29 %
+     # balanced 6.34 %, balanced_interface 4.07 %, balanced_fit 3.5e-5 % (at rest: its curvature
+     # of the rings is exact, bench/convergence/FINDINGS.md)
      {"error": ("Laplace pressure error", 0.005,
                 {"A": 0.075, "A_unit45": 0.13, "A_consistent": 0.05, "css": 0.045,
                  "balanced": 0.075, "balanced_interface": 0.05, "balanced_fit": 0.006})}),
@@ -57,7 +58,7 @@ STUDY = [
      # viscous form's missing half, no longer offset by the scheme's own dissipation)
      # balanced_central: period 2.28 %, decay rate 8.8 % low (46.7 % on the coarsest)
      # balanced_interface: period 0.37 % (1.20 % on the coarsest), decay rate 16.3 % low (64.9 %
-     # on the coarsest); balanced_fit: period 2.47 % (5.71 %), decay rate 11.7 % low (16.3 %)
+     # on the coarsest); balanced_fit: period 4.10 % (9.72 %), decay rate 18.1 % low (60.3 %)
      # (balanced's periods were 1.24 and 1.35 % short before the equation of state took its
      # background pressure, which removed the 1 % the Laplace pressure's compression added to
      # every level: cases/CONVERGENCE.md, bench/convergence/FINDINGS.md)
@@ -65,21 +66,21 @@ STUDY = [
                              {"A": 0.025, "A_unit45": 0.06, "A_consistent": 0.03,
                               "A_central": 0.025, "A_central_c2": 0.03, "balanced": 0.03,
                               "balanced_central": 0.03, "balanced_interface": 0.01,
-                              "balanced_fit": 0.035}),
+                              "balanced_fit": 0.055}),
       "error_decay_rate_error": ("decay rate error", 0.10,
                                  {"A": 0.85, "A_consistent": 0.85, "A_central": 0.85,
                                   "balanced": 0.5, "balanced_central": 0.12,
-                                  "balanced_interface": 0.22, "balanced_fit": 0.16}),
+                                  "balanced_interface": 0.22, "balanced_fit": 0.24}),
       # against the viscous normal mode (src/fits/normal_mode.hpp), measured on the methods rerun
       # since it exists: balanced_interface's second level period 0.31 %, decay rate 12.6 % low
       # (1.14 % and 63.3 % on the coarsest); balanced_central's 2.34 % and 4.7 % low (6.17 % and
       # 44.3 %), whose decay rate has no bound: it crosses the theory at R/dx = 68 (9.4 % high)
-      # balanced_fit's second level: period 2.40 %, decay rate 7.7 % low (5.64 % and 12.6 % on
+      # balanced_fit's second level: period 4.04 %, decay rate 14.5 % low (9.65 % and 58.5 % on
       # the coarsest)
       "error_period_error_normal_mode": ("period error (normal mode)", 0.005,
-                                         {"balanced_interface": 0.01, "balanced_fit": 0.035}),
+                                         {"balanced_interface": 0.01, "balanced_fit": 0.055}),
       "error_decay_rate_error_normal_mode": ("decay rate error (normal mode)", 0.10,
-                                             {"balanced_interface": 0.17, "balanced_fit": 0.12})}),
+                                             {"balanced_interface": 0.17, "balanced_fit": 0.19})}),
     ("rounded_square", "bench/convergence/rounded_square.toml",
      math.sqrt((6.25e-6 + 12.5e-6 + math.pi * 1.5625e-6) / math.pi),
      # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %; css stops as

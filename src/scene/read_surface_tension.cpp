@@ -169,6 +169,13 @@ void read_surface_tension(Reader& r, Scene& s) {
   if (no_surface_set && t.curvature == "surface_fit")
     r.fail_pair("surface_tension.curvature", "surface_tension.detection",
                 "the surface fit runs through the surface particles");
+  if (t.curvature == "surface_fit" && !(t.force == "balanced" && t.balanced_curvature == "surface"))
+    r.fail_pair("surface_tension.curvature",
+                t.force == "balanced" ? "surface_tension.balanced_curvature"
+                                      : "surface_tension.force",
+                "the surface fit's curvature is zero where a particle's support holds too few "
+                "surface particles: it serves the balanced force with balanced_curvature = "
+                "\"surface\", which reads it on the surface particles only");
   if (t.curvature == "surface_fit" && t.curvature_at == "interface")
     r.fail_pair("surface_tension.curvature_at", "surface_tension.curvature",
                 "the surface fit gives the interface's curvature already (half a spacing beyond "

@@ -325,17 +325,19 @@ std::vector<KeySpec> make_keys() {
       with_choices(key("surface_tension.normals", T::string, "", "set by the preset",
                        described("Normal scheme (custom only)", normals::schemes)),
                    names_of(normals::schemes)),
-      with_choices(key("surface_tension.curvature", T::string, "", "set by the preset",
-                       "Curvature formula (custom only): the paper's `morris`, `sirotkin` and "
-                       "`adami`, or `sirotkin_band`, eq. 18 with the correction matrix of the "
-                       "band's own neighbours (exact for a linear normal over the set it sums; "
-                       "eq. 18 reads about 25 % low on the band's innermost layer), or "
-                       "`surface_fit`, from positions: a quadratic height function fitted by "
-                       "weighted least squares to the surface particles within r_c in the frame "
-                       "of the particle's normal, its curvature moved half a spacing out to the "
-                       "interface (second order; needs a surface set, and is at the interface "
-                       "already)."),
-                   names_of(curvature::formulas)),
+      with_choices(
+          key("surface_tension.curvature", T::string, "", "set by the preset",
+              "Curvature formula (custom only): the paper's `morris`, `sirotkin` and "
+              "`adami`, or `sirotkin_band`, eq. 18 with the correction matrix of the "
+              "band's own neighbours (exact for a linear normal over the set it sums; "
+              "eq. 18 reads about 25 % low on the band's innermost layer), or "
+              "`surface_fit`, the surface divergence of the normals fitted over the surface "
+              "particles only: their normals' tangential components, fitted by weighted "
+              "least squares as linear functions of the tangential coordinates in the "
+              "particle's normal frame, moved half a spacing out to the interface (no "
+              "inward bias; needs a surface set, is at the interface already, and serves "
+              "the balanced force with balanced_curvature = \"surface\")."),
+          names_of(curvature::formulas)),
       with_choices(key("surface_tension.curvature_at", T::string, "", "\"particle\"",
                        "Where the band's curvature is taken: `particle` (the level set through "
                        "each particle, the paper's), or `interface`: moved along the normal to the "

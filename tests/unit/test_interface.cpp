@@ -698,10 +698,11 @@ void radial_normals(const VectorField<Dim>& x, const VectorField<Dim>& nhat, int
 // lattice at R / dx = per_radius (r_c = 3 dx, radial normals, the kernel summation's surface):
 // with surface_fit, or with eq. 18 moved to the interface (curvature_at = "interface").
 template <int Dim>
-std::pair<double, double> surface_curvature_error(double per_radius, bool fit) {
+std::pair<double, double> surface_curvature_error(double per_radius, bool fit,
+                                                  const char* lattice = "concentric") {
   const double R = 2e-3, dx = R / per_radius;
   Body<Dim> body(test::scene_from_text("surface_fit", disk_scene(Dim, R, dx, 3.0),
-                                       {"geometry.lattice=concentric"}));
+                                       {std::string("geometry.lattice=") + lattice}));
   auto& p = body.p;
   const auto surface = body.detect(DetectionMethod::kernel_summation);
   radial_normals<Dim>(p.x, p.vector("nhat"), p.n);
@@ -740,23 +741,33 @@ std::pair<double, double> surface_curvature_error(double per_radius, bool fit) {
 // the interface, the best divergence of the normals here, is first order (7.54, 3.53, 1.71 %;
 // 13.2, 6.06 %): its one-sided support on the surface layer reads the curvature of the layers
 // below.
-TEST(Curvature, SurfaceFitIsSecondOrderOnTheSurface) {
+// With exact normals the surface fit is exact on the concentric lattice's rings (a circle's
+// nhat . t is linear in u), and on the Cartesian lattice's stepped surface it converges at order
+// 1, a quarter of eq. 18's error at the interface: measured mean errors 1.18, 0.58, 0.27 % at
+// R / dx = 10, 20, 40 in 2D and 1.10, 0.39 % at 6, 12 in 3D, against eq. 18's 4.73, 1.90, 1.07 %
+// and 7.17, 3.12 % (on the rings eq. 18 reads 7.54, 3.53, 1.71 %: its one-sided support on the
+// surface layer reads the curvature of the layers below).
+TEST(Curvature, SurfaceFitIsExactOnRingsAndConvergesOnASteppedSurface) {
+  for (double q : {10.0, 20.0, 40.0}) {
+    const auto rings = surface_curvature_error<2>(q, true);
+    EXPECT_LT(rings.second, 1e-12) << "2D rings, R/dx " << q;
+  }
   double previous = 0.0;
   for (double q : {10.0, 20.0, 40.0}) {
-    const auto fit = surface_curvature_error<2>(q, true),
-               eq18 = surface_curvature_error<2>(q, false);
-    EXPECT_LT(fit.second, 0.15 * eq18.first) << "2D, R/dx " << q;
+    const auto fit = surface_curvature_error<2>(q, true, "cartesian"),
+               eq18 = surface_curvature_error<2>(q, false, "cartesian");
+    EXPECT_LT(fit.first, 0.4 * eq18.first) << "2D, R/dx " << q;
     if (previous > 0.0) {
-      EXPECT_GT(std::log2(previous / fit.first), 1.8) << "2D, R/dx " << q;
+      EXPECT_LT(fit.first, 0.6 * previous) << "2D, R/dx " << q;
     }
     previous = fit.first;
   }
-  EXPECT_LT(previous, 1e-3);
-  const auto coarse = surface_curvature_error<3>(6.0, true),
-             fine = surface_curvature_error<3>(12.0, true);
-  EXPECT_LT(fine.second, 0.15 * surface_curvature_error<3>(12.0, false).first);
-  EXPECT_GT(std::log2(coarse.first / fine.first), 1.8);
-  EXPECT_LT(fine.first, 0.01);
+  const auto coarse = surface_curvature_error<3>(6.0, true, "cartesian"),
+             fine = surface_curvature_error<3>(12.0, true, "cartesian");
+  EXPECT_LT(coarse.first, 0.4 * surface_curvature_error<3>(6.0, false, "cartesian").first);
+  EXPECT_LT(fine.first, 0.4 * surface_curvature_error<3>(12.0, false, "cartesian").first);
+  EXPECT_LT(fine.first, 0.6 * coarse.first);
+  EXPECT_LT(surface_curvature_error<3>(6.0, true).second, 1e-12) << "3D shells";
 }
 
 } // namespace

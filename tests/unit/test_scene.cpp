@@ -647,15 +647,15 @@ TEST(Scene, LaplaceStartNeedsARoundBodyAndASurfaceForce) {
             "laplace");
 }
 
-// The normalised delta computes lambda: a coefficient beside it is refused, and the resolved
-// scene says "computed" rather than the preset's value.
-// The surface fit runs through the surface set and gives the interface's curvature already: it
-// is refused without a surface set and beside curvature_at = "interface", each pair of keys named;
-// the plan's curvature stage reads the surface flags.
+// The surface fit runs through the surface set, gives the interface's curvature already, and
+// serves the balanced force's surface average only: it is refused without a surface set, beside
+// curvature_at = "interface" and with another force or average, each pair of keys named; the
+// plan's curvature stage reads the surface flags.
 TEST(Scene, SurfaceFitNeedsASurfaceSetAndIsAtTheInterface) {
-  const std::string custom = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
-                             "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
-                             "delta = \"gradient\"\nband = \"transition\"\n";
+  const std::string custom =
+      "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+      "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
+      "band = \"transition\"\nforce = \"balanced\"\nbalanced_curvature = \"surface\"\n";
   const std::string none =
       errors_of("fit_no_surface", disk + custom,
                 {"surface_tension.detection=none", "surface_tension.band=filter"});
@@ -666,6 +666,17 @@ TEST(Scene, SurfaceFitNeedsASurfaceSetAndIsAtTheInterface) {
   EXPECT_NE(twice.find("surface_tension.curvature_at and surface_tension.curvature"),
             std::string::npos)
       << twice;
+  const std::string band =
+      errors_of("fit_band", disk + custom, {"surface_tension.balanced_curvature=band"});
+  EXPECT_NE(band.find("surface_tension.curvature and surface_tension.balanced_curvature"),
+            std::string::npos)
+      << band;
+  const std::string csf = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+                          "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
+                          "delta = \"gradient\"\nband = \"transition\"\n";
+  const std::string other = errors_of("fit_csf", disk + csf);
+  EXPECT_NE(other.find("surface_tension.curvature and surface_tension.force"), std::string::npos)
+      << other;
   const Scene s = scene_from_text("fit", disk + custom);
   EXPECT_EQ(s.surface_tension.curvature, "surface_fit");
   const Plan plan = make_plan(s);
