@@ -93,7 +93,9 @@ STUDY = [
      {"error": ("Laplace pressure error", None, {})}),
     ("oscillating_sphere", "bench/convergence/oscillating_sphere.toml", 1.7e-3,
      {"error_period_error": ("period error", None, {}),
-      "error_decay_rate_error": ("decay rate error", None, {})}),
+      "error_decay_rate_error": ("decay rate error", None, {}),
+      "error_period_error_normal_mode": ("period error (normal mode)", None, {}),
+      "error_decay_rate_error_normal_mode": ("decay rate error (normal mode)", None, {})}),
 ]
 TARGET_RESOLUTION = 34  # the targets hold at R/dx at least this (2D)
 
