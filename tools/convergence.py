@@ -41,7 +41,7 @@ STUDY = [
      # of the rings is exact, bench/convergence/FINDINGS.md)
      {"error": ("Laplace pressure error", 0.005,
                 {"A": 0.075, "A_unit45": 0.13, "A_consistent": 0.05, "css": 0.045,
-                 "balanced": 0.075, "balanced_interface": 0.05, "balanced_fit": 0.006})}),
+                 "balanced": 0.075, "balanced_interface": 0.05, "balanced_fit": 1e-5})}),
     ("square_droplet", "bench/convergence/square_droplet.toml", 5e-3 / math.sqrt(math.pi),
      # second level measured: A_unit45 24.6 %; A_consistent stops as unstable at R/dx = 7
      {"error": ("Laplace pressure error", 0.005, {"A_unit45": 0.29})}),

@@ -736,11 +736,6 @@ std::pair<double, double> surface_curvature_error(double per_radius, bool fit,
   return {sum / count, worst};
 }
 
-// On the concentric lattice the surface fit is second order: measured mean errors 0.885, 0.215,
-// 0.053 % at R / dx = 10, 20, 40 in 2D and 3.31, 0.78 % at 6, 12 in 3D, where eq. 18 moved to
-// the interface, the best divergence of the normals here, is first order (7.54, 3.53, 1.71 %;
-// 13.2, 6.06 %): its one-sided support on the surface layer reads the curvature of the layers
-// below.
 // With exact normals the surface fit is exact on the concentric lattice's rings (a circle's
 // nhat . t is linear in u), and on the Cartesian lattice's stepped surface it converges at order
 // 1, a quarter of eq. 18's error at the interface: measured mean errors 1.18, 0.58, 0.27 % at
