@@ -18,7 +18,7 @@
 // include its ghosts: the vectors that A multiplies (u, p) have their ghosts refreshed, so that
 // every rank, and one rank, take the same iterations to the same bits.
 #include "kernels/neighbor_list.hpp"
-#include "kernels/reproducible_dot.hpp"
+#include "kernels/reproducible_sum.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 #include <KokkosBlas1_axpby.hpp>
@@ -41,10 +41,18 @@ struct Report {
 
 // What the solve needs of the ranks (parallel/halo.hpp, parallel/ranks.hpp); left empty, the
 // solve is one rank's.
-struct Ranks {
-  std::function<void(std::vector<double>&)> max; // element-wise maxima over ranks, in place
-  std::function<void(std::vector<long>&)> sum;   // element-wise integer sums over ranks
+// Its collectives max and sum are reproducible::SumRanks'.
+struct Ranks : reproducible::SumRanks {
   std::function<void(const ScalarField&)> refresh_ghosts; // the owners' values into the ghosts
+};
+
+// The terms a_i b_i and a_i c_i of {a.b, a.c}.
+struct Products {
+  ScalarField a, b, c;
+  KOKKOS_INLINE_FUNCTION void operator()(const int i, double (&t)[2]) const {
+    t[0] = a(i) * b(i);
+    t[1] = a(i) * c(i);
+  }
 };
 
 // {a.b, a.c} over the first n entries on every rank, of count terms in all, from this rank's
@@ -54,29 +62,18 @@ inline Kokkos::Array<double, 2> dot_two_from(const reproducible::Largest& larges
                                              const ScalarField& a, const ScalarField& b,
                                              const ScalarField& c, int n, long count,
                                              const Ranks& ranks) {
-  static_assert(sizeof(long) == sizeof(std::int64_t), "the ranks' integer sums are 64-bit");
-  std::vector<double> most{largest.ab, largest.ac};
-  if (ranks.max)
-    ranks.max(most);
-  const reproducible::Grid ab = reproducible::grid(most[0], count),
-                           ac = reproducible::grid(most[1], count);
-  reproducible::Parts parts{0, 0, 0, 0};
-  Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_parts", each_particle(n),
-                          reproducible::PartsFunctor{a, b, c, ab, ac}, parts);
-  std::vector<long> sums{parts.ab_first, parts.ab_second, parts.ac_first, parts.ac_second};
-  if (ranks.sum)
-    ranks.sum(sums);
-  return {reproducible::value(ab, sums[0], sums[1]), reproducible::value(ac, sums[2], sums[3])};
+  return reproducible::sums_from<2>("tensio::implicit_viscosity::dot_parts",
+                                    reproducible::Maxima<2>{{largest.ab, largest.ac}},
+                                    Products{a, b, c}, n, count, ranks);
 }
 
 // {a.b, a.c}: two that share a vector in the same passes (the residual's r.z and r.r).
 inline Kokkos::Array<double, 2> dot_two(const ScalarField& a, const ScalarField& b,
                                         const ScalarField& c, int n, long count,
                                         const Ranks& ranks = {}) {
-  reproducible::Largest largest{0.0, 0.0};
-  Kokkos::parallel_reduce("tensio::implicit_viscosity::dot_largest", each_particle(n),
-                          reproducible::LargestFunctor{{}, a, b, c}, largest);
-  return dot_two_from(largest, a, b, c, n, count, ranks);
+  return reproducible::sums<2>("tensio::implicit_viscosity::dot_largest",
+                               "tensio::implicit_viscosity::dot_parts", Products{a, b, c}, n, count,
+                               ranks);
 }
 
 inline double dot(const ScalarField& a, const ScalarField& b, int n, long count,

@@ -1,13 +1,13 @@
 #pragma once
-// Dot products whose value does not depend on the order of their terms: the same bits for any
-// thread count and on any number of ranks (issue 19), where a floating-point sum's last bits
-// depend on how the terms are grouped.
-// Each term t_i = a_i b_i is cut into two fixed-point parts on a grid set by the largest |t_i|
-// over all ranks and by the number of terms, and the parts are summed as 64-bit integers, whose
-// sums are exact and so do not depend on the order (the pre-rounding of Demmel and Nguyen,
-// "Fast reproducible floating-point summation", ARITH 2013, with integer accumulators). The two
-// parts keep 2 (62 - L) bits of each term, L = log2 of the count plus one, so that the exact sum
-// of the parts differs from that of the terms by less than 2^(3L - 124) of the largest term
+// The pre-rounding of sums whose value does not depend on the order of their terms: the same bits
+// for any thread count and on any number of ranks (issue 19), where a floating-point sum's last
+// bits depend on how the terms are grouped; kernels/reproducible_sum.hpp sums with it.
+// Each term t_i (a_i b_i for a dot product) is cut into two fixed-point parts on a grid set by the
+// largest |t_i| over all ranks and by the number of terms, and the parts are summed as 64-bit
+// integers, whose sums are exact and so do not depend on the order (the pre-rounding of Demmel and
+// Nguyen, "Fast reproducible floating-point summation", ARITH 2013, with integer accumulators). The
+// two parts keep 2 (62 - L) bits of each term, L = log2 of the count plus one, so that the exact
+// sum of the parts differs from that of the terms by less than 2^(3L - 124) of the largest term
 // (below 1e-16 of it for up to 2^23 terms); the result is that sum rounded to a double at most
 // three times. Where the terms cancel, the error is relative to the largest term, not to the sum.
 #include "kernels/compat.hpp"
@@ -78,8 +78,9 @@ KOKKOS_INLINE_FUNCTION double magnitude(double t) {
   return compat::isfinite(t) ? compat::fabs(t) : __builtin_huge_val();
 }
 
-// A reduction to the Largest of a pair of terms: the functors that take the first pass (here,
-// and fused into the kernels that write a, b or c) derive from it and call keep.
+// A reduction to the Largest of a pair of terms: the kernels that write a, b or c take the first
+// pass of a.b and a.c as they go (kernels/implicit_viscosity.hpp) by deriving from it and calling
+// keep.
 struct LargestReduction {
   KOKKOS_INLINE_FUNCTION static void keep(Largest& l, double ab, double ac) {
     const double mab = magnitude(ab), mac = magnitude(ac);
@@ -95,46 +96,6 @@ struct LargestReduction {
       dst.ab = src.ab;
     if (src.ac > dst.ac)
       dst.ac = src.ac;
-  }
-};
-
-struct LargestFunctor : LargestReduction {
-  ScalarField a, b, c;
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, Largest& l) const {
-    keep(l, a(i) * b(i), a(i) * c(i));
-  }
-};
-
-// The parts of a.b and a.c, summed (integer sums: exact, in any order).
-struct Parts {
-  std::int64_t ab_first, ab_second, ac_first, ac_second;
-};
-
-struct PartsFunctor {
-  ScalarField a, b, c;
-  Grid ab_grid, ac_grid;
-  KOKKOS_INLINE_FUNCTION void operator()(const int i, Parts& s) const {
-    std::int64_t first, second;
-    if (ab_grid.to_first != 0.0) { // not for all-zero or non-finite terms (no cast of a NaN)
-      split(a(i) * b(i), ab_grid, first, second);
-      s.ab_first += first;
-      s.ab_second += second;
-    }
-    if (ac_grid.to_first != 0.0) {
-      split(a(i) * c(i), ac_grid, first, second);
-      s.ac_first += first;
-      s.ac_second += second;
-    }
-  }
-  KOKKOS_INLINE_FUNCTION void init(Parts& s) const {
-    s.ab_first = s.ab_second = s.ac_first = s.ac_second = 0;
-  }
-  KOKKOS_INLINE_FUNCTION void join(TENSIO_JOIN_VOLATILE Parts& dst,
-                                   const TENSIO_JOIN_VOLATILE Parts& src) const {
-    dst.ab_first += src.ab_first;
-    dst.ab_second += src.ab_second;
-    dst.ac_first += src.ac_first;
-    dst.ac_second += src.ac_second;
   }
 };
 

@@ -2,8 +2,8 @@
 // K sums over the particles whose values do not depend on the order of their terms: the same
 // bits for any thread count and on any number of ranks, by the pre-rounding of
 // kernels/reproducible_dot.hpp (a grid per sum from its largest |term| over every rank, the
-// terms' two fixed-point parts summed as 64-bit integers). For the diagnostics' totals, where a
-// plain reduction's last bits follow the thread count.
+// terms' two fixed-point parts summed as 64-bit integers): the diagnostics' totals and the
+// implicit viscosity's dot products, where a plain reduction's last bits follow the thread count.
 #include "kernels/reproducible_dot.hpp"
 
 #include <functional>
@@ -85,14 +85,15 @@ struct SumRanks {
   std::function<void(std::vector<long>&)> sum;   // element-wise integer sums over ranks
 };
 
-// The K sums over the first n particles on every rank, count terms each over all ranks, in two
-// passes labelled label_largest and label_parts.
+// The K sums over the first n particles on every rank, count terms each over all ranks, from this
+// rank's largest |term| of each (the first pass, which a kernel that writes the terms' factors can
+// take as it goes): the maxima over ranks set the grids, and one more pass, label_parts, sums the
+// parts.
 template <int K, class Terms>
-Kokkos::Array<double, K> sums(const char* label_largest, const char* label_parts,
-                              const Terms& terms, int n, long count, const SumRanks& ranks = {}) {
+Kokkos::Array<double, K> sums_from(const char* label_parts, const Maxima<K>& largest,
+                                   const Terms& terms, int n, long count,
+                                   const SumRanks& ranks = {}) {
   static_assert(sizeof(long) == sizeof(std::int64_t), "the ranks' integer sums are 64-bit");
-  Maxima<K> largest;
-  Kokkos::parallel_reduce(label_largest, each_particle(n), LargestTerms<K, Terms>{terms}, largest);
   std::vector<double> most(largest.v, largest.v + K);
   if (ranks.max)
     ranks.max(most);
@@ -112,6 +113,15 @@ Kokkos::Array<double, K> sums(const char* label_largest, const char* label_parts
   for (int k = 0; k < K; ++k)
     out[k] = value(grids[k], integers[2 * k], integers[2 * k + 1]);
   return out;
+}
+
+// The same in two passes, the first labelled label_largest.
+template <int K, class Terms>
+Kokkos::Array<double, K> sums(const char* label_largest, const char* label_parts,
+                              const Terms& terms, int n, long count, const SumRanks& ranks = {}) {
+  Maxima<K> largest;
+  Kokkos::parallel_reduce(label_largest, each_particle(n), LargestTerms<K, Terms>{terms}, largest);
+  return sums_from<K>(label_parts, largest, terms, n, count, ranks);
 }
 
 } // namespace tensio::reproducible

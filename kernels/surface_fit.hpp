@@ -14,63 +14,23 @@
 // below included, and reads the surface layer's curvature first order high (1.017 (d - 1) / R at
 // the interface of a disk at R/dx = 40 with exact normals); the fit over the surface particles
 // has no inward bias. The positions enter only through u and v: the heights of a stepped surface
-// (the Cartesian lattice's) do not enter the fit. Zero where the support holds no more surface
-// particles than unknowns, or too few spread along the surface (a pivot of the normal equations
-// below 1e-12 of the largest diagonal), or where |kappa_s| dx / (2 (d - 1)) >= 1/2, a feature the
+// (the Cartesian lattice's) do not enter the fit.
+// Zero where the support holds no more surface particles than the fit's d unknowns, or too few
+// spread along the surface (the normal equations' determinant below 1e-12 of their diagonal's
+// product), or where |kappa_s| dx / (2 (d - 1)) >= 1/2, a feature the
 // surface does not resolve.
 #include "kernels/compat.hpp"
+#include "kernels/matrix.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::curvature {
 
-// Solves the symmetric N x N system a c = b in place by Gaussian elimination with partial
-// pivoting; false where a pivot is below tiny times the largest diagonal entry.
-template <int N>
-KOKKOS_INLINE_FUNCTION bool solve_small(double (&a)[N][N], double (&b)[N], double tiny) {
-  double scale = 0.0;
-  for (int k = 0; k < N; ++k)
-    scale = a[k][k] > scale ? a[k][k] : scale;
-  if (!(scale > 0.0))
-    return false;
-  for (int col = 0; col < N; ++col) {
-    int pivot = col;
-    for (int row = col + 1; row < N; ++row)
-      if (compat::fabs(a[row][col]) > compat::fabs(a[pivot][col]))
-        pivot = row;
-    if (!(compat::fabs(a[pivot][col]) > tiny * scale))
-      return false;
-    if (pivot != col) {
-      for (int k = 0; k < N; ++k) {
-        const double t = a[col][k];
-        a[col][k] = a[pivot][k];
-        a[pivot][k] = t;
-      }
-      const double t = b[col];
-      b[col] = b[pivot];
-      b[pivot] = t;
-    }
-    for (int row = col + 1; row < N; ++row) {
-      const double f = a[row][col] / a[col][col];
-      for (int k = col; k < N; ++k)
-        a[row][k] -= f * a[col][k];
-      b[row] -= f * b[col];
-    }
-  }
-  for (int row = N - 1; row >= 0; --row) {
-    double s = b[row];
-    for (int k = row + 1; k < N; ++k)
-      s -= a[row][k] * b[k];
-    b[row] = s / a[row][row];
-  }
-  return true;
-}
-
-template <int Dim, class Shape>
+template <int Dim>
 struct SurfaceFitFunctor {
-  static constexpr int unknowns = Dim; // 1, u (2D); 1, u, v (3D)
   NeighborList neighbors;
-  smoothing::Kernel<Shape, Dim> kernel;
+  PairKernel pairs; // W_ij, the fit's weights
+  double w_self;    // W(0), the weight of i itself
   VectorField<Dim> x;
   VectorField<Dim> nhat;
   IndexField surface;
@@ -102,49 +62,48 @@ struct SurfaceFitFunctor {
       t2[2] = n_i[0] * t1[1] - n_i[1] * t1[0];
     }
     const double inv_dx = 1.0 / dx;
-    double a[unknowns][unknowns] = {}, b1[unknowns] = {}, b2[unknowns] = {};
+    // the normal equations of the fits, in the basis phi = (1, u) or (1, u, v)
+    Mat<Dim> a = Mat<Dim>::zero();
+    Vec<Dim> b1 = Vec<Dim>::zero(), b2 = Vec<Dim>::zero();
     int points = 0;
     // a surface particle j at r_j - r_i = d with normal n_j: its tangential coordinates in units
     // of dx (so that the normal equations' entries are of one order) against n_j . t1, n_j . t2
     const auto add = [&](const Vec<Dim>& d, const Vec<Dim>& n_j, double w) {
-      double phi[unknowns];
+      Vec<Dim> phi;
       phi[0] = 1.0;
       phi[1] = dot(d, t1) * inv_dx;
       if constexpr (Dim == 3)
         phi[2] = dot(d, t2) * inv_dx;
-      const double y1 = dot(n_j, t1), y2 = Dim == 3 ? dot(n_j, t2) : 0.0;
-      for (int p = 0; p < unknowns; ++p) {
-        b1[p] += w * phi[p] * y1;
-        b2[p] += w * phi[p] * y2;
-        for (int q = 0; q < unknowns; ++q)
-          a[p][q] += w * phi[p] * phi[q];
-      }
+      a.add_outer(w * phi, phi);
+      b1 += (w * dot(n_j, t1)) * phi;
+      if constexpr (Dim == 3)
+        b2 += (w * dot(n_j, t2)) * phi;
       ++points;
     };
     if (surface(i) != 0)
-      add(Vec<Dim>::zero(), n_i, kernel.value(0.0));
+      add(Vec<Dim>::zero(), n_i, w_self);
+    const auto w_row = gather_row(pairs.w, i);
     for_each_flagged_neighbor(neighbors, x, surface, i, load<Dim>(x, i),
-                              [&](int, const int j, const Vec<Dim>& rij) {
+                              [&](const int k, const int j, const Vec<Dim>& rij) {
                                 const Vec<Dim> n_j = load<Dim>(nhat, j);
                                 // the same side of the liquid: not a film's other face
                                 if (dot(n_j, n_i) > 0.5)
-                                  add(-1.0 * rij, n_j, kernel.value(norm(rij))); // r_j - r_i
+                                  add(-1.0 * rij, n_j, w_row(k)); // r_j - r_i
                               });
-    if (points <= unknowns)
+    if (points <= Dim)
       return;
-    double a2[unknowns][unknowns];
-    for (int p = 0; p < unknowns; ++p)
-      for (int q = 0; q < unknowns; ++q)
-        a2[p][q] = a[p][q];
-    if (!solve_small<unknowns>(a, b1, 1e-12))
+    // too few spread along the surface: a determinant below 1e-12 of the diagonal's product
+    double diagonal = 1.0;
+    for (int d = 0; d < Dim; ++d)
+      diagonal *= a.a[d][d];
+    const double det = a.determinant();
+    if (!(compat::fabs(det) > 1e-12 * diagonal))
       return;
+    const Mat<Dim> inverse = a.inverse(det);
     // the surface divergence of the normals, d(n . t1)/du + d(n . t2)/dv, in units of 1 / dx
-    double kappa_s = b1[1];
-    if constexpr (Dim == 3) {
-      if (!solve_small<unknowns>(a2, b2, 1e-12))
-        return;
-      kappa_s += b2[2];
-    }
+    double kappa_s = (inverse * b1)[1];
+    if constexpr (Dim == 3)
+      kappa_s += (inverse * b2)[2];
     kappa_s *= inv_dx;
     const double shift = kappa_s * 0.5 * dx / (Dim - 1);
     if (compat::fabs(shift) < 0.5)
@@ -153,12 +112,14 @@ struct SurfaceFitFunctor {
 };
 
 template <int Dim, class Shape>
-void surface_fit(const NeighborList& neighbors, const smoothing::Kernel<Shape, Dim>& kernel,
-                 const VectorField<Dim>& x, const VectorField<Dim>& nhat, const IndexField& surface,
-                 const IndexField& in_band, double dx, const ScalarField& kappa, int n) {
-  Kokkos::parallel_for(
-      "tensio::curvature::surface_fit", each_particle(n),
-      SurfaceFitFunctor<Dim, Shape>{neighbors, kernel, x, nhat, surface, in_band, dx, kappa});
+void surface_fit(const NeighborList& neighbors, const PairKernel& pairs,
+                 const smoothing::Kernel<Shape, Dim>& kernel, const VectorField<Dim>& x,
+                 const VectorField<Dim>& nhat, const IndexField& surface, const IndexField& in_band,
+                 double dx, const ScalarField& kappa, int n) {
+  require_pairs(neighbors, pairs.w, "tensio::curvature::surface_fit");
+  Kokkos::parallel_for("tensio::curvature::surface_fit", each_particle(n),
+                       SurfaceFitFunctor<Dim>{neighbors, pairs, kernel.value(0.0), x, nhat, surface,
+                                              in_band, dx, kappa});
 }
 
 } // namespace tensio::curvature

@@ -189,8 +189,8 @@ void compute_curvature(curvature::Formula formula, const NeighborList& neighbors
   case F::sirotkin_band:
     return run(std::integral_constant<F, F::sirotkin_band>{});
   case F::surface_fit:
-    return curvature::surface_fit<Dim, Shape>(neighbors, kernel, x, nhat, surface, in_band, dx,
-                                              kappa, n);
+    return curvature::surface_fit<Dim, Shape>(neighbors, pairs, kernel, x, nhat, surface, in_band,
+                                              dx, kappa, n);
   }
 }
 

@@ -3,6 +3,7 @@
 // taken in long double, where a plain sum in another order differs in its last bits.
 #include "kernels/diagnostics.hpp"
 #include "momentum_fixture.hpp"
+#include "ranks_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -70,39 +71,20 @@ TEST(Diagnostics, TotalsAreTheSameInAnyOrderAndSplit) {
   }
   EXPECT_EQ(shuffled.max_speed, whole.max_speed);
 
-  // three "ranks" with a part each, their collectives played in three rounds: the largest terms;
-  // the parts on the grids of the largest of all; the sums of the parts
+  // three "ranks" with a part each, their collectives played in rounds (ranks_fixture.hpp)
   const std::vector<int> cuts{0, 1000, 2777, n};
-  std::vector<double> largest(4, 0.0);
-  std::vector<long> parts(8, 0);
-  for (int round = 0; round < 3; ++round) {
-    std::vector<long> sums(8, 0);
+  test::PlayedRanks played;
+  for (int round = 0; round < test::PlayedRanks::rounds; ++round) {
     for (int r = 0; r < 3; ++r) {
-      reproducible::SumRanks ranks;
-      ranks.max = [&](std::vector<double>& values) {
-        for (std::size_t k = 0; k < values.size(); ++k)
-          if (round == 0)
-            largest[k] = std::max(largest[k], values[k]);
-          else
-            values[k] = largest[k];
-      };
-      ranks.sum = [&](std::vector<long>& values) {
-        for (std::size_t k = 0; k < values.size(); ++k)
-          if (round == 1)
-            sums[k] += values[k];
-          else if (round == 2)
-            values[k] = parts[k];
-      };
-      const auto split = totals_of(drop, cuts[r], cuts[r + 1], n, ranks);
-      if (round == 2) {
+      const auto split = totals_of(drop, cuts[r], cuts[r + 1], n, played.collectives());
+      if (round == test::PlayedRanks::rounds - 1) {
         EXPECT_EQ(split.mass, whole.mass) << "rank " << r;
         EXPECT_EQ(split.kinetic_energy, whole.kinetic_energy) << "rank " << r;
         EXPECT_EQ(split.center_of_mass[0], whole.center_of_mass[0]) << "rank " << r;
         EXPECT_EQ(split.center_of_mass[1], whole.center_of_mass[1]) << "rank " << r;
       }
     }
-    if (round == 1)
-      parts = sums;
+    played.next_round();
   }
 
   long double mass = 0.0L, energy = 0.0L, moment = 0.0L;

@@ -5,6 +5,7 @@
 #include "core/neighbor_grid.hpp"
 #include "kernels/equation_of_state.hpp"
 #include "kernels/implicit_viscosity.hpp"
+#include "ranks_fixture.hpp"
 
 #include <gtest/gtest.h>
 
@@ -208,39 +209,21 @@ TEST(ImplicitViscosity, DotIsTheSameInAnyOrderAndSplit) {
   std::shuffle(shuffled.begin(), shuffled.end(), gen);
   EXPECT_EQ(implicit_viscosity::dot(device(shuffled), device(ones), n, n), whole);
 
-  // three "ranks", each with a part, whose collectives are played in three rounds: each rank's
-  // largest term; each rank's parts on the grid of the largest of all; the sums of the parts
+  // three "ranks", each with a part, whose collectives are played in rounds (ranks_fixture.hpp)
   const std::vector<int> cuts{0, 1234, 3000, n};
-  std::vector<double> largest(2, 0.0);
-  std::vector<long> parts(4, 0);
-  for (int round = 0; round < 3; ++round) {
-    std::vector<long> sums(4, 0);
+  test::PlayedRanks played;
+  for (int round = 0; round < test::PlayedRanks::rounds; ++round) {
     for (int r = 0; r < 3; ++r) {
-      implicit_viscosity::Ranks ranks;
-      ranks.max = [&](std::vector<double>& values) {
-        for (int k = 0; k < 2; ++k)
-          if (round == 0)
-            largest[k] = std::max(largest[k], values[k]);
-          else
-            values[k] = largest[k];
-      };
-      ranks.sum = [&](std::vector<long>& values) {
-        for (int k = 0; k < 4; ++k)
-          if (round == 1)
-            sums[k] += values[k];
-          else if (round == 2)
-            values[k] = parts[k];
-      };
       const std::vector<double> mine(shuffled.begin() + cuts[r], shuffled.begin() + cuts[r + 1]);
       const int m = static_cast<int>(mine.size());
       const double split =
-          implicit_viscosity::dot(device(mine), device(std::vector<double>(m, 1.0)), m, n, ranks);
-      if (round == 2) {
+          implicit_viscosity::dot(device(mine), device(std::vector<double>(m, 1.0)), m, n,
+                                  played.collectives<implicit_viscosity::Ranks>());
+      if (round == test::PlayedRanks::rounds - 1) {
         EXPECT_EQ(split, whole) << "rank " << r;
       }
     }
-    if (round == 1)
-      parts = sums;
+    played.next_round();
   }
 
   long double exact = 0.0L;

@@ -711,8 +711,9 @@ std::pair<double, double> surface_curvature_error(double per_radius, bool fit,
   normals::band<Dim>(p.vector("nhat"), p.index("near_surface"), p.index("band"), p.n);
   const auto kappa = p.scalar("curvature");
   if (fit) {
-    curvature::surface_fit<Dim, Spiky>(body.grid.neighbors(), body.kernel, p.x, p.vector("nhat"),
-                                       p.index("surface"), p.index("band"), dx, kappa, p.n);
+    curvature::surface_fit<Dim, Spiky>(body.grid.neighbors(), body.pairs, body.kernel, p.x,
+                                       p.vector("nhat"), p.index("surface"), p.index("band"), dx,
+                                       kappa, p.n);
   } else {
     body.correct();
     compute_curvature(curvature::Formula::sirotkin, body.grid.neighbors(), body.pairs, body.kernel,

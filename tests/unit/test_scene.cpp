@@ -652,10 +652,10 @@ TEST(Scene, LaplaceStartNeedsARoundBodyAndASurfaceForce) {
 // curvature_at = "interface" and with another force or average, each pair of keys named; the
 // plan's curvature stage reads the surface flags.
 TEST(Scene, SurfaceFitNeedsASurfaceSetAndIsAtTheInterface) {
-  const std::string custom =
-      "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
-      "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
-      "band = \"transition\"\nforce = \"balanced\"\nbalanced_curvature = \"surface\"\n";
+  const std::string fit = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
+                          "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
+                          "band = \"transition\"\n";
+  const std::string custom = fit + "force = \"balanced\"\nbalanced_curvature = \"surface\"\n";
   const std::string none =
       errors_of("fit_no_surface", disk + custom,
                 {"surface_tension.detection=none", "surface_tension.band=filter"});
@@ -671,10 +671,7 @@ TEST(Scene, SurfaceFitNeedsASurfaceSetAndIsAtTheInterface) {
   EXPECT_NE(band.find("surface_tension.curvature and surface_tension.balanced_curvature"),
             std::string::npos)
       << band;
-  const std::string csf = "[fluid]\nsigma = 0.072\n[surface_tension]\nmethod = \"custom\"\n"
-                          "normals = \"color_gradient_corrected\"\ncurvature = \"surface_fit\"\n"
-                          "delta = \"gradient\"\nband = \"transition\"\n";
-  const std::string other = errors_of("fit_csf", disk + csf);
+  const std::string other = errors_of("fit_csf", disk + fit + "delta = \"gradient\"\n");
   EXPECT_NE(other.find("surface_tension.curvature and surface_tension.force"), std::string::npos)
       << other;
   const Scene s = scene_from_text("fit", disk + custom);
