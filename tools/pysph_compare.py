@@ -53,6 +53,22 @@ MODELS = {
         "normalise_delta = true"),
     "A_quintic": ("method A, quintic spline at h = 1.3 dx (PySPH's kernel)",
                   'name = "quintic_spline"\nh_over_dx = 1.3', 'method = "A"'),
+    # The balanced models keep eq. 2's Laplacian viscous form here: the central form of
+    # cases/CONVERGENCE.md is explicit only, and this drop's viscous step limit (nu = 0.2) would
+    # take it 6 times the steps of the implicit solve at dx = 0.00625.
+    "balanced_interface": (
+        "balanced_interface of cases/CONVERGENCE.md (the balanced force with Sirotkin's curvature "
+        "moved to the interface, normalised gradient) with eq. 2's Laplacian viscous term, spiky3 "
+        "at r_c = 3 dx", SPIKY3 + "\nnormalise_gradient = true",
+        'method = "custom"\nnormals = "color_gradient_corrected"\ncurvature = "sirotkin"\n'
+        'curvature_at = "interface"\nband = "transition"\nforce = "balanced"\n'
+        'balanced_curvature = "surface"'),
+    "balanced_fit": (
+        "balanced_fit of cases/CONVERGENCE.md (the balanced force with the curvature fitted over "
+        "the surface particles, normalised gradient) with eq. 2's Laplacian viscous term, spiky3 "
+        "at r_c = 3 dx", SPIKY3 + "\nnormalise_gradient = true",
+        'method = "custom"\nnormals = "color_gradient_corrected"\ncurvature = "surface_fit"\n'
+        'band = "transition"\nforce = "balanced"\nbalanced_curvature = "surface"'),
 }
 
 SCENE = """[case]
@@ -301,7 +317,7 @@ def main():
     parser.add_argument("--t-end", type=float, default=0.3)
     parser.add_argument("--pysph-dx", default="0.025,0.0125,0.00625")
     parser.add_argument("--tensio-dx", default="0.0125,0.00625,0.003125")
-    parser.add_argument("--models", default="A,A_consistent,A_quintic")
+    parser.add_argument("--models", default=",".join(MODELS))
     parser.add_argument("--report-only", action="store_true",
                         help="rewrite the report from OUT/pysph_comparison.json, running nothing")
     args = parser.parse_args()
