@@ -33,7 +33,8 @@ import sweep  # noqa: E402
 # scatter of another machine's thread count and compiler. Method A has none on the square
 # drop: it stops as unstable on its two coarsest levels (R/dx = 7 and 14), nor A_consistent (R/dx
 # = 7), nor css (the surface skin wrinkles and sprays at every level), nor balanced (unstable at
-# every level, with either viscous form).
+# every level, with either viscous form), nor balanced_interface and balanced_fit (unstable at
+# R/dx = 7, 28 and 56).
 STUDY = [
     ("static_drop", "bench/convergence/static_drop.toml", 1.7e-3,
      # second level measured: A 6.3 %, A_unit45 10.8 %, A_consistent 4.05 %, css 3.32 %,
@@ -83,12 +84,15 @@ STUDY = [
                                              {"balanced_interface": 0.17, "balanced_fit": 0.19})}),
     ("rounded_square", "bench/convergence/rounded_square.toml",
      math.sqrt((6.25e-6 + 12.5e-6 + math.pi * 1.5625e-6) / math.pi),
-     # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %; css stops as
+     # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %,
+     # balanced_interface 4.14 % (12.6 % on the coarsest), balanced_fit 0.418 % (2.78 %); css stops as
      # unstable, and balanced on the coarsest level (116 ms). A_consistent has no bound: its
      # coarsest level (R/dx = 6.9) completes in 8 of 25 runs with run.cfl between 0.23 and 0.27
      # with the cells' order of the neighbours and in 3 of 25 with the ids' order, so whether it
      # completes is a draw (bench/convergence/FINDINGS.md)
-     {"error": ("Laplace pressure error", 0.005, {"A": 0.13, "balanced_central": 0.12})}),
+     {"error": ("Laplace pressure error", 0.005,
+                {"A": 0.13, "balanced_central": 0.12, "balanced_interface": 0.055,
+                 "balanced_fit": 0.006})}),
     ("static_sphere", "bench/convergence/static_sphere.toml", 1.7e-3,
      {"error": ("Laplace pressure error", None, {})}),
     ("oscillating_sphere", "bench/convergence/oscillating_sphere.toml", 1.7e-3,
@@ -247,7 +251,7 @@ def report(tables, results, plot_path, work, out, tensio_threads):
         "`summary.md` and plots; `--report-only` rewrites this file from them). Measured on "
         f"{sweep.machine()}, {tensio_threads} OpenMP threads a run, {time.strftime('%Y-%m-%d')}. "
         "Wall times are of whole runs on a shared machine: ratios, not benchmarks.", "",
-        "Up to eight models run on each case (A_unit45 not on the rounded square and the spheres; the "
+        "Up to ten models run on each case (A_unit45 not on the rounded square and the spheres; the "
         "tables below list the levels run), with no kernel, coefficient or stabiliser "
         "changed between cases or levels. `A` is the paper's: spiky3 at r_c = 3 dx, corrected "
         "colour-gradient normals, Sirotkin curvature and the gradient delta with lambda 3 on "
@@ -278,7 +282,12 @@ def report(tables, results, plot_path, work, out, tensio_threads):
         "of state's background pressure (a drop at rest is at rho0): a uniform Laplace "
         "pressure balances it at every particle, and the pressure term's zeroth-order error no "
         "longer scales with the Laplace pressure; `balanced_central`, on the oscillating and "
-        "square drops, is balanced with the central viscous form. "
+        "square drops, is balanced with the central viscous form. `balanced_interface` is "
+        "balanced_central with the surface particles' curvature (not the band's), moved to the "
+        "interface along the normal, and the kernel gradient normalised; `balanced_fit` is "
+        "balanced_interface with the interface's curvature fitted over the surface particles "
+        "(`surface_tension.curvature = \"surface_fit\"`) in place of eq. 18 (both on every 2D "
+        "case, balanced_interface on the spheres too). "
         "The round drops start on the "
         "concentric lattice at their Laplace "
         "pressure (`geometry.lattice = \"concentric\"`, `geometry.initial_pressure = "
