@@ -31,7 +31,7 @@ import sweep  # noqa: E402
 # The CI runs the two coarsest levels (--levels 2 --check) and checks the methods with bounds;
 # a bound is the second level's error measured in cases/CONVERGENCE.md with room for the
 # scatter of another machine's thread count and compiler. Method A has none on the square
-# drop: it stops as unstable on its two coarsest levels (R/dx = 7 and 14), nor A_consistent (R/dx
+# drop: it stops as unstable on its coarsest level (R/dx = 7) and its finest, nor A_consistent (R/dx
 # = 7), nor css (the surface skin wrinkles and sprays at every level), nor balanced (unstable at
 # every level, with either viscous form), nor balanced_interface and balanced_fit (unstable at
 # R/dx = 7, 28 and 56).
@@ -287,7 +287,7 @@ def report(tables, results, plot_path, work, out, tensio_threads):
         "interface along the normal, and the kernel gradient normalised; `balanced_fit` is "
         "balanced_interface with the interface's curvature fitted over the surface particles "
         "(`surface_tension.curvature = \"surface_fit\"`) in place of eq. 18 (both on every 2D "
-        "case, balanced_interface on the spheres too). "
+        "case and the oscillating sphere, balanced_interface on the static sphere too). "
         "The round drops start on the "
         "concentric lattice at their Laplace "
         "pressure (`geometry.lattice = \"concentric\"`, `geometry.initial_pressure = "
