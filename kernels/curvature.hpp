@@ -25,6 +25,7 @@
 #include "kernels/curvature_table.hpp"
 #include "kernels/matrix.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/parallel_curve.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::curvature {
@@ -114,10 +115,9 @@ struct InterfaceCurvatureFunctor {
                                 if (along > depth)
                                   depth = along;
                               });
-    const double s = 0.5 * dx + depth;
-    const double shift = kappa(i) * s / (Dim - 1);
-    if (compat::fabs(shift) < 0.5)
-      kappa(i) /= 1.0 + shift;
+    double moved;
+    if (parallel_curvature<Dim>(kappa(i), 0.5 * dx + depth, moved))
+      kappa(i) = moved;
   }
 };
 

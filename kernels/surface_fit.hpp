@@ -22,6 +22,7 @@
 #include "kernels/compat.hpp"
 #include "kernels/matrix.hpp"
 #include "kernels/neighbor_list.hpp"
+#include "kernels/parallel_curve.hpp"
 #include "kernels/smoothing_kernels.hpp"
 
 namespace tensio::curvature {
@@ -105,9 +106,9 @@ struct SurfaceFitFunctor {
     if constexpr (Dim == 3)
       kappa_s += (inverse * b2)[2];
     kappa_s *= inv_dx;
-    const double shift = kappa_s * 0.5 * dx / (Dim - 1);
-    if (compat::fabs(shift) < 0.5)
-      kappa(i) = kappa_s / (1.0 + shift);
+    double moved;
+    if (parallel_curvature<Dim>(kappa_s, 0.5 * dx, moved))
+      kappa(i) = moved;
   }
 };
 

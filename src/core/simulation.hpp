@@ -140,6 +140,8 @@ private:
   // The particle a state check stopped the run for, chosen alike on every rank.
   Failure culprit(const state_check::Finding& found) const;
   void solve_viscosity();
+  // the halo's collectives for reproducible sums: the identity on one rank
+  reproducible::SumRanks sum_ranks() const;
   // On several ranks: the ghosts' copies of what a stage reads, refreshed where a stage since the
   // last refresh has written it, and which fields a stage leaves stale.
   void update_ghosts(const Stage& stage);

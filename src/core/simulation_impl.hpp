@@ -228,14 +228,11 @@ HostFields Simulation<Dim, Shape>::output_fields() {
 template <int Dim, class Shape>
 diagnostics::Totals<Dim> Simulation<Dim, Shape>::totals() const {
   const auto& p = particles_;
-  if (!halo_.active())
-    return diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned, p.owned);
   // the sums' grids and integer parts over every rank: the same bits as on one
-  reproducible::SumRanks ranks;
-  ranks.max = [](std::vector<double>& values) { parallel::max(values); };
-  ranks.sum = [](std::vector<long>& values) { parallel::sum(values); };
-  auto t = diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned,
-                                    parallel::sum(static_cast<long>(p.owned)), ranks);
+  auto t = diagnostics::totals<Dim>(p.x, p.v, p.m, p.owned, halo_.sum(static_cast<long>(p.owned)),
+                                    sum_ranks());
+  if (!halo_.active())
+    return t;
   t.max_speed = parallel::max(t.max_speed);
   for (int d = 0; d < Dim; ++d) {
     t.lower[d] = parallel::min(p.owned > 0 ? t.lower[d] : 1e300);
@@ -495,6 +492,12 @@ void Simulation<Dim, Shape>::interface_stage(StageId id) {
   }
 }
 
+template <int Dim, class Shape>
+reproducible::SumRanks Simulation<Dim, Shape>::sum_ranks() const {
+  return {[this](std::vector<double>& values) { halo_.max(values); },
+          [this](std::vector<long>& values) { halo_.sum(values); }};
+}
+
 // The viscous term by backward Euler on the velocities after the final kick.
 template <int Dim, class Shape>
 void Simulation<Dim, Shape>::solve_viscosity() {
@@ -502,10 +505,8 @@ void Simulation<Dim, Shape>::solve_viscosity() {
   const auto& f = fields_;
   viscous_system_.assemble(grid_.neighbors(), kernel_, scene_.mu, dt_, p.x, p.m, f.volume, p.owned,
                            p.n);
-  implicit_viscosity::Ranks ranks; // the halo's collectives: none on one rank
-  ranks.max = [this](std::vector<double>& values) { halo_.max(values); };
-  ranks.sum = [this](std::vector<long>& values) { halo_.sum(values); };
-  ranks.refresh_ghosts = [this](const ScalarField& field) { halo_.refresh(field); };
+  const implicit_viscosity::Ranks ranks{sum_ranks(),
+                                        [this](const ScalarField& field) { halo_.refresh(field); }};
   const auto report =
       viscous_system_.solve(p.v, p.m, scene_.viscosity_tolerance,
                             static_cast<int>(scene_.viscosity_max_iterations), ranks);
