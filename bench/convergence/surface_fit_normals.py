@@ -91,8 +91,8 @@ def main(directories):
                                             for i in on]) * radius)
         print("%s R/dx %.1f | stage kappa R %.5f | layer depth %.3f dx, R / (r + dx/2) %.5f | "
               "fit with the run's normals %.5f, with radial normals %.5f | normals' slope %.4f "
-              "per dx (radial %.4f) | fit at the neighbours' centroids: W %.5f, moved %.5f; |F| %.5f, "
-              "moved %.5f" % (directory, radius / dx, stage, (radius - layer) / dx,
+              "per dx (radial %.4f) | fit at the neighbours' centroids: W %.5f, moved %.5f; "
+              "|F| %.5f, moved %.5f" % (directory, radius / dx, stage, (radius - layer) / dx,
                               radius / (layer + 0.5 * dx), computed, exact, slope, dx / radius,
                               *at_centroid))
 

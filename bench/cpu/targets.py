@@ -119,7 +119,8 @@ def markdown(rep):
              "(/proc/cpuinfo). A shared machine: compare within a round.", "",
              "## Particle-steps/s (target: 3 times the old build's)", "",
              "| case | old best | new best | best / best | old median | new median | "
-             "median / median | ratio per round (min, median, max) |", "|---|---|---|---|---|---|---|---|"]
+             "median / median | ratio per round (min, median, max) |",
+             "|---|---|---|---|---|---|---|---|"]
     for name, r in rate.items():
         ratios = [n / o for n, o in zip(r["new"], r["old"])]
         lines.append(f"| {name} | {max(r['old']):.3e} | {max(r['new']):.3e} | "
