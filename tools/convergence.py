@@ -85,8 +85,8 @@ STUDY = [
     ("rounded_square", "bench/convergence/rounded_square.toml",
      math.sqrt((6.25e-6 + 12.5e-6 + math.pi * 1.5625e-6) / math.pi),
      # second level measured: A 11.0 %, A_consistent 5.4 %, balanced_central 9.65 %,
-     # balanced_interface 4.14 % (12.6 % on the coarsest), balanced_fit 0.418 % (2.78 %); css stops as
-     # unstable, and balanced on the coarsest level (116 ms). A_consistent has no bound: its
+     # balanced_interface 4.14 % (12.6 % on the coarsest), balanced_fit 0.418 % (2.78 %); css
+     # stops as unstable, and balanced on the coarsest level (116 ms). A_consistent has no bound: its
      # coarsest level (R/dx = 6.9) completes in 8 of 25 runs with run.cfl between 0.23 and 0.27
      # with the cells' order of the neighbours and in 3 of 25 with the ids' order, so whether it
      # completes is a draw (bench/convergence/FINDINGS.md)
@@ -251,8 +251,8 @@ def report(tables, results, plot_path, work, out, tensio_threads):
         "`summary.md` and plots; `--report-only` rewrites this file from them). Measured on "
         f"{sweep.machine()}, {tensio_threads} OpenMP threads a run, {time.strftime('%Y-%m-%d')}. "
         "Wall times are of whole runs on a shared machine: ratios, not benchmarks.", "",
-        "Up to ten models run on each case (A_unit45 not on the rounded square and the spheres; the "
-        "tables below list the levels run), with no kernel, coefficient or stabiliser "
+        "Up to ten models run on each case (A_unit45 not on the rounded square and the spheres; "
+        "the tables below list the levels run), with no kernel, coefficient or stabiliser "
         "changed between cases or levels. `A` is the paper's: spiky3 at r_c = 3 dx, corrected "
         "colour-gradient normals, Sirotkin curvature and the gradient delta with lambda 3 on "
         "the transition band. `A_unit45` is the same model at r_c = 4.5 dx with lambda computed "

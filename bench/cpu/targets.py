@@ -17,21 +17,18 @@ Usage: /usr/bin/python3 bench/cpu/targets.py OLD_TENSIO NEW_TENSIO --out bench/r
 import argparse
 import json
 import os
+import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from bench_report import clock_hz  # noqa: E402
 
 BENCH_CASES = [("square drop, 1e5 (bench)", "cases/square_droplet.toml"),
                ("cube drop, 1e5 (bench)", "cases/cube_droplet.toml")]
 RUN_CASE = ("oscillating drop (make run's run)", "cases/oscillating_droplet.toml")
-
-
-def clock_hz():
-    with open("/proc/cpuinfo") as f:
-        for line in f:
-            if line.startswith("cpu MHz"):
-                return float(line.split(":")[1]) * 1e6
-    raise SystemExit("targets.py: /proc/cpuinfo gives no clock")
 
 
 def call(command):
@@ -50,7 +47,7 @@ def bench(binary, case, threads, out, extra=()):
 def run(binary, case, threads, out, new):
     # each build's make-run command (the old one had neither --overwrite nor stage timing)
     extra = ["--overwrite", "--set", "run.stage_timing=true"] if new else []
-    subprocess.run(["rm", "-rf", out], check=True)
+    shutil.rmtree(out, ignore_errors=True)
     call([binary, "run", case, "--out", out, "--threads", str(threads), *extra])
     with open(os.path.join(out, "summary.json")) as f:
         return json.load(f)["particle_steps_per_second"]
@@ -77,6 +74,8 @@ def main():
     parser.add_argument("--threads", type=int, default=2)
     args = parser.parse_args()
     clock = clock_hz()
+    if clock is None:
+        raise SystemExit("targets.py: /proc/cpuinfo gives no clock")
     names = [c[0] for c in BENCH_CASES] + [RUN_CASE[0]]
     rate = {name: {"old": [], "new": []} for name in names}
     new_stages = {c[0]: [] for c in BENCH_CASES}
